@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(pdamp VERSION 0.1.0 DESCRIPTION "Particle-damper plate impact: reduced modal FEM coupled to DEM"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PDAMP_WERROR "Treat compiler warnings as errors" OFF)
+option(PDAMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PDAMP_BUILD_TESTS "Build the unit and integration tests" ON)
+option(PDAMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(PdampTargets)
+
+# Every dependency comes from Debian's packages (scripts/setup.sh); nothing is fetched.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ARPACK REQUIRED IMPORTED_TARGET arpack)
+find_package(CHOLMOD REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+
+# Modules, bottom to top; each may depend only on those listed before it (DESIGN.md, "Layout").
+set(PDAMP_MODULES core config mesh fem modal dem plate sim io analysis)
+foreach(module IN LISTS PDAMP_MODULES)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
+        add_subdirectory(src/${module})
+    endif()
+endforeach()
+add_subdirectory(apps/pdamp)
+
+if(PDAMP_BUILD_TESTS)
+    find_package(GTest REQUIRED)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+if(PDAMP_BUILD_BENCHMARKS)
+    find_package(benchmark REQUIRED)
+    add_subdirectory(tests/bench)
+endif()

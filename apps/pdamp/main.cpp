@@ -1,0 +1,64 @@
+// pdamp: particle-damper plate impact simulations (see README.md).
+//
+// Exit codes: 0 success, 1 failure while running, 2 bad command line or bad config.
+
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+
+#include "commands.hpp"
+#include "pdamp/core/error.hpp"
+
+namespace pdamp::app {
+
+std::filesystem::path CommonOptions::results_dir(const std::filesystem::path& config) const {
+    if (!out_dir.empty()) {
+        return out_dir;
+    }
+    return std::filesystem::path("results") / config.stem();
+}
+
+void add_common_options(CLI::App& command, CommonOptions& options) {
+    command.add_option("--set", options.overrides,
+                       "Override a config value: KEY=VALUE with a dotted TOML key (repeatable)")
+        ->take_all()
+        ->allow_extra_args(false);
+    command.add_option("--out", options.out_dir, "Results folder (default: results/<config stem>)");
+    command.add_flag("--quiet", options.quiet, "No progress output");
+}
+
+int not_built_yet(const std::string& command, const std::string& what) {
+    fmt::print(stderr, "pdamp {}: {} is not built yet; nothing was run\n", command, what);
+    return 1;
+}
+
+}  // namespace pdamp::app
+
+int main(int argc, char** argv) {
+    CLI::App app{"pdamp: a clamped plate with a particle damper, struck by a falling ball"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "pdamp 0.1.0");
+
+    int exit_code = 0;
+    pdamp::app::add_check_command(app, exit_code);
+    pdamp::app::add_modes_command(app, exit_code);
+    pdamp::app::add_run_command(app, exit_code);
+    pdamp::app::add_compare_command(app, exit_code);
+    pdamp::app::add_sweep_command(app, exit_code);
+    pdamp::app::add_contact_command(app, exit_code);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& error) {
+        const int code = app.exit(error);
+        return code == 0 ? 0 : 2;
+    } catch (const pdamp::InputError& error) {
+        fmt::print(stderr, "error: {}\n", error.what());
+        return 2;
+    } catch (const std::exception& error) {
+        fmt::print(stderr, "failed: {}\n", error.what());
+        return 1;
+    }
+    return exit_code;
+}

@@ -1,0 +1,132 @@
+#pragma once
+// A simulation case as typed values, read from a TOML file by load_case() (config/load.hpp).
+// All values are SI. The keys are those of INTERFACE.md ("Config keys"); configs/*.toml are
+// the documented examples.
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "pdamp/config/materials.hpp"
+#include "pdamp/core/error.hpp"
+#include "pdamp/core/types.hpp"
+
+namespace pdamp {
+
+enum class PlateModelKind { modal, full, rigid };
+enum class MeshSource { structured, gmsh };
+enum class ContainerShape { box, cylinder };
+
+/// The rectangular plate, clamped on its four side faces. Coordinates: x, y in-plane from the
+/// plate centre, z through the thickness, the top face (struck by the impactor) at z = +h/2.
+struct PlateConfig {
+    Real length = 0.0;     ///< along x, m
+    Real width = 0.0;      ///< along y, m
+    Real thickness = 0.0;  ///< m
+    std::string material;
+    PlateModelKind model = PlateModelKind::modal;
+};
+
+struct MeshConfig {
+    MeshSource source = MeshSource::structured;
+    std::filesystem::path file;  ///< gmsh: MSH 4.1 file (relative paths: to the case file)
+    int nx = 0, ny = 0, nz = 0;  ///< structured: boxes along x, y, z, each split into TET10
+};
+
+struct ModesConfig {
+    int count = 0;              ///< modes kept in the reduced basis
+    std::optional<Real> shift;  ///< ARPACK shift sigma, rad^2/s^2; absent: automatic
+};
+
+/// Rayleigh damping C = alpha M + beta K, given directly or as target modal damping ratios
+/// zeta at two modes (1-based mode numbers), from which alpha and beta follow once the
+/// frequencies are known: zeta_i = alpha / (2 w_i) + beta w_i / 2.
+struct DampingConfig {
+    Real alpha = 0.0;  ///< 1/s
+    Real beta = 0.0;   ///< s
+    std::optional<std::array<Real, 2>> zeta;
+    std::array<int, 2> zeta_modes{1, 2};
+};
+
+/// The rigid container under the plate centre; its inner cavity holds the particles, and its
+/// outer footprint (inner size plus two walls) is the patch it is bonded to the plate over.
+struct ContainerConfig {
+    ContainerShape shape = ContainerShape::box;
+    Real inner_length = 0.0;    ///< box, along x, m
+    Real inner_width = 0.0;     ///< box, along y, m
+    Real inner_diameter = 0.0;  ///< cylinder, m
+    Real inner_height = 0.0;    ///< the study's h, m
+    Real wall_thickness = 0.0;  ///< m
+    std::string wall_material;
+    Real mass = 0.0;  ///< the empty container, kg
+};
+
+/// The damper's particles: their number follows from the mass ratio lambda = N m_p / m1 once
+/// the modal stage knows m1, or is given as `count`.
+struct ParticlesConfig {
+    std::string material;
+    Real diameter = 0.0;  ///< m
+    std::optional<Real> mass_ratio;
+    std::optional<int> count;
+    std::uint64_t seed = 1;
+
+    /// No particles: neither a count nor a mass ratio above zero.
+    [[nodiscard]] bool empty() const {
+        return count ? *count == 0 : (!mass_ratio || *mass_ratio == 0.0);
+    }
+};
+
+/// The falling ball; it starts just above the plate with the speed of a free fall from
+/// drop_height. x, y: the impact point, from the plate centre.
+struct ImpactorConfig {
+    bool enabled = true;
+    std::string material;
+    Real diameter = 0.0;     ///< m
+    Real drop_height = 0.0;  ///< m
+    Real x = 0.0, y = 0.0;   ///< m
+};
+
+struct TimeConfig {
+    Real duration = 0.0;         ///< of the impact phase, s
+    Real dt = 0.0;               ///< DEM step, s; 0: automatic from the Hertz contact time
+    Real output_interval = 0.0;  ///< s
+    Real settle_time = 0.0;      ///< longest settling phase, s
+    /// Largest relative contact speed the automatic step must resolve, m/s; 0: the impact
+    /// speed sqrt(2 g H) (or 1 m/s without an impactor).
+    Real max_contact_speed = 0.0;
+};
+
+struct OutputConfig {
+    Real vtk_interval = 0.0;  ///< s; 0: no VTK output
+};
+
+struct CaseConfig {
+    std::filesystem::path source_file;  ///< the case file, as given
+    std::string description;
+
+    PlateConfig plate;
+    MeshConfig mesh;
+    ModesConfig modes;
+    DampingConfig damping;
+    std::optional<ContainerConfig> container;  ///< absent: the bare plate
+    ParticlesConfig particles;
+    ImpactorConfig impactor;
+    TimeConfig time;
+    OutputConfig output;
+    MaterialTable materials;
+
+    /// The resolved config as TOML text (every key, defaults filled in, SI values): what
+    /// `pdamp check` prints and every results folder keeps.
+    std::string resolved_toml;
+
+    /// Where a dotted key was set (file, line, column, or "--set"), for errors found after
+    /// loading (a time step over the stable limit, say); the case file when it was a default.
+    [[nodiscard]] SourceLocation location_of(const std::string& dotted_key) const;
+
+    std::map<std::string, SourceLocation> key_locations;
+};
+
+}  // namespace pdamp

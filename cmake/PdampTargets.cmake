@@ -3,6 +3,10 @@
 function(pdamp_target_options target)
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                              -Wold-style-cast -Wcast-align -Wconversion-null)
+    # GCC 12 reports -Wrestrict falsely on std::string concatenation at -O2/-O3 (GCC bug 105329).
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+        target_compile_options(${target} PRIVATE -Wno-restrict)
+    endif()
     if(PDAMP_WERROR)
         target_compile_options(${target} PRIVATE -Werror)
     endif()

@@ -21,11 +21,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
         throw RunError("cannot create folder '" + folder.string() + "': " + error.message());
     }
 
-    // A hidden sibling, so the rename stays on one file system. (Built by append: GCC 12 warns
-    // falsely, -Wrestrict, on the operator+ chain at -O3.)
-    std::string hidden_name(1, '.');
-    hidden_name.append(path.filename().string()).append(".XXXXXX");
-    std::string temp_name = (folder / hidden_name).string();
+    // A hidden sibling, so the rename stays on one file system.
+    std::string temp_name = (folder / ("." + path.filename().string() + ".XXXXXX")).string();
     const int fd = ::mkstemp(temp_name.data());
     if (fd < 0) {
         throw RunError("cannot create a temporary file in '" + folder.string() +

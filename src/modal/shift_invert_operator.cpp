@@ -1,0 +1,42 @@
+#include "pdamp/modal/shift_invert_operator.hpp"
+
+#include <string>
+
+#include "pdamp/core/error.hpp"
+
+namespace pdamp {
+
+ShiftInvertOperator::ShiftInvertOperator(const SpMat& k, const SpMat& m, Real sigma,
+                                         CholeskyOrdering ordering)
+    : m_mass(m), m_sigma(sigma), m_factor(ordering), m_work(m.rows()) {
+    if (k.rows() != k.cols() || m.rows() != m.cols() || k.rows() != m.rows()) {
+        throw RunError("shift-invert: K (" + std::to_string(k.rows()) + " x " +
+                       std::to_string(k.cols()) + ") and M (" + std::to_string(m.rows()) + " x " +
+                       std::to_string(m.cols()) + ") must be square and of one size");
+    }
+    SpMat shifted = k - sigma * m;
+    shifted.makeCompressed();
+    try {
+        m_factor.compute(shifted);
+    } catch (const RunError& error) {
+        throw RunError("shift-invert at sigma = " + std::to_string(sigma) +
+                       " rad^2/s^2: " + error.what());
+    }
+}
+
+void ShiftInvertOperator::perform_op(const Real* x, Real* y) const {
+    apply_mass(x, m_work.data());
+    m_factor.solve(m_work.data(), y);
+}
+
+void ShiftInvertOperator::solve(const Real* x, Real* y) const {
+    m_factor.solve(x, y);
+}
+
+void ShiftInvertOperator::apply_mass(const Real* x, Real* y) const {
+    const Eigen::Map<const VecX> in(x, rows());
+    Eigen::Map<VecX> out(y, rows());
+    out.noalias() = m_mass * in;
+}
+
+}  // namespace pdamp

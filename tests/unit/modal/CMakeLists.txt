@@ -1,0 +1,3 @@
+pdamp_add_test(test_modal
+    SOURCES test_sparse_cholesky.cpp test_eigensolver.cpp
+    DEPS pdamp::modal)

@@ -1,0 +1,111 @@
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "lattice.hpp"
+#include "pdamp/core/error.hpp"
+#include "pdamp/modal/sparse_cholesky.hpp"
+
+namespace pdamp {
+namespace {
+
+using test::Membrane;
+
+TEST(SparseCholesky, SolvesOneAndManyRightHandSides) {
+    const Membrane membrane{{20, 3.0, 2.0}};
+    const SpMat a = membrane.stiffness();
+    SparseCholesky chol;
+    chol.compute(a);
+    ASSERT_TRUE(chol.factorised());
+    EXPECT_EQ(chol.rows(), 400);
+    EXPECT_GT(chol.stats().nnz_factor, chol.stats().nnz_matrix);
+    EXPECT_FALSE(chol.stats().ordering.empty());
+
+    const VecX b = VecX::LinSpaced(a.rows(), -1.0, 2.0);
+    const VecX x = chol.solve(b);
+    EXPECT_LT((a * x - b).norm() / b.norm(), 1e-12);
+
+    MatX many(a.rows(), 3);
+    many.col(0) = b;
+    many.col(1) = VecX::Ones(a.rows());
+    many.col(2) = b.cwiseAbs();
+    const MatX xs = chol.solve_many(many);
+    EXPECT_LT((a * xs - many).norm() / many.norm(), 1e-12);
+    EXPECT_LT((xs.col(0) - x).norm(), 1e-12 * x.norm());
+}
+
+TEST(SparseCholesky, RefactorisesANewMatrixWithTheSamePattern) {
+    const Membrane membrane{{15, 1.0, 1.0}};
+    const SpMat k = membrane.stiffness();
+    const SpMat m = membrane.mass();
+    SparseCholesky chol;
+    SpMat a = k + 5.0 * m;
+    chol.compute(a);
+    const VecX b = VecX::Ones(a.rows());
+    SpMat a2 = k + 50.0 * m;
+    a2.makeCompressed();
+    chol.factorise(a2);
+    EXPECT_LT((a2 * chol.solve(b) - b).norm() / b.norm(), 1e-12);
+    // A different pattern is analysed anew rather than misread.
+    const SpMat d = test::tridiagonal(static_cast<int>(a.rows()), 4.0, 1.0);
+    chol.factorise(d);
+    EXPECT_LT((d * chol.solve(b) - b).norm() / b.norm(), 1e-12);
+}
+
+TEST(SparseCholesky, ReadsOnlyTheLowerTriangle) {
+    const SpMat a = test::tridiagonal(50, 4.0, -1.0);
+    const SpMat lower = a.triangularView<Eigen::Lower>();
+    SparseCholesky full, half;
+    full.compute(a);
+    half.compute(lower);
+    const VecX b = VecX::LinSpaced(50, 0.0, 1.0);
+    EXPECT_LT((full.solve(b) - half.solve(b)).norm(), 1e-14);
+}
+
+TEST(SparseCholesky, EveryOrderingGivesTheSameSolution) {
+    const Membrane membrane{{12, 1.0, 1.0}};
+    const SpMat a = membrane.stiffness();
+    const VecX b = VecX::LinSpaced(a.rows(), 1.0, 2.0);
+    for (CholeskyOrdering ordering :
+         {CholeskyOrdering::automatic, CholeskyOrdering::amd, CholeskyOrdering::metis,
+          CholeskyOrdering::nested_dissection}) {
+        SparseCholesky chol(ordering);
+        chol.compute(a);
+        EXPECT_LT((a * chol.solve(b) - b).norm() / b.norm(), 1e-12) << chol.stats().ordering;
+    }
+}
+
+TEST(SparseCholesky, IndefiniteMatrixIsARunErrorThatSaysWhy) {
+    // The fixed-fixed bar shifted above its lowest eigenvalue: K - sigma M is indefinite.
+    const test::Bar bar{40, 1.0, 1.0};
+    SpMat a = bar.stiffness() - 1.5 * bar.eigenvalue(1) * bar.mass();
+    a.makeCompressed();
+    SparseCholesky chol;
+    try {
+        chol.compute(a);
+        FAIL() << "an indefinite matrix was factorised";
+    } catch (const RunError& error) {
+        const std::string message = error.what();
+        EXPECT_NE(message.find("not positive definite"), std::string::npos) << message;
+        EXPECT_NE(message.find("missing constraint"), std::string::npos) << message;
+        EXPECT_NE(message.find("shift"), std::string::npos) << message;
+    }
+    EXPECT_FALSE(chol.factorised());
+    EXPECT_THROW((void)chol.solve(VecX::Ones(40)), RunError);
+}
+
+TEST(SparseCholesky, WrongSizedRightHandSideIsRefused) {
+    SparseCholesky chol;
+    chol.compute(test::tridiagonal(10, 4.0, -1.0));
+    EXPECT_THROW((void)chol.solve(VecX::Ones(9)), RunError);
+}
+
+TEST(SparseCholesky, ReportsTheLoadedBlas) {
+    SparseCholesky chol;
+    chol.compute(test::tridiagonal(10, 4.0, -1.0));
+    const std::string blas = loaded_blas();
+    EXPECT_NE(blas.find("blas"), std::string::npos) << blas;
+}
+
+}  // namespace
+}  // namespace pdamp

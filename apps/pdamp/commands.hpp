@@ -2,10 +2,11 @@
 // The subcommands of `pdamp`, one file each. A subcommand parses its own options and calls the
 // library; it holds no physics.
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 namespace pdamp::app {
 

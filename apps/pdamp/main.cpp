@@ -2,10 +2,10 @@
 //
 // Exit codes: 0 success, 1 failure while running, 2 bad command line or bad config.
 
-#include <fmt/core.h>
+#include <exception>
 
 #include <CLI/CLI.hpp>
-#include <exception>
+#include <fmt/core.h>
 
 #include "commands.hpp"
 #include "pdamp/core/error.hpp"
@@ -20,8 +20,9 @@ std::filesystem::path CommonOptions::results_dir(const std::filesystem::path& co
 }
 
 void add_common_options(CLI::App& command, CommonOptions& options) {
-    command.add_option("--set", options.overrides,
-                       "Override a config value: KEY=VALUE with a dotted TOML key (repeatable)")
+    command
+        .add_option("--set", options.overrides,
+                    "Override a config value: KEY=VALUE with a dotted TOML key (repeatable)")
         ->take_all()
         ->allow_extra_args(false);
     command.add_option("--out", options.out_dir, "Results folder (default: results/<config stem>)");

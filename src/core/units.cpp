@@ -20,8 +20,7 @@ struct Unit {
 constexpr std::array dimensionless_units{Unit{"", 1.0}, Unit{"%", 1e-2}};
 constexpr std::array length_units{Unit{"m", 1.0}, Unit{"mm", 1e-3}, Unit{"cm", 1e-2},
                                   Unit{"um", 1e-6}, Unit{"km", 1e3}};
-constexpr std::array mass_units{Unit{"kg", 1.0}, Unit{"g", 1e-3}, Unit{"mg", 1e-6},
-                                Unit{"t", 1e3}};
+constexpr std::array mass_units{Unit{"kg", 1.0}, Unit{"g", 1e-3}, Unit{"mg", 1e-6}, Unit{"t", 1e3}};
 constexpr std::array time_units{Unit{"s", 1.0}, Unit{"ms", 1e-3}, Unit{"us", 1e-6},
                                 Unit{"ns", 1e-9}, Unit{"min", 60.0}};
 constexpr std::array frequency_units{Unit{"Hz", 1.0}, Unit{"kHz", 1e3}, Unit{"MHz", 1e6}};
@@ -43,18 +42,30 @@ constexpr std::span<const Unit> as_span(const std::array<Unit, N>& units) {
 
 std::span<const Unit> units_of(Dimension dimension) {
     switch (dimension) {
-        case Dimension::dimensionless: return as_span(dimensionless_units);
-        case Dimension::length: return as_span(length_units);
-        case Dimension::mass: return as_span(mass_units);
-        case Dimension::time: return as_span(time_units);
-        case Dimension::frequency: return as_span(frequency_units);
-        case Dimension::velocity: return as_span(velocity_units);
-        case Dimension::acceleration: return as_span(acceleration_units);
-        case Dimension::angle: return as_span(angle_units);
-        case Dimension::angular_velocity: return as_span(angular_velocity_units);
-        case Dimension::force: return as_span(force_units);
-        case Dimension::pressure: return as_span(pressure_units);
-        case Dimension::density: return as_span(density_units);
+        case Dimension::dimensionless:
+            return as_span(dimensionless_units);
+        case Dimension::length:
+            return as_span(length_units);
+        case Dimension::mass:
+            return as_span(mass_units);
+        case Dimension::time:
+            return as_span(time_units);
+        case Dimension::frequency:
+            return as_span(frequency_units);
+        case Dimension::velocity:
+            return as_span(velocity_units);
+        case Dimension::acceleration:
+            return as_span(acceleration_units);
+        case Dimension::angle:
+            return as_span(angle_units);
+        case Dimension::angular_velocity:
+            return as_span(angular_velocity_units);
+        case Dimension::force:
+            return as_span(force_units);
+        case Dimension::pressure:
+            return as_span(pressure_units);
+        case Dimension::density:
+            return as_span(density_units);
     }
     return {};
 }
@@ -72,18 +83,30 @@ std::string_view trim(std::string_view text) {
 
 std::string_view dimension_name(Dimension dimension) {
     switch (dimension) {
-        case Dimension::dimensionless: return "a number";
-        case Dimension::length: return "a length";
-        case Dimension::mass: return "a mass";
-        case Dimension::time: return "a time";
-        case Dimension::frequency: return "a frequency";
-        case Dimension::velocity: return "a velocity";
-        case Dimension::acceleration: return "an acceleration";
-        case Dimension::angle: return "an angle";
-        case Dimension::angular_velocity: return "an angular velocity";
-        case Dimension::force: return "a force";
-        case Dimension::pressure: return "a pressure";
-        case Dimension::density: return "a density";
+        case Dimension::dimensionless:
+            return "a number";
+        case Dimension::length:
+            return "a length";
+        case Dimension::mass:
+            return "a mass";
+        case Dimension::time:
+            return "a time";
+        case Dimension::frequency:
+            return "a frequency";
+        case Dimension::velocity:
+            return "a velocity";
+        case Dimension::acceleration:
+            return "an acceleration";
+        case Dimension::angle:
+            return "an angle";
+        case Dimension::angular_velocity:
+            return "an angular velocity";
+        case Dimension::force:
+            return "a force";
+        case Dimension::pressure:
+            return "a pressure";
+        case Dimension::density:
+            return "a density";
     }
     return "a quantity";
 }
@@ -112,7 +135,8 @@ Real parse_quantity(std::string_view text, Dimension dimension) {
     }
     const auto [number_end, status] = std::from_chars(begin, end, number);
     if (status != std::errc() || !std::isfinite(number)) {
-        throw std::invalid_argument("'" + std::string(text) + "' does not start with a number; expected " +
+        throw std::invalid_argument("'" + std::string(text) +
+                                    "' does not start with a number; expected " +
                                     std::string(dimension_name(dimension)) + " such as \"5 " +
                                     std::string(units_of(dimension).back().symbol) + "\"");
     }
@@ -123,8 +147,8 @@ Real parse_quantity(std::string_view text, Dimension dimension) {
         }
     }
     throw std::invalid_argument("unknown unit '" + std::string(symbol) + "' for " +
-                                std::string(dimension_name(dimension)) + "; accepted: " +
-                                accepted_units(dimension));
+                                std::string(dimension_name(dimension)) +
+                                "; accepted: " + accepted_units(dimension));
 }
 
 }  // namespace pdamp

@@ -31,7 +31,7 @@ struct ContactPair {
 };
 
 class MaterialTable {
-public:
+  public:
     /// Adds or replaces a material (a case config may override the library's values).
     void add_material(Material material, SourceLocation where = {});
 
@@ -62,7 +62,7 @@ public:
     /// kinetic <= static; InputError at the value's location otherwise.
     void validate() const;
 
-private:
+  private:
     struct PairEntry {
         std::optional<Real> restitution, friction_static, friction_kinetic;
         SourceLocation where;

@@ -21,13 +21,13 @@ struct SourceLocation {
 };
 
 class Error : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 /// Bad input the user can fix: a config value, a file, a command-line option.
 class InputError : public Error {
-public:
+  public:
     using Error::Error;
 
     /// "<where>: key '<key>': <what>", the form every config error takes.
@@ -36,7 +36,7 @@ public:
 
 /// A failure while running: a solver that does not converge, a blow-up, an I/O error.
 class RunError : public Error {
-public:
+  public:
     using Error::Error;
 };
 

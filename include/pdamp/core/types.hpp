@@ -1,9 +1,10 @@
 #pragma once
 // The scalar, index and linear-algebra types every pdamp module shares.
 
+#include <cstdint>
+
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
-#include <cstdint>
 
 namespace pdamp {
 

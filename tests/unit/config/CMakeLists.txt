@@ -1,0 +1,3 @@
+pdamp_add_test(test_config
+    SOURCES test_load.cpp test_materials.cpp test_examples.cpp
+    DEPS pdamp::config)

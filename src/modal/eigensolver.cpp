@@ -68,7 +68,21 @@ VecX EigenResult::frequencies_hz() const {
 }
 
 EigenResult solve_lowest_modes(const SpMat& k, const SpMat& m, const EigenOptions& options) {
+    const auto start = Clock::now();
+    const ShiftInvertOperator op(k, m, options.shift.value_or(default_modal_shift),
+                                 options.ordering);
+    const Real factorise_s = seconds_since(start);
+    EigenResult result = solve_lowest_modes(op, k, m, options);
+    result.factorise_s = factorise_s;
+    return result;
+}
+
+EigenResult solve_lowest_modes(const ShiftInvertOperator& op, const SpMat& k, const SpMat& m,
+                               const EigenOptions& options) {
     const Index n = k.rows();
+    if (op.rows() != n || m.rows() != n) {
+        throw RunError("eigensolver: the operator, K and M differ in size");
+    }
     if (options.count < 1) {
         throw RunError("eigensolver: the mode count must be at least 1 (got " +
                        std::to_string(options.count) + ")");
@@ -79,7 +93,7 @@ EigenResult solve_lowest_modes(const SpMat& k, const SpMat& m, const EigenOption
                        " DOFs; ARPACK needs count < DOFs (use a finer mesh or fewer modes)");
     }
     EigenResult result;
-    result.shift = options.shift.value_or(default_modal_shift);
+    result.shift = op.shift();
     const int extra = options.extra >= 0 ? options.extra : std::max(4, options.count / 5);
     const int nev = static_cast<int>(std::min<Index>(options.count + extra, n - 1));
     const int ncv = static_cast<int>(
@@ -89,12 +103,10 @@ EigenResult solve_lowest_modes(const SpMat& k, const SpMat& m, const EigenOption
     result.requested = nev;
     result.ncv = ncv;
 
-    auto start = Clock::now();
-    const ShiftInvertOperator op(k, m, result.shift, options.ordering);
     result.cholesky = op.factor_stats();
-    result.factorise_s = seconds_since(start);
+    result.factorise_s = op.factor_stats().factorise_s + op.factor_stats().analyse_s;
 
-    start = Clock::now();
+    auto start = Clock::now();
     const auto dofs = static_cast<a_int>(n);
     // A deterministic start vector, so that a basis is reproducible bit for bit.
     std::vector<Real> resid(static_cast<std::size_t>(n));

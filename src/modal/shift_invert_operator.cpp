@@ -33,6 +33,31 @@ void ShiftInvertOperator::solve(const Real* x, Real* y) const {
     m_factor.solve(x, y);
 }
 
+VecX ShiftInvertOperator::solve_unshifted(Eigen::Ref<const VecX> f, Real tolerance,
+                                          int max_iterations) const {
+    if (f.size() != rows()) {
+        throw RunError("static solve: load of size " + std::to_string(f.size()) + " for " +
+                       std::to_string(rows()) + " DOFs");
+    }
+    VecX u = m_factor.solve(f);
+    if (m_sigma == 0.0) {
+        return u;
+    }
+    VecX rhs(rows());
+    for (int iteration = 0; iteration < max_iterations; ++iteration) {
+        rhs.noalias() = f - m_sigma * (m_mass * u);
+        const VecX next = m_factor.solve(rhs);
+        const Real change = (next - u).norm();
+        u = next;
+        if (change <= tolerance * u.norm()) {
+            return u;
+        }
+    }
+    throw RunError("static solve on the shifted factorisation did not converge in " +
+                   std::to_string(max_iterations) + " iterations (shift sigma = " +
+                   std::to_string(m_sigma) + " is too far below the lowest eigenvalue)");
+}
+
 void ShiftInvertOperator::apply_mass(const Real* x, Real* y) const {
     const Eigen::Map<const VecX> in(x, rows());
     Eigen::Map<VecX> out(y, rows());

@@ -18,6 +18,7 @@
 #include <optional>
 
 #include "pdamp/core/types.hpp"
+#include "pdamp/modal/shift_invert_operator.hpp"
 #include "pdamp/modal/sparse_cholesky.hpp"
 
 namespace pdamp {
@@ -66,5 +67,10 @@ struct EigenResult {
 /// and what to change), or when a mode fails the residual or orthogonality check.
 [[nodiscard]] EigenResult solve_lowest_modes(const SpMat& k, const SpMat& m,
                                              const EigenOptions& options);
+
+/// As above on an operator already factorised at its shift (options.shift is ignored), so the
+/// caller can reuse the factorisation afterwards (a static solve: solve_unshifted).
+[[nodiscard]] EigenResult solve_lowest_modes(const ShiftInvertOperator& op, const SpMat& k,
+                                             const SpMat& m, const EigenOptions& options);
 
 }  // namespace pdamp

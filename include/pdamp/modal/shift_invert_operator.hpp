@@ -34,6 +34,14 @@ class ShiftInvertOperator {
     /// y = M x.
     void apply_mass(const Real* x, Real* y) const;
 
+    /// u = K^-1 f by the fixed-point iteration (K - sigma M) u_{k+1} = f - sigma M u_k on the
+    /// shifted factorisation, so a static solve needs no factorisation of its own. The error
+    /// shrinks by |sigma| / (w1^2 - sigma) an iteration (about 1e-4 for the default shift on a
+    /// plate); RunError when `max_iterations` do not reach the relative change `tolerance` (a
+    /// shift too far below w1^2: factorise K instead).
+    [[nodiscard]] VecX solve_unshifted(Eigen::Ref<const VecX> f, Real tolerance = 1e-14,
+                                       int max_iterations = 50) const;
+
     [[nodiscard]] const CholeskyStats& factor_stats() const { return m_factor.stats(); }
 
   private:

@@ -147,3 +147,32 @@ TEST(Eigensolver, SmallProblemsClipTheSubspace) {
 
 }  // namespace
 }  // namespace pdamp
+
+namespace pdamp {
+namespace {
+
+TEST(ShiftInvertOperator, StaticSolveOnTheShiftedFactorisationIsExact) {
+    const test::Bar bar{100, 3.0, 0.5};
+    const SpMat k = bar.stiffness(), m = bar.mass();
+    const ShiftInvertOperator op(k, m, -0.3 * bar.eigenvalue(1));
+    const VecX f = VecX::LinSpaced(100, -1.0, 3.0);
+    SparseCholesky direct;
+    direct.compute(k);
+    const VecX expected = direct.solve(f);
+    EXPECT_LT((op.solve_unshifted(f) - expected).norm(), 1e-12 * expected.norm());
+    // y = (K - sigma M)^-1 M x, checked by applying K - sigma M.
+    VecX y(100);
+    op.perform_op(f.data(), y.data());
+    const SpMat shifted = k - op.shift() * m;
+    EXPECT_LT((shifted * y - m * f).norm(), 1e-12 * (m * f).norm());
+}
+
+TEST(ShiftInvertOperator, StaticSolveFarBelowTheSpectrumIsRefused) {
+    const test::Bar bar{100, 3.0, 0.5};
+    const SpMat k = bar.stiffness(), m = bar.mass();
+    const ShiftInvertOperator op(k, m, -1e6 * bar.eigenvalue(1));
+    EXPECT_THROW((void)op.solve_unshifted(VecX::Ones(100)), RunError);
+}
+
+}  // namespace
+}  // namespace pdamp

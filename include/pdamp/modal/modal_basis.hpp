@@ -1,0 +1,86 @@
+#pragma once
+// The modal basis the online stage needs, and its file (the "basis file" of DESIGN.md):
+// frequencies, modal masses, the equivalent-mass quantities and the modes restricted to the
+// coupling points (T Phi for the container patch, the impact patch and the sensor), optionally
+// on all free DOFs.
+//
+//     write_basis_file(path, basis);
+//     BasisReadResult read = read_basis_file(path, expected_hash);
+//     if (read.status != BasisStatus::ok) { /* recompute: read.reason says why */ }
+//
+// File format, version 1 (little-endian; all sizes 64-bit unsigned):
+//     "PDAMPMB1"                 8-byte magic
+//     u32 version (= 1), u32 0
+//     u64 content hash           FNV-1a 64 of the hash key below
+//     u64 length, bytes          the hash key: the text the hash is taken of, one
+//                                "name=value" line for every input the basis depends on
+//                                (plate, material, mesh, container, modes, coupling points),
+//                                so a reader can see what a file was made from
+//     u64 block count, then per block:
+//         u64 name length, name; u64 rows, u64 cols; rows x cols f64, column-major
+//     u64 FNV-1a 64 of every byte before it (detects truncation and corruption)
+// Blocks: "eigenvalues", "frequencies_hz", "modal_mass_center_kg" (n x 1), "scalars" (1 x 8:
+// k1, m1, plate mass, container mass, shift, nodes, free DOFs, elements), "container" (6 x n,
+// absent without a container), "impact" (3 x n), "sensor" (3 x n), "full" (free DOFs x n,
+// optional). Unknown blocks are skipped, so later versions may add blocks.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "pdamp/core/types.hpp"
+
+namespace pdamp {
+
+inline constexpr std::uint32_t basis_file_version = 1;
+
+struct ModalBasis {
+    std::uint64_t content_hash = 0;
+    std::string hash_key;  ///< what the hash is of (see basis_hash_key)
+
+    VecX eigenvalues;           ///< w^2, ascending, rad^2/s^2
+    VecX frequencies_hz;        ///< w / (2 pi)
+    VecX modal_mass_center_kg;  ///< per mode: 1 / phi_c^2, phi mass-normalised, c the sensor
+
+    Real k1_n_per_m = 0.0;  ///< static stiffness at the container (or impact) patch
+    Real m1_kg = 0.0;       ///< k1 / (2 pi f1)^2
+    Real plate_mass_kg = 0.0;
+    Real container_mass_kg = 0.0;
+    Real shift = 0.0;  ///< the eigensolver's sigma
+    Index nodes = 0, dofs = 0, elements = 0;
+
+    MatX container;  ///< 6 x modes: (t, theta) of the container patch per unit modal coordinate
+    MatX impact;     ///< 3 x modes: mean displacement of the impact patch
+    MatX sensor;     ///< 3 x modes: displacement at the sensor point
+    MatX full;       ///< free DOFs x modes, or empty
+
+    [[nodiscard]] Index mode_count() const { return eigenvalues.size(); }
+};
+
+/// FNV-1a, 64 bit (Fowler, Noll, Vo): offset basis 14695981039346656037, prime 1099511628211.
+[[nodiscard]] std::uint64_t fnv1a64(std::string_view bytes,
+                                    std::uint64_t hash = 14695981039346656037ULL);
+
+/// "0123456789abcdef": the hash as 16 hex digits.
+[[nodiscard]] std::string hash_hex(std::uint64_t hash);
+
+/// Writes the file atomically (pdamp::write_file_atomically). RunError on an I/O failure.
+void write_basis_file(const std::filesystem::path& path, const ModalBasis& basis);
+
+/// Why a basis file was not used; anything but ok means "recompute".
+enum class BasisStatus { ok, missing, not_a_basis_file, other_version, stale, corrupt };
+
+struct BasisReadResult {
+    BasisStatus status = BasisStatus::missing;
+    std::string reason;  ///< for a message: what was found instead
+    std::optional<ModalBasis> basis;
+};
+
+/// Reads a basis file and checks its magic, version, checksum and (when given) that its
+/// content hash is `expected_hash`. Never throws for a bad file: the status says what is wrong.
+[[nodiscard]] BasisReadResult read_basis_file(const std::filesystem::path& path,
+                                              std::optional<std::uint64_t> expected_hash = {});
+
+}  // namespace pdamp

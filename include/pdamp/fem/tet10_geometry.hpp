@@ -12,9 +12,10 @@ namespace pdamp {
 /// Sum of the element volumes.
 [[nodiscard]] Real mesh_volume(const Tet10Mesh& mesh);
 
-/// The smallest ratio det J / (6 V_vertex) over the element's ten nodes and the points of the
-/// 14-point rule: 1 everywhere for a straight-sided element; <= 0 where a curved element is
-/// turned inside out. V_vertex is the signed volume of the four vertices.
+/// The smallest ratio det J / |6 V_vertex| over the element's ten nodes and the points of the
+/// 14-point rule, V_vertex the volume of the four vertices: 1 for a straight-sided element in
+/// pdamp's orientation, -1 for one with the vertex order reversed, and <= 0 where a curved
+/// element is turned inside out.
 [[nodiscard]] Real min_jacobian_ratio(const Tet10Coordinates& x);
 
 }  // namespace pdamp

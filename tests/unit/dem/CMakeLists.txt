@@ -1,3 +1,4 @@
 pdamp_add_test(test_dem
     SOURCES test_hertz.cpp
+            test_neighbour_list.cpp test_container.cpp
     DEPS pdamp::dem)

@@ -1,0 +1,76 @@
+#pragma once
+// Verlet neighbour list built on a uniform cell grid.
+//
+//     NeighbourList list(skin);
+//     if (list.update(particles)) { /* rebuilt: carry history over with previous_index() */ }
+//     for (const NeighbourPair& pair : list.pairs()) { ... }
+//
+// The list holds every pair i < j whose gap |x_i - x_j| - r_i - r_j is under the skin at the
+// last build. Any pair in contact now was in the list as long as no particle has moved more
+// than skin/2 since the build (two particles closing from both sides cover at most the skin),
+// so the list is rebuilt only then: O(N) per build by the cell grid (cell edge >= largest
+// diameter + skin, so all candidates lie in the 27 cells around a particle), and between
+// builds the step costs O(pairs).
+//
+// Pairs are sorted by (i, j): the order, and so every floating-point sum over pairs, is a
+// function of the particle state alone (determinism), and the history of a contact (its
+// tangential spring) is carried across a rebuild by a linear merge of the old and new lists.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "pdamp/core/types.hpp"
+#include "pdamp/dem/particles.hpp"
+
+namespace pdamp {
+
+struct NeighbourPair {
+    std::int32_t i;  ///< i < j
+    std::int32_t j;
+};
+
+class NeighbourList {
+  public:
+    /// `skin` > 0: the extra gap a pair may have and still be listed, m.
+    explicit NeighbourList(Real skin);
+
+    /// Rebuilds when the list is empty-and-unbuilt, the particle count changed, or some
+    /// particle moved more than skin/2 since the last build. Returns true when it rebuilt.
+    bool update(const Particles& particles);
+
+    /// Rebuilds unconditionally.
+    void build(const Particles& particles);
+
+    [[nodiscard]] std::span<const NeighbourPair> pairs() const { return m_pairs; }
+
+    /// After a rebuild: for each new pair, its index in the list before the rebuild, or -1 for
+    /// a pair new to the list. Empty before the first build.
+    [[nodiscard]] std::span<const std::int32_t> previous_index() const { return m_previous; }
+
+    /// Changes the skin (> 0); the next update() rebuilds.
+    void set_skin(Real skin);
+
+    [[nodiscard]] Real skin() const { return m_skin; }
+    [[nodiscard]] Index builds() const { return m_builds; }
+
+  private:
+    Real m_skin = 0.0;
+    Index m_builds = 0;
+    bool m_stale = true;
+    std::vector<NeighbourPair> m_pairs;
+    std::vector<NeighbourPair> m_old_pairs;
+    std::vector<std::int32_t> m_previous;
+    std::vector<Vec3> m_built_position;
+    // Cell grid scratch, kept to avoid allocation per build.
+    std::vector<std::int32_t> m_cell_start;
+    std::vector<std::int32_t> m_cell_particles;
+    std::vector<std::int32_t> m_particle_cell;
+    std::vector<std::int32_t> m_candidates;
+};
+
+/// Every pair i < j with gap under `skin` by brute force, O(N^2), sorted by (i, j): the reference
+/// the cell grid is tested against.
+[[nodiscard]] std::vector<NeighbourPair> brute_force_pairs(const Particles& particles, Real skin);
+
+}  // namespace pdamp

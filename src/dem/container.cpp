@@ -1,0 +1,113 @@
+#include "pdamp/dem/container.hpp"
+
+#include <cmath>
+
+#include "pdamp/core/constants.hpp"
+#include "pdamp/core/error.hpp"
+#include "pdamp/dem/rigid_motion.hpp"
+
+namespace pdamp {
+
+Mat3 rotation_from_vector(const Vec3& theta) {
+    const Real angle = theta.norm();
+    Mat3 k;
+    k << 0.0, -theta.z(), theta.y(), theta.z(), 0.0, -theta.x(), -theta.y(), theta.x(), 0.0;
+    if (angle < 1e-8) {
+        // Series of sin(a)/a and (1 - cos a)/a^2, exact to rounding at this size.
+        return Mat3::Identity() + k + 0.5 * k * k;
+    }
+    return Mat3::Identity() + (std::sin(angle) / angle) * k +
+           ((1.0 - std::cos(angle)) / (angle * angle)) * k * k;
+}
+
+ContainerGeometry ContainerGeometry::box(Real inner_length, Real inner_width, Real inner_height) {
+    if (!(inner_length > 0.0 && inner_width > 0.0 && inner_height > 0.0)) {
+        throw InputError(
+            "container: a box needs positive inner_length, inner_width and "
+            "inner_height");
+    }
+    ContainerGeometry g;
+    g.shape = ContainerShape::box;
+    g.length = inner_length;
+    g.width = inner_width;
+    g.height = inner_height;
+    return g;
+}
+
+ContainerGeometry ContainerGeometry::cylinder(Real inner_diameter, Real inner_height) {
+    if (!(inner_diameter > 0.0 && inner_height > 0.0)) {
+        throw InputError("container: a cylinder needs positive inner_diameter and inner_height");
+    }
+    ContainerGeometry g;
+    g.shape = ContainerShape::cylinder;
+    g.diameter = inner_diameter;
+    g.height = inner_height;
+    return g;
+}
+
+ContainerGeometry ContainerGeometry::from_config(const ContainerConfig& config) {
+    return config.shape == ContainerShape::box
+               ? box(config.inner_length, config.inner_width, config.inner_height)
+               : cylinder(config.inner_diameter, config.inner_height);
+}
+
+Real ContainerGeometry::volume() const {
+    return shape == ContainerShape::box ? length * width * height
+                                        : 0.25 * pi * diameter * diameter * height;
+}
+
+bool ContainerGeometry::contains(const Vec3& c, Real radius, Real clearance) const {
+    const Real r = radius + clearance;
+    if (std::abs(c.z()) > 0.5 * height - r) {
+        return false;
+    }
+    if (shape == ContainerShape::box) {
+        return std::abs(c.x()) <= 0.5 * length - r && std::abs(c.y()) <= 0.5 * width - r;
+    }
+    const Real reach = 0.5 * diameter - r;
+    return reach >= 0.0 && c.x() * c.x() + c.y() * c.y() <= reach * reach;
+}
+
+WallHits wall_contacts(const ContainerGeometry& g, const Vec3& c, Real radius) {
+    WallHits hits;
+    auto plane = [&](std::int32_t feature, int axis, Real side, Real half) {
+        // Face at x_axis = side * half, inward normal -side e_axis; distance inward.
+        const Real distance = half - side * c[axis];
+        const Real overlap = radius - distance;
+        if (overlap > 0.0) {
+            WallHit& h = hits.hit[static_cast<std::size_t>(hits.count++)];
+            h.feature = feature;
+            h.overlap = overlap;
+            h.normal = Vec3::Zero();
+            h.normal[axis] = -side;
+            h.point = c;
+            h.point[axis] = side * half;
+        }
+    };
+    if (g.shape == ContainerShape::box) {
+        plane(0, 0, -1.0, 0.5 * g.length);
+        plane(1, 0, 1.0, 0.5 * g.length);
+        plane(2, 1, -1.0, 0.5 * g.width);
+        plane(3, 1, 1.0, 0.5 * g.width);
+        plane(4, 2, -1.0, 0.5 * g.height);
+        plane(5, 2, 1.0, 0.5 * g.height);
+        return hits;
+    }
+    const Real wall = 0.5 * g.diameter;
+    const Real r = std::hypot(c.x(), c.y());
+    const Real overlap = radius - (wall - r);
+    if (overlap > 0.0) {
+        WallHit& h = hits.hit[static_cast<std::size_t>(hits.count++)];
+        h.feature = 0;
+        h.overlap = overlap;
+        // On the axis (only possible for a sphere wider than the cavity) any radial direction
+        // is as good as another; take x.
+        h.normal = r > 0.0 ? Vec3(-c.x() / r, -c.y() / r, 0.0) : Vec3(-1.0, 0.0, 0.0);
+        h.point = Vec3(-wall * h.normal.x(), -wall * h.normal.y(), c.z());
+    }
+    plane(1, 2, -1.0, 0.5 * g.height);
+    plane(2, 2, 1.0, 0.5 * g.height);
+    return hits;
+}
+
+}  // namespace pdamp

@@ -1,0 +1,491 @@
+#include "pdamp/dem/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "pdamp/core/error.hpp"
+#include "pdamp/dem/fill.hpp"
+#include "pdamp/dem/hertz.hpp"
+
+namespace pdamp {
+
+Real EnergyLedger::relative_residual() const {
+    const Real scale = std::abs(dissipated()) + kinetic() + std::abs(elastic) +
+                       std::abs(wall_work) + std::abs(plate_work);
+    return scale > 0.0 ? std::abs(residual()) / scale : 0.0;
+}
+
+DemWorld::DemWorld(MaterialTable materials, const ContainerGeometry& container,
+                   std::string wall_material, DemOptions options)
+    : m_materials(std::move(materials))
+    , m_container(container)
+    , m_options(options)
+    , m_neighbours(options.skin > 0.0 ? options.skin : 1.0) {
+    m_wall_material = material_index(wall_material);
+}
+
+std::int32_t DemWorld::material_index(std::string_view name) {
+    (void)m_materials.material(name);  // InputError naming the known ones
+    for (std::size_t k = 0; k < m_material_names.size(); ++k) {
+        if (m_material_names[k] == name) {
+            return static_cast<std::int32_t>(k);
+        }
+    }
+    m_material_names.emplace_back(name);
+    return static_cast<std::int32_t>(m_material_names.size() - 1);
+}
+
+std::int32_t DemWorld::species_index(std::int32_t material, Real radius) {
+    for (std::size_t k = 0; k < m_species.size(); ++k) {
+        if (m_species[k].material == material && m_species[k].radius == radius) {
+            return static_cast<std::int32_t>(k);
+        }
+    }
+    m_species.push_back({material, radius});
+    rebuild_parameters();
+    return static_cast<std::int32_t>(m_species.size() - 1);
+}
+
+void DemWorld::rebuild_parameters() {
+    const std::size_t s = m_species.size();
+    auto body = [&](const Species& sp) {
+        return sphere_body(m_materials.material(m_material_names[sp.material]), sp.radius);
+    };
+    auto pair = [&](std::int32_t a, std::int32_t b) {
+        return m_materials.pair(m_material_names[a], m_material_names[b]);
+    };
+    m_pair_params.assign(s * s, {});
+    m_wall_params.assign(s, {});
+    const ContactBody wall = wall_body(m_materials.material(m_material_names[m_wall_material]));
+    for (std::size_t a = 0; a < s; ++a) {
+        for (std::size_t b = 0; b < s; ++b) {
+            m_pair_params[a * s + b] =
+                make_contact_parameters(body(m_species[a]), body(m_species[b]),
+                                        pair(m_species[a].material, m_species[b].material));
+        }
+        m_wall_params[a] = make_contact_parameters(body(m_species[a]), wall,
+                                                   pair(m_species[a].material, m_wall_material));
+    }
+}
+
+Index DemWorld::add_particle(const Vec3& centre, Real radius, std::string_view material) {
+    if (!(radius > 0.0) || !std::isfinite(radius)) {
+        throw InputError("DEM: a particle radius must be positive");
+    }
+    const std::int32_t m = material_index(material);
+    const std::int32_t sp = species_index(m, radius);
+    const Index k = m_particles.add(centre, radius, m_materials.material(material).density, m);
+    m_species_of.push_back(sp);
+    m_forces_valid = false;
+    return k;
+}
+
+void DemWorld::fill(Index count, Real radius, std::string_view material, std::uint64_t seed) {
+    const std::vector<Vec3> centres = fill_container(m_container, count, radius, seed);
+    m_particles.reserve(m_particles.size() + count);
+    for (const Vec3& c : centres) {
+        add_particle(m_container_motion.to_world(c), radius, material);
+    }
+}
+
+void DemWorld::set_impactor(Real radius, std::string_view material, std::string_view plate_material,
+                            const Vec3& centre, const Vec3& velocity) {
+    if (!(radius > 0.0) || !std::isfinite(radius)) {
+        throw InputError("DEM: the impactor radius must be positive");
+    }
+    const std::int32_t m = material_index(material);
+    m_plate_material = material_index(plate_material);
+    const Material& mat = m_materials.material(material);
+    Impactor imp;
+    imp.position = centre;
+    imp.velocity = velocity;
+    imp.radius = radius;
+    imp.mass = mat.density * (4.0 / 3.0) * pi * radius * radius * radius;
+    imp.inertia = 0.4 * imp.mass * radius * radius;
+    imp.material = m;
+    m_impactor = imp;
+    m_plate_params = make_contact_parameters(sphere_body(mat, radius),
+                                             wall_body(m_materials.material(plate_material)),
+                                             m_materials.pair(material, plate_material));
+    m_plate_history = {};
+    m_plate_active = false;
+    m_forces_valid = false;
+}
+
+void DemWorld::sync_sizes() {
+    const auto n = static_cast<std::size_t>(m_particles.size());
+    const auto features = static_cast<std::size_t>(m_container.feature_count());
+    m_wall_history.resize(n * features);
+    m_wall_mask.resize(n, 0);
+    if (m_options.skin <= 0.0 && !m_particles.empty()) {
+        const Real skin = 0.2 * m_particles.max_radius();
+        if (skin != m_neighbours.skin()) {
+            m_neighbours.set_skin(skin);
+        }
+    }
+}
+
+void DemWorld::update_neighbours() {
+    if (!m_neighbours.update(m_particles)) {
+        return;
+    }
+    // Carry each listed pair's history over to its place in the new list.
+    const auto pairs = m_neighbours.pairs();
+    const auto previous = m_neighbours.previous_index();
+    m_pair_history_swap.assign(pairs.size(), ContactHistory{});
+    m_pair_active_swap.assign(pairs.size(), 0);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const std::int32_t before = previous[k];
+        if (before >= 0 && static_cast<std::size_t>(before) < m_pair_history.size()) {
+            m_pair_history_swap[k] = m_pair_history[static_cast<std::size_t>(before)];
+            m_pair_active_swap[k] = m_pair_active[static_cast<std::size_t>(before)];
+        }
+    }
+    m_pair_history.swap(m_pair_history_swap);
+    m_pair_active.swap(m_pair_active_swap);
+}
+
+void DemWorld::pair_forces(Real dt) {
+    const auto pairs = m_neighbours.pairs();
+    const NeighbourPair* pair = pairs.data();
+    const std::size_t count = pairs.size();
+    const Vec3* x = m_particles.position.data();
+    const Vec3* v = m_particles.velocity.data();
+    const Vec3* w = m_particles.angular_velocity.data();
+    const Real* r = m_particles.radius.data();
+    Vec3* f = m_particles.force.data();
+    Vec3* t = m_particles.torque.data();
+    const std::int32_t* species = m_species_of.data();
+    const std::size_t s = m_species.size();
+    ContactHistory* history = m_pair_history.data();
+    std::uint8_t* active = m_pair_active.data();
+    ContactEnergy energy;
+    Index contacts = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::int32_t i = pair[k].i;
+        const std::int32_t j = pair[k].j;
+        const Vec3 dx = x[i] - x[j];
+        const Real reach = r[i] + r[j];
+        const Real dist2 = dx.squaredNorm();
+        if (dist2 >= reach * reach) {
+            if (active[k]) {
+                active[k] = 0;
+                history[k] = ContactHistory{};
+            }
+            continue;
+        }
+        const Real dist = std::sqrt(dist2);
+        const Vec3 n = dx / dist;
+        const ContactParameters& p = m_pair_params[static_cast<std::size_t>(species[i]) * s +
+                                                   static_cast<std::size_t>(species[j])];
+        ContactHistory h = history[k];
+        if (active[k]) {
+            h.spring = rotate_into_tangent_plane(h.spring, n);
+        } else {
+            h = ContactHistory{};
+        }
+        const Vec3 arm_i = -r[i] * n;
+        const Vec3 arm_j = r[j] * n;
+        const Vec3 vrel = (v[i] + w[i].cross(arm_i)) - (v[j] + w[j].cross(arm_j));
+        const ContactForce c = contact_force(p, {reach - dist, n, vrel}, h, dt);
+        f[i] += c.force;
+        f[j] -= c.force;
+        t[i] += arm_i.cross(c.tangential_force);
+        t[j] -= arm_j.cross(c.tangential_force);
+        history[k] = c.history;
+        active[k] = 1;
+        energy += c.energy;
+        ++contacts;
+    }
+    m_flows.normal_damping += energy.normal_damping;
+    m_flows.tangential_damping += energy.tangential_damping;
+    m_flows.friction += energy.friction;
+    m_flows.tangential_stiffening += energy.tangential_stiffening;
+    m_pair_contacts = contacts;
+}
+
+void DemWorld::wall_forces(Real dt) {
+    const Index n = m_particles.size();
+    const int features = m_container.feature_count();
+    const RigidMotion& motion = m_container_motion;
+    const Mat3& rot = motion.rotation;
+    Wrench wrench;
+    ContactEnergy energy;
+    Real work = 0.0;
+    Index contacts = 0;
+    Real worst = 0.0;
+    for (Index k = 0; k < n; ++k) {
+        const Real r = m_particles.radius[k];
+        const Vec3 x = m_particles.position[k];
+        const WallHits hits = wall_contacts(m_container, motion.to_body(x), r);
+        const std::uint8_t old_mask = m_wall_mask[k];
+        if (hits.count == 0 && old_mask == 0) {
+            continue;
+        }
+        std::uint8_t new_mask = 0;
+        ContactHistory* history = &m_wall_history[static_cast<std::size_t>(k * features)];
+        const ContactParameters& p = m_wall_params[static_cast<std::size_t>(m_species_of[k])];
+        for (int h = 0; h < hits.count; ++h) {
+            const WallHit& hit = hits.hit[static_cast<std::size_t>(h)];
+            const Vec3 normal = rot * hit.normal;
+            const Vec3 point = motion.to_world(hit.point);
+            const Vec3 wall_velocity = motion.velocity_at(point);
+            ContactHistory state = history[hit.feature];
+            if ((old_mask >> hit.feature) & 1U) {
+                state.spring = rotate_into_tangent_plane(state.spring, normal);
+            } else {
+                state = ContactHistory{};
+            }
+            const Vec3 arm = -r * normal;
+            const Vec3 vrel = m_particles.velocity[k] + m_particles.angular_velocity[k].cross(arm) -
+                              wall_velocity;
+            const ContactForce c = contact_force(p, {hit.overlap, normal, vrel}, state, dt);
+            m_particles.force[k] += c.force;
+            m_particles.torque[k] += arm.cross(c.tangential_force);
+            wrench.force -= c.force;
+            wrench.moment += (point - motion.position).cross(-c.force);
+            work += c.force.dot(wall_velocity) * dt;
+            history[hit.feature] = c.history;
+            new_mask = static_cast<std::uint8_t>(new_mask | (1U << hit.feature));
+            energy += c.energy;
+            worst = std::max(worst, hit.overlap / r);
+            ++contacts;
+        }
+        const auto ended = static_cast<std::uint8_t>(old_mask & ~new_mask);
+        for (int feature = 0; feature < features; ++feature) {
+            if ((ended >> feature) & 1U) {
+                history[feature] = ContactHistory{};
+            }
+        }
+        m_wall_mask[k] = new_mask;
+    }
+    m_wrench = wrench;
+    m_flows.normal_damping += energy.normal_damping;
+    m_flows.tangential_damping += energy.tangential_damping;
+    m_flows.friction += energy.friction;
+    m_flows.tangential_stiffening += energy.tangential_stiffening;
+    m_flows.wall_work += work;
+    m_wall_contacts = contacts;
+    m_max_wall_overlap_ratio = worst;
+}
+
+void DemWorld::impactor_force(Real dt) {
+    m_plate_force = Vec3::Zero();
+    if (!m_impactor) {
+        return;
+    }
+    Impactor& imp = *m_impactor;
+    imp.force = imp.mass * m_options.gravity;
+    imp.torque = Vec3::Zero();
+    const Vec3 normal = Vec3::UnitZ();
+    const Real overlap = imp.radius - (imp.position.z() - m_plate_point.z());
+    if (overlap <= 0.0) {
+        m_plate_active = false;
+        m_plate_history = {};
+        return;
+    }
+    ContactHistory state = m_plate_history;
+    if (m_plate_active) {
+        state.spring = rotate_into_tangent_plane(state.spring, normal);
+    } else {
+        state = ContactHistory{};
+    }
+    const Vec3 arm = -imp.radius * normal;
+    const Vec3 vrel = imp.velocity + imp.angular_velocity.cross(arm) - m_plate_velocity;
+    const ContactForce c = contact_force(m_plate_params, {overlap, normal, vrel}, state, dt);
+    imp.force += c.force;
+    imp.torque += arm.cross(c.tangential_force);
+    m_plate_force = -c.force;
+    m_plate_history = c.history;
+    m_plate_active = true;
+    m_flows.normal_damping += c.energy.normal_damping;
+    m_flows.tangential_damping += c.energy.tangential_damping;
+    m_flows.friction += c.energy.friction;
+    m_flows.tangential_stiffening += c.energy.tangential_stiffening;
+    m_flows.plate_work += c.force.dot(m_plate_velocity) * dt;
+}
+
+void DemWorld::compute_forces(Real dt) {
+    sync_sizes();
+    update_neighbours();
+    const Index n = m_particles.size();
+    const Vec3 g = m_options.gravity;
+    for (Index k = 0; k < n; ++k) {
+        m_particles.force[k] = m_particles.mass[k] * g;
+        m_particles.torque[k] = Vec3::Zero();
+    }
+    pair_forces(dt);
+    wall_forces(dt);
+    impactor_force(dt);
+    m_forces_valid = true;
+}
+
+void DemWorld::evaluate_forces() {
+    // dt = 0: the springs do not advance and no energy is booked.
+    compute_forces(0.0);
+    if (!m_ledger_started) {
+        reset_energy();
+    }
+}
+
+void DemWorld::step(Real dt) {
+    if (!(dt > 0.0) || !std::isfinite(dt)) {
+        throw RunError("DEM: the time step must be positive and finite");
+    }
+    if (!m_forces_valid) {
+        evaluate_forces();
+    }
+    const Index n = m_particles.size();
+    const Real half = 0.5 * dt;
+    Vec3* x = m_particles.position.data();
+    Vec3* v = m_particles.velocity.data();
+    Vec3* w = m_particles.angular_velocity.data();
+    const Vec3* f = m_particles.force.data();
+    const Vec3* t = m_particles.torque.data();
+    const Real* inv_m = m_particles.inv_mass.data();
+    const Real* inv_i = m_particles.inv_inertia.data();
+    for (Index k = 0; k < n; ++k) {
+        v[k] += (half * inv_m[k]) * f[k];
+        w[k] += (half * inv_i[k]) * t[k];
+        x[k] += dt * v[k];
+    }
+    if (m_impactor) {
+        Impactor& imp = *m_impactor;
+        imp.velocity += (half / imp.mass) * imp.force;
+        imp.angular_velocity += (half / imp.inertia) * imp.torque;
+        imp.position += dt * imp.velocity;
+    }
+    compute_forces(dt);
+    for (Index k = 0; k < n; ++k) {
+        v[k] += (half * inv_m[k]) * f[k];
+        w[k] += (half * inv_i[k]) * t[k];
+    }
+    if (m_impactor) {
+        Impactor& imp = *m_impactor;
+        imp.velocity += (half / imp.mass) * imp.force;
+        imp.angular_velocity += (half / imp.inertia) * imp.torque;
+    }
+    m_time += dt;
+    ++m_steps;
+    for (Index k = 0; k < n; ++k) {
+        if (!std::isfinite(x[k].x() + x[k].y() + x[k].z())) {
+            throw RunError("DEM: particle " + std::to_string(k) +
+                           " left the finite numbers (time step too large?)");
+        }
+    }
+}
+
+Real DemWorld::elastic_energy() const {
+    Real u = 0.0;
+    const auto pairs = m_neighbours.pairs();
+    const std::size_t s = m_species.size();
+    for (std::size_t k = 0; k < pairs.size() && k < m_pair_active.size(); ++k) {
+        if (!m_pair_active[k]) {
+            continue;
+        }
+        const std::int32_t i = pairs[k].i;
+        const std::int32_t j = pairs[k].j;
+        const Real d = m_particles.radius[i] + m_particles.radius[j] -
+                       (m_particles.position[i] - m_particles.position[j]).norm();
+        if (d > 0.0) {
+            const ContactParameters& p =
+                m_pair_params[static_cast<std::size_t>(m_species_of[i]) * s +
+                              static_cast<std::size_t>(m_species_of[j])];
+            u += pdamp::elastic_energy(p, d, m_pair_history[k].spring);
+        }
+    }
+    const int features = m_container.feature_count();
+    for (Index k = 0; k < m_particles.size() && k < static_cast<Index>(m_wall_mask.size()); ++k) {
+        if (m_wall_mask[k] == 0) {
+            continue;
+        }
+        const WallHits hits =
+            wall_contacts(m_container, m_container_motion.to_body(m_particles.position[k]),
+                          m_particles.radius[k]);
+        const ContactParameters& p = m_wall_params[static_cast<std::size_t>(m_species_of[k])];
+        for (int h = 0; h < hits.count; ++h) {
+            const WallHit& hit = hits.hit[static_cast<std::size_t>(h)];
+            u += pdamp::elastic_energy(
+                p, hit.overlap,
+                m_wall_history[static_cast<std::size_t>(k * features + hit.feature)].spring);
+        }
+    }
+    if (m_impactor && m_plate_active) {
+        const Real d = m_impactor->radius - (m_impactor->position.z() - m_plate_point.z());
+        if (d > 0.0) {
+            u += pdamp::elastic_energy(m_plate_params, d, m_plate_history.spring);
+        }
+    }
+    return u;
+}
+
+EnergyLedger DemWorld::energy() const {
+    EnergyLedger e = m_flows;
+    e.kinetic_translational = 0.0;
+    e.kinetic_rotational = 0.0;
+    e.potential = 0.0;
+    const Vec3 g = m_options.gravity;
+    for (Index k = 0; k < m_particles.size(); ++k) {
+        e.kinetic_translational +=
+            0.5 * m_particles.mass[k] * m_particles.velocity[k].squaredNorm();
+        e.kinetic_rotational +=
+            0.5 * m_particles.inertia[k] * m_particles.angular_velocity[k].squaredNorm();
+        e.potential -= m_particles.mass[k] * g.dot(m_particles.position[k]);
+    }
+    if (m_impactor) {
+        const Impactor& imp = *m_impactor;
+        e.kinetic_translational += 0.5 * imp.mass * imp.velocity.squaredNorm();
+        e.kinetic_rotational += 0.5 * imp.inertia * imp.angular_velocity.squaredNorm();
+        e.potential -= imp.mass * g.dot(imp.position);
+    }
+    e.elastic = elastic_energy();
+    return e;
+}
+
+void DemWorld::reset_energy() {
+    if (!m_forces_valid) {
+        compute_forces(0.0);
+    }
+    m_flows = EnergyLedger{};
+    m_flows.initial = energy().mechanical();
+    m_ledger_started = true;
+}
+
+std::vector<HertzPair> DemWorld::hertz_pairs() const {
+    std::vector<HertzPair> out;
+    auto material = [&](std::int32_t m) -> const Material& {
+        return m_materials.material(m_material_names[static_cast<std::size_t>(m)]);
+    };
+    auto mass = [&](const Species& s) {
+        return material(s.material).density * (4.0 / 3.0) * pi * s.radius * s.radius * s.radius;
+    };
+    const Material& wall = material(m_wall_material);
+    for (const Species& a : m_species) {
+        const Material& ma = material(a.material);
+        for (const Species& b : m_species) {
+            const Material& mb = material(b.material);
+            out.push_back({effective_mass(mass(a), mass(b)), effective_radius(a.radius, b.radius),
+                           effective_modulus(ma.youngs_modulus, ma.poisson_ratio, mb.youngs_modulus,
+                                             mb.poisson_ratio)});
+        }
+        out.push_back({mass(a), a.radius,
+                       effective_modulus(ma.youngs_modulus, ma.poisson_ratio, wall.youngs_modulus,
+                                         wall.poisson_ratio)});
+    }
+    if (m_impactor) {
+        const Material& mi = material(m_impactor->material);
+        const Material& plate = material(m_plate_material);
+        out.push_back({m_impactor->mass, m_impactor->radius,
+                       effective_modulus(mi.youngs_modulus, mi.poisson_ratio, plate.youngs_modulus,
+                                         plate.poisson_ratio)});
+    }
+    return out;
+}
+
+const ContactParameters& DemWorld::pair_parameters(Index a, Index b) const {
+    return m_pair_params[static_cast<std::size_t>(m_species_of[a]) * m_species.size() +
+                         static_cast<std::size_t>(m_species_of[b])];
+}
+
+}  // namespace pdamp

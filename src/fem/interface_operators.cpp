@@ -4,6 +4,7 @@
 #include <string>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include "pdamp/core/constants.hpp"
 #include "pdamp/core/error.hpp"

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "pdamp/core/error.hpp"
 #include "pdamp/mesh/topology.hpp"
 

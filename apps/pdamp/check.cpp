@@ -1,12 +1,115 @@
+// pdamp check CONFIG: validates a case and prints the resolved values, the derived quantities
+// and the time step; runs nothing.
+
+#include <cmath>
+#include <memory>
+
+#include <fmt/core.h>
+
 #include "commands.hpp"
+#include "pdamp/config/load.hpp"
+#include "pdamp/sim/case_estimates.hpp"
+#include "pdamp/sim/time_step_choice.hpp"
 
 namespace pdamp::app {
+namespace {
+
+void print_derived(const CaseConfig& config) {
+    const Material& plate_material = config.materials.material(config.plate.material);
+    fmt::print("\n# Derived quantities\n");
+    fmt::print("plate mass                 {:.4f} kg\n", plate_mass(config.plate, plate_material));
+    if (config.container) {
+        fmt::print("container mass             {:.4f} kg\n", config.container->mass);
+    }
+
+    const auto estimate = thin_plate_estimate(config.plate, plate_material);
+    Real m1_estimate = 0.0;
+    if (estimate) {
+        // A rigid mass at the centre adds itself to the equivalent mass k1 / w1^2 of the
+        // first mode, whose shape it hardly changes.
+        m1_estimate = estimate->m1_kg + (config.container ? config.container->mass : 0.0);
+        fmt::print(
+            "thin-plate estimates of the clamped square plate (pdamp modes computes the "
+            "FEM values):\n");
+        fmt::print("  flexural rigidity D      {:.4g} N m\n", estimate->flexural_rigidity);
+        fmt::print("  f1 (bare plate)          {:.2f} Hz   (Leissa, lambda^2 = 35.985)\n",
+                   estimate->f1_hz);
+        fmt::print("  k1                       {:.4g} N/m  (Timoshenko, D / (0.00560 a^2))\n",
+                   estimate->k1_n_per_m);
+        fmt::print("  m1 = k1 / (2 pi f1)^2    {:.4f} kg bare, {:.4f} kg with the container\n",
+                   estimate->m1_kg, m1_estimate);
+    } else {
+        fmt::print(
+            "thin-plate estimates: only for a square plate; pdamp modes computes f1, k1, "
+            "m1\n");
+    }
+
+    if (!config.particles.empty()) {
+        const Real m_p = particle_mass(config.particles, config.materials);
+        fmt::print("particle mass              {:.4g} kg each ({} {:.2f} mm)\n", m_p,
+                   config.particles.material, config.particles.diameter * 1e3);
+        if (config.particles.count) {
+            fmt::print("particles                  {} given", *config.particles.count);
+            if (m1_estimate > 0.0) {
+                fmt::print(", lambda ~ {:.1f} % at the estimated m1",
+                           100.0 * *config.particles.count * m_p / m1_estimate);
+            }
+            fmt::print("\n");
+        } else if (m1_estimate > 0.0) {
+            const int count = particle_count_for(config.particles, config.materials, m1_estimate);
+            fmt::print(
+                "particles for lambda       ~{} ({:.4f} kg) for lambda = {:.1f} % at the "
+                "estimated m1\n",
+                count, count * m_p, 100.0 * *config.particles.mass_ratio);
+        }
+    } else {
+        fmt::print("particles                  none\n");
+    }
+    if (config.impactor.enabled) {
+        fmt::print("impact speed               {:.3f} m/s (sqrt(2 g H), H = {:.0f} mm)\n",
+                   impact_speed(config.impactor), config.impactor.drop_height * 1e3);
+    }
+
+    const TimeStepChoice step = choose_time_step(config);
+    fmt::print("\n# Time step\n");
+    if (!step.pairs.empty()) {
+        fmt::print("Hertz contacts at {:.3f} m/s (the largest expected contact speed):\n",
+                   step.speed_m_s);
+        for (const PairTiming& pair : step.pairs) {
+            fmt::print("  {:<40} contact {:8.3f} us, max overlap {:7.3f} um, {:.0f} steps\n",
+                       pair.name, pair.contact_time_s * 1e6, pair.max_overlap_m * 1e6,
+                       pair.contact_time_s / step.dt_s);
+        }
+        fmt::print("largest accepted dt        {:.4g} s\n", step.largest_dt_s);
+    }
+    fmt::print("dt                         {:.4g} s ({})\n", step.dt_s,
+               step.automatic ? "automatic" : "given");
+    fmt::print("steps                      {:.0f} over the {:.3g} s impact phase\n",
+               std::ceil(config.time.duration / step.dt_s), config.time.duration);
+}
+
+}  // namespace
 
 void add_check_command(CLI::App& app, int& exit_code) {
-    CLI::App* command = app.add_subcommand("check", "the config check (issue 2)");
-    command->allow_extras();
-    command->callback(
-        [&exit_code] { exit_code = not_built_yet("check", "the config check (issue 2)"); });
+    struct Options {
+        std::string config;
+        CommonOptions common;
+    };
+    auto options = std::make_shared<Options>();
+    CLI::App* command = app.add_subcommand(
+        "check",
+        "Validate a config and print the resolved values, derived quantities and the "
+        "time step; runs nothing");
+    command->add_option("CONFIG", options->config, "Case file (TOML)")->required();
+    add_common_options(*command, options->common);
+    command->callback([options, &exit_code] {
+        const CaseConfig config = load_case(options->config, options->common.overrides);
+        fmt::print("# {}: valid{}\n", options->config,
+                   config.description.empty() ? "" : " - " + config.description);
+        fmt::print("# Resolved config (SI units)\n{}", config.resolved_toml);
+        print_derived(config);
+        exit_code = 0;
+    });
 }
 
 }  // namespace pdamp::app

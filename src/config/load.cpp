@@ -423,7 +423,8 @@ CaseConfig read_case(toml::table root, const fs::path& source,
                                         ? fs::path(materials_name)
                                         : source.parent_path() / materials_name;
     if (!fs::exists(materials_file)) {
-        top.fail("materials_file", "no materials file '" + materials_file.string() + "'");
+        top.fail("materials_file", "no materials file '" + materials_file.string() +
+                                       "' (materials_file names it, relative to the case file)");
     }
     config.materials = load_materials(materials_file);
     read_material_tables(top, file, config.materials, resolved, locations);

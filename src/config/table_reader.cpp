@@ -122,6 +122,18 @@ void TableReader::fail(std::string_view key, const std::string& what) const {
     throw InputError(location(key), dotted(key), what);
 }
 
+void TableReader::missing(std::string_view key, const std::string& expected) const {
+    if (m_table) {
+        for (const auto& [other, node] : *m_table) {
+            if (edit_distance(other.str(), key) < 3) {
+                throw InputError(location_of(other.source(), m_file), dotted(other.str()),
+                                 "unknown key (did you mean '" + dotted(key) + "'?)");
+            }
+        }
+    }
+    fail(key, "missing; expected " + expected);
+}
+
 Real TableReader::to_quantity(std::string_view key, const toml::node& node, Dimension dimension,
                               Bounds bounds) {
     Real value = 0.0;
@@ -156,8 +168,8 @@ Real TableReader::quantity(std::string_view key, Dimension dimension, Bounds bou
         return *value;
     }
     if (!fallback) {
-        fail(key, "missing; expected " + std::string(dimension_name(dimension)) +
-                      (bounds.describe().empty() ? "" : " " + bounds.describe()));
+        missing(key, std::string(dimension_name(dimension)) +
+                         (bounds.describe().empty() ? "" : " " + bounds.describe()));
     }
     m_resolved.insert_or_assign(key, *fallback);
     return *fallback;
@@ -204,8 +216,7 @@ int TableReader::integer(std::string_view key, int lower, int upper, std::option
         return *value;
     }
     if (!fallback) {
-        fail(key, "missing; expected an integer from " + std::to_string(lower) + " to " +
-                      std::to_string(upper));
+        missing(key, "an integer from " + std::to_string(lower) + " to " + std::to_string(upper));
     }
     m_resolved.insert_or_assign(key, static_cast<int64_t>(*fallback));
     return *fallback;
@@ -223,7 +234,7 @@ std::string TableReader::string(std::string_view key, std::optional<std::string>
     } else if (fallback) {
         value = *fallback;
     } else {
-        fail(key, "missing; expected a string");
+        missing(key, "a string");
     }
     m_resolved.insert_or_assign(key, value);
     return value;
@@ -241,7 +252,7 @@ bool TableReader::boolean(std::string_view key, std::optional<bool> fallback) {
     } else if (fallback) {
         value = *fallback;
     } else {
-        fail(key, "missing; expected true or false");
+        missing(key, "true or false");
     }
     m_resolved.insert_or_assign(key, value);
     return value;

@@ -98,6 +98,10 @@ class TableReader {
     /// The error for `key` at its location (or the table's, when the key is absent).
     [[noreturn]] void fail(std::string_view key, const std::string& what) const;
 
+    /// The error for a required key that is absent. A key of the table that is a near miss of
+    /// it (a typo) is reported instead, at the typo's line.
+    [[noreturn]] void missing(std::string_view key, const std::string& expected) const;
+
     /// Location of a key, or of the table when the key is absent.
     [[nodiscard]] SourceLocation location(std::string_view key) const;
 

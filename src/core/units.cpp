@@ -11,26 +11,30 @@
 namespace pdamp {
 namespace {
 
+/// value_si = value * multiplier / divisor. Sub-units divide, so that "50 us" is exactly the
+/// double nearest 5e-5 (50 * 1e-6 is not: 1e-6 has no exact binary form).
 struct Unit {
     std::string_view symbol;
-    Real to_si;
+    Real multiplier;
+    Real divisor = 1.0;
 };
 
 // The SI unit of each dimension is listed first. Symbols are case sensitive ("mm" is not "Mm").
-constexpr std::array dimensionless_units{Unit{"", 1.0}, Unit{"%", 1e-2}};
-constexpr std::array length_units{Unit{"m", 1.0}, Unit{"mm", 1e-3}, Unit{"cm", 1e-2},
-                                  Unit{"um", 1e-6}, Unit{"km", 1e3}};
-constexpr std::array mass_units{Unit{"kg", 1.0}, Unit{"g", 1e-3}, Unit{"mg", 1e-6}, Unit{"t", 1e3}};
-constexpr std::array time_units{Unit{"s", 1.0}, Unit{"ms", 1e-3}, Unit{"us", 1e-6},
-                                Unit{"ns", 1e-9}, Unit{"min", 60.0}};
+constexpr std::array dimensionless_units{Unit{"", 1.0}, Unit{"%", 1.0, 1e2}};
+constexpr std::array length_units{Unit{"m", 1.0}, Unit{"mm", 1.0, 1e3}, Unit{"cm", 1.0, 1e2},
+                                  Unit{"um", 1.0, 1e6}, Unit{"km", 1e3}};
+constexpr std::array mass_units{Unit{"kg", 1.0}, Unit{"g", 1.0, 1e3}, Unit{"mg", 1.0, 1e6},
+                                Unit{"t", 1e3}};
+constexpr std::array time_units{Unit{"s", 1.0}, Unit{"ms", 1.0, 1e3}, Unit{"us", 1.0, 1e6},
+                                Unit{"ns", 1.0, 1e9}, Unit{"min", 60.0}};
 constexpr std::array frequency_units{Unit{"Hz", 1.0}, Unit{"kHz", 1e3}, Unit{"MHz", 1e6}};
-constexpr std::array velocity_units{Unit{"m/s", 1.0}, Unit{"mm/s", 1e-3}, Unit{"cm/s", 1e-2},
-                                    Unit{"km/h", 1.0 / 3.6}};
+constexpr std::array velocity_units{Unit{"m/s", 1.0}, Unit{"mm/s", 1.0, 1e3},
+                                    Unit{"cm/s", 1.0, 1e2}, Unit{"km/h", 1.0, 3.6}};
 constexpr std::array acceleration_units{Unit{"m/s^2", 1.0}, Unit{"g0", standard_gravity}};
-constexpr std::array angle_units{Unit{"rad", 1.0}, Unit{"deg", pi / 180.0}};
-constexpr std::array angular_velocity_units{Unit{"rad/s", 1.0}, Unit{"rpm", 2.0 * pi / 60.0},
-                                            Unit{"deg/s", pi / 180.0}};
-constexpr std::array force_units{Unit{"N", 1.0}, Unit{"mN", 1e-3}, Unit{"kN", 1e3}};
+constexpr std::array angle_units{Unit{"rad", 1.0}, Unit{"deg", pi, 180.0}};
+constexpr std::array angular_velocity_units{Unit{"rad/s", 1.0}, Unit{"rpm", 2.0 * pi, 60.0},
+                                            Unit{"deg/s", pi, 180.0}};
+constexpr std::array force_units{Unit{"N", 1.0}, Unit{"mN", 1.0, 1e3}, Unit{"kN", 1e3}};
 constexpr std::array pressure_units{Unit{"Pa", 1.0}, Unit{"kPa", 1e3}, Unit{"MPa", 1e6},
                                     Unit{"GPa", 1e9}};
 constexpr std::array density_units{Unit{"kg/m^3", 1.0}, Unit{"g/cm^3", 1e3}};
@@ -143,7 +147,7 @@ Real parse_quantity(std::string_view text, Dimension dimension) {
     const std::string_view symbol = trim(std::string_view(number_end, end));
     for (const Unit& unit : units_of(dimension)) {
         if (unit.symbol == symbol || (symbol.empty() && &unit == units_of(dimension).data())) {
-            return number * unit.to_si;
+            return number * unit.multiplier / unit.divisor;
         }
     }
     throw std::invalid_argument("unknown unit '" + std::string(symbol) + "' for " +

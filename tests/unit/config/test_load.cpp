@@ -47,6 +47,20 @@ TEST(LoadCase, TypoInAKeyNamesFileLineAndSuggestion) {
     EXPECT_THAT(message, HasSubstr("did you mean 'time.settle_time'?"));
 }
 
+TEST(LoadCase, TypoInARequiredKeyIsReportedAtTheTypo) {
+    const std::string message = input_error(R"(
+[plate]
+length = 0.4
+width = 0.4
+thicknes = 0.005
+material = "acrylic"
+[time]
+duration = 0.1
+)");
+    EXPECT_THAT(message, HasSubstr(file_name + ":5:1: key 'plate.thicknes': unknown key (did you "
+                                               "mean 'plate.thickness'?)"));
+}
+
 TEST(LoadCase, UnknownTableIsAnError) {
     const std::string message = input_error(std::string(minimal_case) + "[plaet]\nx = 1\n");
     EXPECT_THAT(message, HasSubstr(":10:2: key 'plaet': unknown key (did you mean 'plate'?)"));

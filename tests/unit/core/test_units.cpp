@@ -28,6 +28,14 @@ TEST(Units, ConvertsToSi) {
     EXPECT_DOUBLE_EQ(parse_quantity("12 g", Dimension::mass), 0.012);
 }
 
+TEST(Units, SubUnitsGiveTheNearestDouble) {
+    // "50 us" must be the literal 5e-5, not 50 * 1e-6 = 4.9999999999999996e-05.
+    EXPECT_EQ(parse_quantity("50 us", Dimension::time), 5e-5);
+    EXPECT_EQ(parse_quantity("8.5 mm", Dimension::length), 0.0085);
+    EXPECT_EQ(parse_quantity("14.6 %", Dimension::dimensionless), 0.146);
+    EXPECT_EQ(parse_quantity("60 g", Dimension::mass), 0.06);
+}
+
 TEST(Units, UnknownUnitNamesTheAcceptedOnes) {
     try {
         (void)parse_quantity("400 inch", Dimension::length);

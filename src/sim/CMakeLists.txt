@@ -1,0 +1,3 @@
+pdamp_add_module(sim
+    SOURCES case_estimates.cpp time_step_choice.cpp
+    PUBLIC_DEPS pdamp::config pdamp::dem)

@@ -1,0 +1,14 @@
+# The examples in configs/ are documentation: each must pass `pdamp check`.
+file(GLOB example_configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/*.toml)
+list(FILTER example_configs EXCLUDE REGEX "materials\\.toml$")
+foreach(config IN LISTS example_configs)
+    get_filename_component(stem ${config} NAME_WE)
+    add_test(NAME check_${stem} COMMAND pdamp check ${config})
+    set_tests_properties(check_${stem} PROPERTIES LABELS fast)
+endforeach()
+
+# Exit codes and messages of the command line (INTERFACE.md: 0 success, 2 bad input).
+add_test(NAME cli_exit_codes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:pdamp>
+                 ${PROJECT_SOURCE_DIR}/configs)
+set_tests_properties(cli_exit_codes PROPERTIES LABELS fast)

@@ -4,7 +4,10 @@
 #include <array>
 #include <functional>
 
+#include <Eigen/Geometry>
+
 #include "pdamp/core/error.hpp"
+#include "pdamp/mesh/topology.hpp"
 
 namespace pdamp {
 namespace {
@@ -198,6 +201,34 @@ VecX assemble_body_force(const Tet10Mesh& mesh, Real density, const Vec3& accele
                 const int i = dofs.free_dof(mesh.elements(a, e), c);
                 if (i >= 0) {
                     f[i] += fe[3 * a + c];
+                }
+            }
+        }
+    }
+    return f;
+}
+
+VecX assemble_face_traction(const Tet10Mesh& mesh, std::string_view face_set, const Vec3& traction,
+                            const DofMap& dofs) {
+    std::vector<bool> in_set(static_cast<std::size_t>(mesh.node_count()), false);
+    for (const Index n : mesh.node_set(face_set)) {
+        in_set[static_cast<std::size_t>(n)] = true;
+    }
+    VecX f = VecX::Zero(dofs.free_dof_count());
+    for (const Tri6& face : boundary_faces(mesh)) {
+        if (!std::all_of(face.begin(), face.end(),
+                         [&](Index n) { return in_set[static_cast<std::size_t>(n)]; })) {
+            continue;
+        }
+        // int N dA of the 6-node triangle: 0 at the vertices, A / 3 at the mid-edge nodes.
+        const Real area = 0.5 * (mesh.nodes.col(face[1]) - mesh.nodes.col(face[0]))
+                                    .cross(mesh.nodes.col(face[2]) - mesh.nodes.col(face[0]))
+                                    .norm();
+        for (std::size_t k = 3; k < 6; ++k) {
+            for (int c = 0; c < 3; ++c) {
+                const int i = dofs.free_dof(face[k], c);
+                if (i >= 0) {
+                    f[i] += area / 3.0 * traction[c];
                 }
             }
         }

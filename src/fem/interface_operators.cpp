@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
-#include <Eigen/Geometry>
 
 #include "pdamp/core/constants.hpp"
 #include "pdamp/core/error.hpp"

@@ -1,5 +1,7 @@
 #include "pdamp/fem/surface_weights.hpp"
 
+#include <Eigen/Dense>
+
 #include "pdamp/mesh/topology.hpp"
 
 namespace pdamp {

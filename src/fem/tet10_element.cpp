@@ -1,5 +1,7 @@
 #include "pdamp/fem/tet10_element.hpp"
 
+#include <Eigen/Dense>
+
 #include "pdamp/fem/tet10_shape.hpp"
 #include "pdamp/fem/tet_quadrature.hpp"
 

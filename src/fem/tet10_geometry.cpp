@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Dense>
+
 #include "pdamp/fem/tet10_shape.hpp"
 #include "pdamp/fem/tet_quadrature.hpp"
 #include "pdamp/mesh/topology.hpp"

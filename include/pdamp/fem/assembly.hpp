@@ -12,6 +12,8 @@
 // MatrixStorage::upper only the upper triangle (row <= column) is kept, the layout CHOLMOD
 // takes as stype = 1; use .selfadjointView<Eigen::Upper>() for products with it.
 
+#include <string_view>
+
 #include "pdamp/fem/dof_map.hpp"
 #include "pdamp/fem/tet10_element.hpp"
 #include "pdamp/mesh/tet10_mesh.hpp"
@@ -44,5 +46,11 @@ struct PlateMatrices {
 /// Consistent nodal forces of a uniform body acceleration (free DOFs).
 [[nodiscard]] VecX assemble_body_force(const Tet10Mesh& mesh, Real density,
                                        const Vec3& acceleration, const DofMap& dofs);
+
+/// Consistent nodal forces of a uniform traction (force per area, e.g. -q e_z for a pressure q
+/// on the top face) on the boundary faces whose nodes all belong to the named set. For a flat
+/// 6-node triangle of area A these are 0 at the vertices and A t / 3 at the mid-edge nodes.
+[[nodiscard]] VecX assemble_face_traction(const Tet10Mesh& mesh, std::string_view face_set,
+                                          const Vec3& traction, const DofMap& dofs);
 
 }  // namespace pdamp

@@ -13,8 +13,8 @@
 //
 // Weights: each patch node is weighted by its lumped tributary area on the face
 // (surface_weights.hpp), positive and proportional to the surface it represents, so the fit
-// and the mean do not depend on how densely a region is meshed; on a uniform structured face
-// all interior nodes weigh the same.
+// and the mean do not depend on how densely a region is meshed. (Uniform weights would
+// over-weight the finely meshed part of a graded patch.)
 
 #include <string_view>
 #include <vector>

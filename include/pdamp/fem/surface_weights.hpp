@@ -6,9 +6,10 @@
 // each boundary 6-node triangle is split at its mid-edge nodes into four linear sub-triangles
 // and each node takes a third of the area of every sub-triangle it is a corner of: a vertex
 // A/12, a mid-edge node A/4 (the lumped "tributary area" of the sub-triangle mesh). The
-// weights are positive, sum to the face area, and on a uniform structured face they are equal
-// for all interior nodes (uniform weights), while on graded or unstructured faces they follow
-// the node density.
+// weights are positive, sum to the face area and follow the node density on graded or
+// unstructured faces (on a uniform structured face they are equal away from the mid-lines,
+// where the mirrored diagonals meet and a node touches four or eight sub-triangles instead of
+// six).
 
 #include <string_view>
 

@@ -1,3 +1,3 @@
 pdamp_add_test(test_fem
-    SOURCES test_element.cpp test_assembly.cpp test_interface_operators.cpp
+    SOURCES test_element.cpp test_assembly.cpp test_interface_operators.cpp test_static_plate.cpp
     DEPS pdamp::fem)

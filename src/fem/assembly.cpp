@@ -40,6 +40,8 @@ NodeGraph node_graph(const Tet10Mesh& mesh) {
     }
     NodeGraph graph;
     graph.offsets.reserve(static_cast<std::size_t>(n + 1));
+    // A TET10 vertex of a structured mesh has up to ~65 neighbours, a mid-edge node fewer.
+    graph.neighbours.reserve(static_cast<std::size_t>(40 * n));
     graph.offsets.push_back(0);
     std::vector<Index> scratch;
     for (Index node = 0; node < n; ++node) {
@@ -132,11 +134,9 @@ void assemble_into(const Tet10Mesh& mesh, const DofMap& dofs, MatrixStorage stor
 SpMat sparsity_pattern(const Tet10Mesh& mesh, const DofMap& dofs, MatrixStorage storage) {
     const NodeGraph graph = node_graph(mesh);
     const auto n = static_cast<int>(dofs.free_dof_count());
-    std::vector<int> outer;
-    outer.reserve(static_cast<std::size_t>(n + 1));
-    outer.push_back(0);
-    std::vector<int> inner;
-    for (int j = 0; j < n; ++j) {
+    // Two passes over the same loop, counting then filling, so the index arrays are allocated
+    // once at their final size (on a 270k-DOF mesh they hold some 1.8e7 entries).
+    const auto for_each_row = [&](int j, auto&& visit) {
         const Index node = dofs.free_to_full()[static_cast<std::size_t>(j)] / DofMap::dofs_per_node;
         for (Index k = graph.offsets[static_cast<std::size_t>(node)];
              k < graph.offsets[static_cast<std::size_t>(node + 1)]; ++k) {
@@ -144,17 +144,26 @@ SpMat sparsity_pattern(const Tet10Mesh& mesh, const DofMap& dofs, MatrixStorage 
             for (int c = 0; c < DofMap::dofs_per_node; ++c) {
                 const int r = dofs.free_dof(other, c);
                 if (r >= 0 && (storage == MatrixStorage::full || r <= j)) {
-                    inner.push_back(r);
+                    visit(r);
                 }
             }
         }
-        outer.push_back(static_cast<int>(inner.size()));
-    }
+    };
     SpMat pattern(n, n);
-    pattern.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-    std::copy(outer.begin(), outer.end(), pattern.outerIndexPtr());
-    std::copy(inner.begin(), inner.end(), pattern.innerIndexPtr());
-    std::fill_n(pattern.valuePtr(), inner.size(), Real{0});
+    int* outer = pattern.outerIndexPtr();
+    outer[0] = 0;
+    for (int j = 0; j < n; ++j) {
+        int count = 0;
+        for_each_row(j, [&](int) { ++count; });
+        outer[j + 1] = outer[j] + count;
+    }
+    pattern.resizeNonZeros(outer[n]);
+    int* inner = pattern.innerIndexPtr();
+    for (int j = 0; j < n; ++j) {
+        int* column = inner + outer[j];
+        for_each_row(j, [&](int r) { *column++ = r; });
+    }
+    std::fill_n(pattern.valuePtr(), outer[n], Real{0});
     return pattern;
 }
 

@@ -1,0 +1,56 @@
+#include "pdamp/analysis/response_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pdamp/analysis/dominant_frequency.hpp"
+#include "pdamp/analysis/signal_metrics.hpp"
+#include "pdamp/core/error.hpp"
+
+namespace pdamp {
+
+ResponseMetrics analyse_response(std::span<const Real> t, std::span<const Real> w,
+                                 const ResponseMetricsOptions& options) {
+    if (t.size() != w.size() || t.size() < 8) {
+        throw RunError("response metrics: need at least 8 samples of equal length in t and w");
+    }
+    ResponseMetrics metrics;
+    metrics.envelope = envelope_peaks(t, w);
+    if (metrics.envelope.size() < 3) {
+        throw RunError("response metrics: the record holds fewer than three half cycles");
+    }
+    for (const Real value : w) {
+        metrics.peak_displacement_m = std::max(metrics.peak_displacement_m, std::abs(value));
+    }
+    const Peak& first = metrics.envelope.front();
+    metrics.first_peak_m = first.value;
+    metrics.first_peak_time_s = first.time_s;
+
+    metrics.window_begin_s = first.time_s;
+    metrics.window_end_s = t.back();
+    for (const Peak& peak : metrics.envelope) {
+        if (peak.amplitude() < options.window_end_fraction * first.amplitude()) {
+            metrics.window_end_s = peak.time_s;
+            break;
+        }
+    }
+
+    const auto begin = static_cast<std::size_t>(
+        std::lower_bound(t.begin(), t.end(), metrics.window_begin_s) - t.begin());
+    const auto end = static_cast<std::size_t>(
+        std::upper_bound(t.begin(), t.end(), metrics.window_end_s) - t.begin());
+    const Real dt = (t.back() - t.front()) / static_cast<Real>(t.size() - 1);
+    metrics.dominant_frequency_hz =
+        dominant_frequency(w.subspan(begin, end - begin), dt, options.min_frequency_hz);
+
+    const DecayFit fit = fit_decay(metrics.envelope, metrics.window_begin_s, metrics.window_end_s,
+                                   metrics.dominant_frequency_hz);
+    metrics.equivalent_damping_ratio = fit.equivalent_damping_ratio;
+    metrics.log_decrement = fit.log_decrement;
+    metrics.settling_time_s = settling_time(t, w, first.amplitude(), options.settling_fraction);
+    metrics.rms_displacement_m = rms(t, w, metrics.window_begin_s, metrics.window_end_s);
+    metrics.cycles = damping_per_cycle(metrics.envelope);
+    return metrics;
+}
+
+}  // namespace pdamp

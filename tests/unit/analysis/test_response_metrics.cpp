@@ -1,0 +1,139 @@
+// Damping metrics against the analytic free decay of a linear SDOF oscillator,
+// w(t) = exp(-zeta w_n t) sin(w_d t), w_d = w_n sqrt(1 - zeta^2).
+
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "pdamp/analysis/decay_fit.hpp"
+#include "pdamp/analysis/dominant_frequency.hpp"
+#include "pdamp/analysis/response_metrics.hpp"
+#include "pdamp/core/constants.hpp"
+#include "pdamp/core/error.hpp"
+
+namespace pdamp {
+namespace {
+
+struct Signal {
+    std::vector<Real> t, w;
+};
+
+struct Sdof {
+    Real frequency_hz = 90.0;
+    Real zeta = 0.02;
+    [[nodiscard]] Real omega_n() const { return 2.0 * pi * frequency_hz; }
+    [[nodiscard]] Real omega_d() const { return omega_n() * std::sqrt(1.0 - zeta * zeta); }
+    [[nodiscard]] Real operator()(Real t) const {
+        return 1e-3 * std::exp(-zeta * omega_n() * t) * std::sin(omega_d() * t);
+    }
+};
+
+template <class F>
+Signal sample(F&& f, Real duration_s, Real dt_s) {
+    Signal signal;
+    const auto n = static_cast<std::size_t>(std::llround(duration_s / dt_s));
+    for (std::size_t i = 0; i <= n; ++i) {
+        const Real t = static_cast<Real>(i) * dt_s;
+        signal.t.push_back(t);
+        signal.w.push_back(f(t));
+    }
+    return signal;
+}
+
+class SdofDecay : public ::testing::TestWithParam<Real> {};
+
+TEST_P(SdofDecay, FitRecoversTheDampingRatio) {
+    const Sdof sdof{90.0, GetParam()};
+    const Signal signal = sample(sdof, 1.0, 5e-5);
+    ResponseMetricsOptions options;
+    options.window_end_fraction = 0.02;
+    const ResponseMetrics m = analyse_response(signal.t, signal.w, options);
+
+    EXPECT_NEAR(m.equivalent_damping_ratio, sdof.zeta, 2e-3 * sdof.zeta);
+    const Real delta = 2.0 * pi * sdof.zeta / std::sqrt(1.0 - sdof.zeta * sdof.zeta);
+    EXPECT_NEAR(m.log_decrement, delta, 2e-3 * delta);
+    const Real f_d = sdof.omega_d() / (2.0 * pi);
+    EXPECT_NEAR(m.dominant_frequency_hz, f_d, 1e-3 * f_d);
+
+    // The first extreme of exp(-a t) sin(w_d t) is at tan(w_d t) = w_d / a.
+    const Real t1 = std::atan(sdof.omega_d() / (sdof.zeta * sdof.omega_n())) / sdof.omega_d();
+    EXPECT_NEAR(m.first_peak_time_s, t1, 1e-6);
+    EXPECT_NEAR(m.first_peak_m, sdof(t1), 1e-5 * sdof(t1));
+    EXPECT_NEAR(m.peak_displacement_m, sdof(t1), 1e-3 * sdof(t1));
+
+    // Settling to 10 %: the envelope's ln 10 / (zeta w_n) after the first peak, within half a
+    // period (the last crossing of the threshold is on some half cycle).
+    const Real expected_settling = t1 + std::log(10.0) / (sdof.zeta * sdof.omega_n());
+    EXPECT_NEAR(m.settling_time_s, expected_settling, 0.5 / f_d);
+
+    for (const CycleDamping& cycle : m.cycles) {
+        if (cycle.amplitude > 1e-3 * std::abs(m.first_peak_m)) {
+            EXPECT_NEAR(cycle.damping_ratio, sdof.zeta, 5e-3 * sdof.zeta) << cycle.time_s;
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(DampingRatios, SdofDecay, ::testing::Values(0.005, 0.02, 0.05, 0.1));
+
+TEST(ResponseMetrics, WindowEndsWhereTheEnvelopeFallsToTheStatedFraction) {
+    const Sdof sdof;
+    const Signal signal = sample(sdof, 1.0, 5e-5);
+    const ResponseMetrics m = analyse_response(signal.t, signal.w);  // 5 % by default
+    const Real expected = m.first_peak_time_s + std::log(20.0) / (sdof.zeta * sdof.omega_n());
+    EXPECT_NEAR(m.window_end_s, expected, 0.5 / sdof.frequency_hz);
+    EXPECT_EQ(m.window_begin_s, m.first_peak_time_s);
+}
+
+TEST(ResponseMetrics, UnsettledRecordHasInfiniteSettlingTime) {
+    const Signal signal = sample(Sdof{90.0, 0.001}, 0.2, 5e-5);
+    EXPECT_TRUE(std::isinf(analyse_response(signal.t, signal.w).settling_time_s));
+}
+
+TEST(ResponseMetrics, FrictionLikeDecayDampsMoreAtSmallAmplitude) {
+    // A Coulomb-damped oscillator decays linearly: the same amplitude loss each cycle is a
+    // larger fraction of a smaller amplitude, so the equivalent ratio grows as it decays.
+    const Real f = 90.0;
+    const Signal signal =
+        sample([&](Real t) { return std::max(0.0, 1.0 - 4.0 * t) * std::sin(2.0 * pi * f * t); },
+               0.24, 2e-5);
+    const ResponseMetrics m = analyse_response(signal.t, signal.w);
+    ASSERT_GT(m.cycles.size(), 10u);
+    for (std::size_t i = 1; i < m.cycles.size(); ++i) {
+        EXPECT_LT(m.cycles[i].amplitude, m.cycles[i - 1].amplitude);
+        EXPECT_GT(m.cycles[i].damping_ratio, m.cycles[i - 1].damping_ratio);
+    }
+}
+
+TEST(DominantFrequency, PicksTheStrongestComponent) {
+    const Signal signal = sample(
+        [](Real t) { return std::sin(2.0 * pi * 91.3 * t) + 0.3 * std::sin(2.0 * pi * 250.0 * t); },
+        0.5, 5e-5);
+    EXPECT_NEAR(dominant_frequency(signal.w, 5e-5), 91.3, 0.05);
+    // Below the cut-off the strongest component is ignored.
+    EXPECT_NEAR(dominant_frequency(signal.w, 5e-5, 150.0), 250.0, 0.1);
+}
+
+TEST(DominantFrequency, IgnoresAStaticOffset) {
+    const Signal signal =
+        sample([](Real t) { return 5.0 + 0.01 * std::sin(2.0 * pi * 40.0 * t); }, 0.5, 1e-4);
+    EXPECT_NEAR(dominant_frequency(signal.w, 1e-4), 40.0, 0.05);
+}
+
+TEST(DecayFit, TooFewPeaksIsARunError) {
+    const std::vector<Peak> peaks = {{0.01, 1.0}, {0.02, -0.5}};
+    EXPECT_THROW((void)fit_decay(peaks, 0.0, 1.0, 50.0), RunError);
+}
+
+TEST(Envelope, OnePeakPerHalfCycleAtTheSinePeaks) {
+    const Signal signal = sample([](Real t) { return std::sin(2.0 * pi * 50.0 * t); }, 0.1, 1e-4);
+    const std::vector<Peak> peaks = envelope_peaks(signal.t, signal.w);
+    ASSERT_EQ(peaks.size(), 10u);
+    for (std::size_t k = 0; k < peaks.size(); ++k) {
+        EXPECT_NEAR(peaks[k].time_s, (0.25 + 0.5 * static_cast<Real>(k)) / 50.0, 1e-6);
+        EXPECT_NEAR(peaks[k].value, k % 2 == 0 ? 1.0 : -1.0, 1e-6);
+    }
+}
+
+}  // namespace
+}  // namespace pdamp

@@ -8,7 +8,7 @@
 //                                                   sphere_body(steel, 0.002),
 //                                                   table.pair("steel", "steel"));
 //     history.spring = rotate_into_tangent_plane(history.spring, normal);
-//     ContactForce c = contact_force(p, {overlap, normal, relative_velocity}, history, dt);
+//     ContactForce c = contact_force(p, {overlap, normal, v_rel, (dt / 2) a_rel}, history, dt);
 //     force_a += c.force;  force_b -= c.force;
 //     torque_a += (-r_a * normal).cross(c.tangential_force);
 //     torque_b += (r_b * normal).cross(-c.tangential_force);
@@ -19,8 +19,14 @@
 //   towards the particle). The overlap is d = r_a + r_b - |x_a - x_b| > 0. The returned force
 //   acts on a; b takes its opposite (Newton's third law, at the contact point).
 // - The relative velocity is that of a's contact point seen from b's:
-//   v = (v_a + w_a x (-r_a n)) - (v_b + w_b x (r_b n)). Its normal part gives the approach rate
-//   d' = -n.v (> 0 while the bodies approach), its tangential part v_t = v + d' n.
+//   v = (v_a + w_a x (-r_a n)) - (v_b + w_b x (r_b n)), taken from the velocities the positions
+//   drifted with over the step (velocity Verlet: v_{n+1/2}, w_{n+1/2}); it advances the spring,
+//   which so stays the tangential displacement at the time of the positions. The dashpots and
+//   the energy increments use the predicted full-step velocity u = v + velocity_correction,
+//   with velocity_correction = (dt/2) times the contact points' relative acceleration under the
+//   previous step's forces (see "Which velocity", below). Normal part: the approach rate
+//   d' = -n.u (> 0 while the bodies approach); tangential parts v_t = v - (n.v) n and
+//   u_t = u - (n.u) n.
 // - Normal force f_N = k_N d^{3/2} + eta_N d', eta_N = alpha(e) sqrt(m* k_N) d^{1/4}, with m* the
 //   effective mass 1/m* = 1/m_a + 1/m_b, i.e. the particle's own mass against a wall (infinite
 //   m_b). With alpha(e) = sqrt(5) |ln e| / sqrt(ln^2 e + pi^2), this law returns the
@@ -32,36 +38,54 @@
 //   spring and f_N turns slightly attractive while the bodies separate. Clamping it (LIGGGHTS'
 //   `limitForce on`) would raise the restitution well above e (e = 0.1 gives 0.25), so the
 //   exact alpha(e) above holds only unclamped; LIGGGHTS' default is the same.
-// - Tangential (Mindlin's no-slip form, as Tsuji): f_T = -k_T d^{1/2} s - c_T v_t, with the
-//   spring (tangential displacement) s kept per contact, k_T = 8 G* sqrt(R*) and
-//   c_T = alpha(e) sqrt(m* k_T) d^{1/4} (Tsuji's eta_t: same alpha, same m*). The spring is
-//   advanced by v_t dt before the force is taken from it (LAMMPS `gran/hertz/history` order).
+// - Tangential (Mindlin's no-slip form, as Tsuji): f_T = -k_T d^{1/2} s - c_T u_t, with the
+//   spring (tangential displacement) s kept per contact, k_T = 8 G* sqrt(R*) (1/G* =
+//   (2 - nu_a)/G_a + (2 - nu_b)/G_b; for equal spheres 8 G* sqrt(R*) d^{1/2} =
+//   2 sqrt(2) G sqrt(R d) / (2 - nu), Tsuji et al. 1992's k_t) and c_T = alpha(e) sqrt(m* k_T)
+//   d^{1/4} (Tsuji's eta_t: same alpha, same m*). The spring is advanced by v_t dt before the
+//   force is taken from it (LAMMPS `gran/hertz/history` order), as positions are before forces.
 // - Coulomb limit with static and kinetic friction: a sticking contact starts to slide when
-//   |f_T| > mu_s |f_N|; a sliding one slides on while the trial force reaches mu_k |f_N| and
-//   sticks again when it falls below. While sliding f_T = mu_k |f_N| times the direction of
-//   the trial force (spring + dashpot), and the spring is truncated so that it alone carries
-//   that force: s = -f_T / (k_T d^{1/2}). In sustained sliding the trial force points against
-//   v_t, so this is DESIGN.md's -mu_k |f_N| v_t/|v_t|; taking the trial force's direction keeps
-//   it defined when v_t = 0. The sliding flag in the history is what keeps mu_k, not mu_s, in
-//   force during sliding (without it a contact with mu_k < mu_s chatters between the two).
+//   the trial force (spring + dashpot) exceeds mu_s |f_N|; a sliding one slides on while it
+//   exceeds mu_k |f_N| and sticks again when it falls below. While sliding f_T = mu_k |f_N|
+//   times the direction of the trial force, and the spring is truncated (shortened along
+//   itself) so that it carries at most that force: |s| <= mu_k |f_N| / (k_T d^{1/2}). In
+//   sustained sliding the trial force points against v_t, so this is DESIGN.md's
+//   -mu_k |f_N| v_t/|v_t|; the trial force's direction keeps it defined when v_t = 0. The
+//   spring is never lengthened to the slip force: at the start of a contact the d^{1/4}
+//   dashpot outgrows mu |f_N| ~ d^{3/2} and makes the contact slide before the spring holds
+//   anything, and a spring stretched to mu_k |f_N| / (k_T d^{1/2}) there would store energy no
+//   work put in. The sliding flag in the history keeps mu_k, not mu_s, in force during sliding
+//   (without it a contact with mu_k < mu_s chatters between the two).
 //
-// Energy (per contact, per step; all in J). With the velocity v the law is given, the work the
-// contact removes from the bodies' relative motion over the step is W = -(F.v) dt. The law
-// splits it exactly:
-//   W = [k_N d^{3/2} d' dt]                          (normal spring: dU_N to integrator order)
-//     + normal_damping      = eta_N d'^2 dt                           >= 0
-//     + [k_T d^{1/2} (|s_new|^2 - |s_old|^2) / 2]    (tangential spring at the current d)
-//     + tangential_damping  = c_T |v_t|^2 dt + k_T d^{1/2} |v_t dt|^2 / 2 while sticking
-//                             (the second term is what the implicit spring update removes) >= 0
-//     + friction            = the rest while sliding                  >= 0
-// and tangential_stiffening = k_T |s_old|^2 d' dt / (4 d^{1/2}) is the energy the spring
-// gains from its stiffness k_T d^{1/2} growing with d at constant s (d(U_T) at constant s):
-// the total-form Mindlin spring is not conservative, so this is neither work nor dissipation.
-// With U = elastic_energy(...) = (2/5) k_N d^{5/2} + (1/2) k_T d^{1/2} |s|^2, an energy ledger
-// closes as  kinetic + potential + sum(U) + sum(energy.loss()) = work of the walls, to the
-// order of the integrator, when v is the velocity the integrator advances the positions with
-// over the step (velocity Verlet: the half-step velocity v_{n+1/2} used for the forces at
-// x_{n+1}).
+// Energy (per contact, per step; all in J). The springs' energy is a state,
+// U = elastic_energy(...) = (2/5) k_N d^{5/2} + (1/2) k_T d^{1/2} |s|^2, which velocity Verlet
+// conserves to second order like any potential (the spring tracks the displacement as the
+// positions do). The rest of the contact's work is booked per step as
+//   normal_damping        = eta_N d'^2 dt                                    >= 0
+//   tangential_damping    = c_T |u_t|^2 dt while sticking                    >= 0
+//   friction              = (k_T d^{1/2} / 2) (s* - s_new).(s_old + s_new)
+//                           - (f_T + k_T d^{1/2} s_new).u_t dt while sliding, with
+//                           s* = s_old + v_t dt the spring before truncation: the energy the
+//                           truncation takes from the spring (trapezoidal, as the kicks apply
+//                           the spring force), plus the work of the part of the Coulomb force
+//                           the spring does not carry; >= 0 unless the sliding direction turns
+//                           within one step
+//   tangential_stiffening = (k_T / 2) (d^{1/2} - d_old^{1/2}) s_old.s*, d_old the overlap of
+//                           the previous step (kept in the history): the energy the spring
+//                           gains from its stiffness k_T d^{1/2} changing with d; the total-form
+//                           Mindlin spring is not conservative, so this is neither work nor
+//                           dissipation. (The same trapezoidal form: with it the ledger closes
+//                           at second order; the rate form k_T |s|^2 d' dt / (4 d^{1/2}) left a
+//                           first-order error.)
+// A ledger closes as  kinetic + potential + sum(U) + sum(energy.loss()) = work of the walls,
+// where a contact that ends takes its last U with it: book the elastic_energy of a contact's
+// last step as lost when the contact breaks (it is small unless the spring is still loaded).
+//
+// Which velocity. The dashpot makes the force depend on velocity, and velocity Verlet computes
+// the forces at x_{n+1} before v_{n+1} is known. With velocity_correction = 0 the dashpots see
+// v_{n+1/2}, half a step late, and restitution and ledger are first order in dt; the predicted
+// velocity makes both second order (measured in tests/unit/dem/test_binary_collision.cpp).
+// binary_collision.cpp shows the prediction.
 
 #include <cmath>
 
@@ -116,12 +140,16 @@ struct ContactParameters {
 struct ContactKinematics {
     Real overlap = 0.0;                     ///< d > 0, m
     Vec3 normal = Vec3::UnitZ();            ///< unit, from b towards a
-    Vec3 relative_velocity = Vec3::Zero();  ///< contact point of a relative to b's, m/s
+    Vec3 relative_velocity = Vec3::Zero();  ///< v: contact point of a relative to b's, m/s
+    /// u - v: (dt/2) x the relative acceleration of the contact points under the previous
+    /// forces, m/s; 0 leaves the dashpots half a step late (first order).
+    Vec3 velocity_correction = Vec3::Zero();
 };
 
 /// What a contact keeps from one step to the next; a new contact starts from the default.
 struct ContactHistory {
     Vec3 spring = Vec3::Zero();  ///< tangential displacement s, m, in the tangent plane
+    Real overlap = 0.0;          ///< d at the last step, m (for tangential_stiffening)
     bool sliding = false;        ///< sliding at the last step (Coulomb limit mu_k, else mu_s)
 };
 
@@ -151,6 +179,7 @@ struct TangentialForce {
     ContactHistory history;     ///< spring and sliding state after the step
     Real damping_loss = 0.0;    ///< ContactEnergy::tangential_damping
     Real friction_loss = 0.0;   ///< ContactEnergy::friction
+    Real stiffening = 0.0;      ///< ContactEnergy::tangential_stiffening
 };
 
 /// Everything contact_force() returns.
@@ -189,37 +218,43 @@ struct ContactForce {
 }
 
 /// Mindlin spring, dashpot and Coulomb limit over one step. `history.spring` must already lie
-/// in the tangent plane (rotate_into_tangent_plane); `tangential_velocity` is v_t.
+/// in the tangent plane (rotate_into_tangent_plane); `drift_velocity` (v_t) advances the
+/// spring, `damping_velocity` (u_t) drives the dashpot; both tangential.
 [[nodiscard]] inline TangentialForce tangential_force(const ContactParameters& p, Real overlap,
-                                                      Real normal_force,
-                                                      const Vec3& tangential_velocity,
+                                                      Real normal_force, const Vec3& drift_velocity,
+                                                      const Vec3& damping_velocity,
                                                       const ContactHistory& history, Real dt) {
     const Real root_d = std::sqrt(overlap);
     const Real stiffness = p.tangential_stiffness * root_d;
     const Real damping = p.tangential_damping * std::sqrt(root_d);
-    const Vec3 increment = tangential_velocity * dt;
-    const Vec3 trial_spring = history.spring + increment;
-    const Vec3 trial = -stiffness * trial_spring - damping * tangential_velocity;
+    const Vec3 trial_spring = history.spring + drift_velocity * dt;
+    const Vec3 trial = -stiffness * trial_spring - damping * damping_velocity;
     const Real trial_norm = trial.norm();
     const Real normal_magnitude = std::abs(normal_force);
     const Real limit =
         (history.sliding ? p.friction_kinetic : p.friction_static) * normal_magnitude;
 
     TangentialForce result;
+    result.stiffening = 0.5 * p.tangential_stiffness * (root_d - std::sqrt(history.overlap)) *
+                        history.spring.dot(trial_spring);
     if (trial_norm <= limit) {
         result.force = trial;
-        result.history = {trial_spring, false};
-        result.damping_loss = damping * tangential_velocity.squaredNorm() * dt +
-                              0.5 * stiffness * increment.squaredNorm();
+        result.history = {trial_spring, overlap, false};
+        result.damping_loss = damping * damping_velocity.squaredNorm() * dt;
         return result;
     }
     const Real slip = p.friction_kinetic * normal_magnitude;
     result.force = trial * (slip / trial_norm);
-    result.history = {-result.force / stiffness, true};
-    // What the force removed from the motion, less what the spring stored at the current d.
-    result.friction_loss =
-        -result.force.dot(increment) -
-        0.5 * stiffness * (result.history.spring.squaredNorm() - history.spring.squaredNorm());
+    // Radial return: the spring is shortened along itself to carry at most the slip force,
+    // never lengthened (when the dashpot, not the spring, tipped the contact into sliding).
+    const Real spring_force = stiffness * trial_spring.norm();
+    const Vec3 spring =
+        spring_force > slip ? Vec3(trial_spring * (slip / spring_force)) : trial_spring;
+    result.history = {spring, overlap, true};
+    // The spring's jump s* -> s_new (trapezoidal, as the kicks apply the spring force), plus
+    // the work of the rest of the Coulomb force, f + k_s s_new, over the step.
+    result.friction_loss = 0.5 * stiffness * (trial_spring - spring).dot(history.spring + spring) -
+                           (result.force + stiffness * spring).dot(damping_velocity) * dt;
     return result;
 }
 
@@ -238,23 +273,24 @@ struct ContactForce {
     PDAMP_ASSERT(contact.overlap > 0.0);
     const Real d = contact.overlap;
     const Vec3& n = contact.normal;
-    const Real approach_rate = -n.dot(contact.relative_velocity);
-    const Vec3 tangential_velocity = contact.relative_velocity + approach_rate * n;
+    const Vec3& v = contact.relative_velocity;
+    const Vec3 u = v + contact.velocity_correction;
+    const Real approach_rate = -n.dot(u);
+    const Vec3 drift_tangential = v - n.dot(v) * n;
+    const Vec3 damping_tangential = u + approach_rate * n;
 
     ContactForce result;
     const Real damping = normal_damping_force(p, d, approach_rate);
     result.normal_force = normal_spring_force(p, d) + damping;
-    const TangentialForce tangential =
-        tangential_force(p, d, result.normal_force, tangential_velocity, history, dt);
+    const TangentialForce tangential = tangential_force(p, d, result.normal_force, drift_tangential,
+                                                        damping_tangential, history, dt);
     result.tangential_force = tangential.force;
     result.force = result.normal_force * n + tangential.force;
     result.history = tangential.history;
     result.energy.normal_damping = damping * approach_rate * dt;
     result.energy.tangential_damping = tangential.damping_loss;
     result.energy.friction = tangential.friction_loss;
-    result.energy.tangential_stiffening = 0.25 * p.tangential_stiffness *
-                                          history.spring.squaredNorm() * approach_rate * dt /
-                                          std::sqrt(d);
+    result.energy.tangential_stiffening = tangential.stiffening;
     result.elastic_energy = elastic_energy(p, d, result.history.spring);
     return result;
 }

@@ -1,11 +1,86 @@
+// pdamp modes CONFIG: the offline stage. Meshes the plate, computes the lowest modes, k1, m1
+// and the particle count for lambda, and writes modes.json, modes.basis and modes.vtu in the
+// results folder (INTERFACE.md). The basis also goes to the cache that `pdamp run` reads
+// (modal/offline_stage.hpp).
+
+#include <algorithm>
+#include <memory>
+
+#include <fmt/core.h>
+
 #include "commands.hpp"
+#include "pdamp/config/load.hpp"
+#include "pdamp/io/modes_output.hpp"
+#include "pdamp/modal/offline_stage.hpp"
 
 namespace pdamp::app {
+namespace {
+
+void print_summary(const OfflineResult& offline, const CaseConfig& config,
+                   const ModesFiles& files) {
+    const ModalBasis& basis = offline.basis;
+    fmt::print("{:>4}  {:>10}  {:>12}\n", "mode", "f (Hz)", "rel. resid.");
+    const Index shown = std::min<Index>(basis.mode_count(), 12);
+    for (Index i = 0; i < shown; ++i) {
+        fmt::print("{:>4}  {:>10.3f}  {:>12.2e}\n", i + 1, basis.frequencies_hz(i),
+                   offline.eigen.residuals(i));
+    }
+    if (basis.mode_count() > shown) {
+        fmt::print("   ... {} modes up to {:.1f} Hz\n", basis.mode_count(),
+                   basis.frequencies_hz(basis.mode_count() - 1));
+    }
+    fmt::print("k1 = {:.5g} N/m ({} patch), m1 = k1 / (2 pi f1)^2 = {:.5g} kg\n", basis.k1_n_per_m,
+               config.container ? "container" : "impact", basis.m1_kg);
+    fmt::print("modal mass at the centre = {:.5g} kg, plate {:.4f} kg, container {:.4f} kg\n",
+               basis.modal_mass_center_kg(0), basis.plate_mass_kg, basis.container_mass_kg);
+    if (offline.particles.count > 0) {
+        fmt::print("lambda = {:.2f} % -> N = {} particles, {:.5g} kg\n",
+                   100.0 * offline.particles.mass_ratio, offline.particles.count,
+                   offline.particles.total_mass_kg);
+    } else {
+        fmt::print("no particles\n");
+    }
+    const OfflineTimings& t = offline.timings;
+    fmt::print(
+        "{} nodes, {} elements, {} DOFs; {:.2f} s (mesh {:.2f}, assembly {:.2f}, factorisation "
+        "{:.2f}, eigen-iterations {:.2f}, static {:.2f}, output {:.2f})\n",
+        basis.nodes, basis.elements, basis.dofs, t.total_s + files.write_s, t.mesh_s, t.assembly_s,
+        t.factorise_s, t.iterate_s, t.static_s, files.write_s);
+    fmt::print("wrote {}, {}, {}\n", files.json.string(), files.basis.string(), files.vtu.string());
+}
+
+}  // namespace
 
 void add_modes_command(CLI::App& app, int& exit_code) {
-    CLI::App* command = app.add_subcommand("modes", "the offline modal stage (issue 3)");
-    command->allow_extras();
-    command->callback([&exit_code] { exit_code = not_built_yet("modes", "the offline modal stage (issue 3)"); });
+    struct Options {
+        std::string config;
+        CommonOptions common;
+    };
+    auto options = std::make_shared<Options>();
+    CLI::App* command = app.add_subcommand(
+        "modes",
+        "Offline stage: mesh, K, M, eigenmodes, k1, m1 and the particle count for lambda; "
+        "writes modes.json, modes.basis and modes.vtu");
+    command->add_option("CONFIG", options->config, "Case file (TOML)")->required();
+    add_common_options(*command, options->common);
+    command->callback([options, &exit_code] {
+        const CaseConfig config = load_case(options->config, options->common.overrides);
+        OfflineOptions offline_options;
+        if (!options->common.quiet) {
+            offline_options.progress = [](const std::string& line) {
+                fmt::print("  {}\n", line);
+                std::fflush(stdout);
+            };
+        }
+        const OfflineResult offline = compute_modes(config, offline_options);
+        const ModesFiles files =
+            write_modes_outputs(options->common.results_dir(options->config), offline, config);
+        write_basis_file(basis_cache_path(offline.basis.content_hash), offline.basis);
+        if (!options->common.quiet) {
+            print_summary(offline, config, files);
+        }
+        exit_code = 0;
+    });
 }
 
 }  // namespace pdamp::app

@@ -1,0 +1,112 @@
+#pragma once
+// The offline stage (DESIGN.md, "Two stages"): mesh the plate, assemble K and M on the free
+// DOFs, add the container's rigid mass (T^T M_c T), extract the lowest modes by shift-invert
+// ARPACK on one CHOLMOD factorisation, and derive what the online stage and the study need:
+//
+//   k1 = 1 / (mean vertical deflection of the container patch under a unit vertical force
+//        spread over it); the impact patch on a bare plate (DESIGN.md, "Known traps": a
+//        patch, never a node); static, K only: the container's mass has no stiffness
+//   m1 = k1 / (2 pi f1)^2, f1 of the plate with its empty container (the study's eq. (1))
+//   modal mass at the centre = 1 / phi_c^2 (mass-normalised mode, phi_c at the sensor)
+//   particles: N = round(lambda m1 / m_p), m_p = rho pi d^3 / 6, or the configured count
+//
+//     OfflineResult offline = compute_modes(load_case("configs/plate_bare.toml"));
+//     offline.basis.frequencies_hz(0);  // f1
+//
+// The basis cache (load_or_compute_basis): `$PDAMP_CACHE_DIR` when set, else
+// `results/.cache` under the working folder; one file a content hash,
+// `basis-<16 hex digits>.bin` (format: modal_basis.hpp). A file whose hash, version or
+// checksum does not match is recomputed and replaced, never trusted.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "pdamp/config/case_config.hpp"
+#include "pdamp/fem/dof_map.hpp"
+#include "pdamp/fem/tet10_element.hpp"
+#include "pdamp/mesh/tet10_mesh.hpp"
+#include "pdamp/modal/eigensolver.hpp"
+#include "pdamp/modal/modal_basis.hpp"
+
+namespace pdamp {
+
+/// Grading of the structured mesh towards the clamped edges and the centre
+/// (structured_plate.hpp), chosen by the mesh-convergence study of f1 (the modal tests): the
+/// config has no keys for them yet.
+inline constexpr Real default_edge_grading = 0.5;
+inline constexpr Real default_centre_grading = 0.0;
+
+/// Version of the algorithms a basis depends on (mesh split, elements, patches, solver);
+/// part of the content hash, raised when they change so old cache files are recomputed.
+inline constexpr int basis_algorithm_version = 1;
+
+struct OfflineOptions {
+    Real edge_grading = default_edge_grading;
+    Real centre_grading = default_centre_grading;
+    bool full_modes_in_basis = false;  ///< store Phi on all free DOFs in the basis file
+    EigenOptions eigen;                ///< count and shift are taken from the config
+    /// Called with a line of progress ("assembling K and M (…)"); may be empty.
+    std::function<void(const std::string&)> progress;
+};
+
+/// The particle load for a configured mass ratio or count.
+struct ParticleLoad {
+    int count = 0;
+    Real particle_mass_kg = 0.0;  ///< one sphere, rho pi d^3 / 6
+    Real total_mass_kg = 0.0;     ///< count x particle_mass_kg
+    Real mass_ratio = 0.0;        ///< lambda = total / m1 as realised by the integer count
+};
+
+/// N = round(lambda m1 / m_p) for a mass ratio, or the configured count; none when empty.
+[[nodiscard]] ParticleLoad particle_load(const ParticlesConfig& particles,
+                                         const MaterialTable& materials, Real m1_kg);
+
+/// Wall-clock seconds of each step.
+struct OfflineTimings {
+    Real mesh_s = 0.0;
+    Real assembly_s = 0.0;   ///< K, M, interface operators, container mass
+    Real factorise_s = 0.0;  ///< ordering + numeric factorisation of K - sigma M
+    Real iterate_s = 0.0;    ///< ARPACK iterations, Ritz vectors, checks
+    Real static_s = 0.0;     ///< the k1 solve
+    Real total_s = 0.0;
+};
+
+struct OfflineResult {
+    Tet10Mesh mesh;
+    DofMap dofs;
+    ElasticMaterial material;
+    EigenResult eigen;  ///< modes on the free DOFs
+    ModalBasis basis;
+    ParticleLoad particles;
+    OfflineTimings timings;
+    std::string blas;  ///< the BLAS CHOLMOD ran on (loaded_blas())
+};
+
+/// The text the basis content hash is taken of: every input the basis depends on, one
+/// "name=value" line each, reals in hexadecimal floating point (exact). InputError when a
+/// Gmsh file cannot be read.
+[[nodiscard]] std::string basis_hash_key(const CaseConfig& config, const OfflineOptions& options);
+
+/// Runs the offline stage. InputError for a bad mesh or patch, RunError when a solve fails.
+[[nodiscard]] OfflineResult compute_modes(const CaseConfig& config,
+                                          const OfflineOptions& options = {});
+
+/// The cache folder (see above) and a basis's file in it.
+[[nodiscard]] std::filesystem::path basis_cache_dir();
+[[nodiscard]] std::filesystem::path basis_cache_path(std::uint64_t content_hash);
+
+struct CachedBasis {
+    ModalBasis basis;
+    std::filesystem::path path;  ///< the cache file
+    bool from_cache = false;     ///< false: computed now (and written to the cache)
+    std::string reason;          ///< why the cache was not used, when it was not
+};
+
+/// The case's basis from the cache when a valid file with its hash is there, else computed by
+/// compute_modes and written to the cache.
+[[nodiscard]] CachedBasis load_or_compute_basis(const CaseConfig& config,
+                                                const OfflineOptions& options = {});
+
+}  // namespace pdamp

@@ -1,0 +1,270 @@
+#include "pdamp/modal/offline_stage.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "pdamp/core/constants.hpp"
+#include "pdamp/core/error.hpp"
+#include "pdamp/fem/assembly.hpp"
+#include "pdamp/fem/interface_operators.hpp"
+#include "pdamp/mesh/gmsh_reader.hpp"
+#include "pdamp/mesh/structured_plate.hpp"
+#include "pdamp/mesh/topology.hpp"
+#include "pdamp/modal/plate_interface.hpp"
+#include "pdamp/modal/shift_invert_operator.hpp"
+
+namespace pdamp {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Real seconds_since(Clock::time_point start) {
+    return std::chrono::duration<Real>(Clock::now() - start).count();
+}
+
+std::string hex_real(Real value) {
+    char text[64];
+    std::snprintf(text, sizeof(text), "%a", value);
+    return text;
+}
+
+void say(const OfflineOptions& options, const std::string& line) {
+    if (options.progress) {
+        options.progress(line);
+    }
+}
+
+Tet10Mesh make_mesh(const CaseConfig& config, const OfflineOptions& options) {
+    if (config.mesh.source == MeshSource::gmsh) {
+        return read_gmsh_mesh(config.mesh.file);
+    }
+    PlateMeshSpec spec;
+    spec.length = config.plate.length;
+    spec.width = config.plate.width;
+    spec.thickness = config.plate.thickness;
+    spec.nx = config.mesh.nx;
+    spec.ny = config.mesh.ny;
+    spec.nz = config.mesh.nz;
+    spec.edge_grading = options.edge_grading;
+    spec.centre_grading = options.centre_grading;
+    return make_plate_mesh(spec);
+}
+
+ElasticMaterial plate_material(const CaseConfig& config) {
+    const Material& m = config.materials.material(config.plate.material);
+    return ElasticMaterial{m.youngs_modulus, m.poisson_ratio, m.density};
+}
+
+}  // namespace
+
+ParticleLoad particle_load(const ParticlesConfig& particles, const MaterialTable& materials,
+                           Real m1_kg) {
+    ParticleLoad load;
+    if (particles.empty()) {
+        return load;
+    }
+    const Real radius = 0.5 * particles.diameter;
+    load.particle_mass_kg =
+        materials.material(particles.material).density * 4.0 / 3.0 * pi * radius * radius * radius;
+    if (particles.count) {
+        load.count = *particles.count;
+    } else {
+        load.count =
+            static_cast<int>(std::lround(*particles.mass_ratio * m1_kg / load.particle_mass_kg));
+    }
+    load.total_mass_kg = load.count * load.particle_mass_kg;
+    load.mass_ratio = m1_kg > 0.0 ? load.total_mass_kg / m1_kg : 0.0;
+    return load;
+}
+
+std::string basis_hash_key(const CaseConfig& config, const OfflineOptions& options) {
+    std::ostringstream key;
+    key << "format=pdamp-basis-" << basis_file_version << "\n";
+    key << "algorithm=" << basis_algorithm_version << "\n";
+    key << "plate.length=" << hex_real(config.plate.length) << "\n";
+    key << "plate.width=" << hex_real(config.plate.width) << "\n";
+    key << "plate.thickness=" << hex_real(config.plate.thickness) << "\n";
+    const ElasticMaterial material = plate_material(config);
+    key << "plate.density=" << hex_real(material.density) << "\n";
+    key << "plate.youngs_modulus=" << hex_real(material.youngs_modulus) << "\n";
+    key << "plate.poisson_ratio=" << hex_real(material.poisson_ratio) << "\n";
+    if (config.mesh.source == MeshSource::gmsh) {
+        std::ifstream file(config.mesh.file, std::ios::binary);
+        if (!file) {
+            throw InputError(config.location_of("mesh.file"), "mesh.file",
+                             "cannot read '" + config.mesh.file.string() + "'");
+        }
+        const std::string bytes{std::istreambuf_iterator<char>(file),
+                                std::istreambuf_iterator<char>()};
+        key << "mesh.source=gmsh\nmesh.file_fnv1a64=" << hash_hex(fnv1a64(bytes)) << "\n";
+    } else {
+        key << "mesh.source=structured\nmesh.nx=" << config.mesh.nx
+            << "\nmesh.ny=" << config.mesh.ny << "\nmesh.nz=" << config.mesh.nz
+            << "\nmesh.edge_grading=" << hex_real(options.edge_grading)
+            << "\nmesh.centre_grading=" << hex_real(options.centre_grading) << "\n";
+    }
+    if (config.container) {
+        const ContainerConfig& c = *config.container;
+        key << "container.shape=" << (c.shape == ContainerShape::box ? "box" : "cylinder") << "\n";
+        key << "container.inner_length=" << hex_real(c.inner_length) << "\n";
+        key << "container.inner_width=" << hex_real(c.inner_width) << "\n";
+        key << "container.inner_diameter=" << hex_real(c.inner_diameter) << "\n";
+        key << "container.inner_height=" << hex_real(c.inner_height) << "\n";
+        key << "container.wall_thickness=" << hex_real(c.wall_thickness) << "\n";
+        key << "container.mass=" << hex_real(c.mass) << "\n";
+    } else {
+        key << "container=none\n";
+    }
+    key << "modes.count=" << config.modes.count << "\n";
+    key << "modes.shift=" << hex_real(config.modes.shift.value_or(default_modal_shift)) << "\n";
+    const EigenOptions& e = options.eigen;
+    key << "eigen.extra=" << e.extra << "\neigen.ncv_factor=" << hex_real(e.ncv_factor)
+        << "\neigen.tolerance=" << hex_real(e.arpack_tolerance) << "\neigen.seed=" << e.seed
+        << "\n";
+    key << "impactor.x=" << hex_real(config.impactor.x) << "\n";
+    key << "impactor.y=" << hex_real(config.impactor.y) << "\n";
+    key << "impactor.diameter=" << hex_real(config.impactor.diameter) << "\n";
+    key << "sensor=top:0x0p+0,0x0p+0\n";
+    key << "full_modes=" << (options.full_modes_in_basis ? 1 : 0) << "\n";
+    return key.str();
+}
+
+OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& options) {
+    const auto start_total = Clock::now();
+    OfflineResult result;
+    result.basis.hash_key = basis_hash_key(config, options);
+    result.basis.content_hash = fnv1a64(result.basis.hash_key);
+
+    auto start = Clock::now();
+    result.mesh = make_mesh(config, options);
+    result.material = plate_material(config);
+    result.dofs = DofMap(result.mesh.node_count(), result.mesh.node_set("clamped"));
+    result.timings.mesh_s = seconds_since(start);
+    say(options, "mesh: " + std::to_string(result.mesh.node_count()) + " nodes, " +
+                     std::to_string(result.mesh.element_count()) + " TET10 elements, " +
+                     std::to_string(result.dofs.free_dof_count()) + " free DOFs");
+
+    start = Clock::now();
+    PlateMatrices km = assemble_stiffness_and_mass(result.mesh, result.material, result.dofs);
+    const PlateInterface io = make_plate_interface(result.mesh, result.dofs, config);
+    if (io.container) {
+        km.mass = add_rigid_body_mass(
+            km.mass, io.container->operator_matrix,
+            rigid_body_mass_matrix(*io.container_body, io.container->reference_point));
+    }
+    km.stiffness.makeCompressed();
+    km.mass.makeCompressed();
+    result.timings.assembly_s = seconds_since(start);
+    say(options, "assembled K and M (" + std::to_string(km.stiffness.nonZeros()) + " non-zeros)");
+
+    EigenOptions eigen_options = options.eigen;
+    eigen_options.count = config.modes.count;
+    eigen_options.shift = config.modes.shift.value_or(default_modal_shift);
+    start = Clock::now();
+    const ShiftInvertOperator op(km.stiffness, km.mass, *eigen_options.shift,
+                                 eigen_options.ordering);
+    result.timings.factorise_s = seconds_since(start);
+    result.blas = loaded_blas();
+    const CholeskyStats& chol = op.factor_stats();
+    say(options, "factorised K - sigma M: " + chol.ordering +
+                     " ordering, nnz(L) = " + std::to_string(chol.nnz_factor) + ", " +
+                     std::to_string(chol.analyse_s) + " s ordering + " +
+                     std::to_string(chol.factorise_s) + " s numeric; BLAS: " + result.blas);
+
+    start = Clock::now();
+    result.eigen = solve_lowest_modes(op, km.stiffness, km.mass, eigen_options);
+    result.timings.iterate_s = seconds_since(start);
+    say(options, std::to_string(result.eigen.converged) + " Ritz pairs converged in " +
+                     std::to_string(result.eigen.iterations) + " restarts, " +
+                     std::to_string(result.eigen.operator_applications) + " operator applications");
+
+    // k1: a unit vertical force spread over the patch, its mean vertical deflection read back
+    // through the same operator (rigid-fit translation of the container patch, or the impact
+    // patch's mean), so it is the patch's stiffness, not a node's (DESIGN.md, "Known traps").
+    start = Clock::now();
+    const SpMat& load_patch =
+        io.container ? io.container->operator_matrix : io.impact.operator_matrix;
+    VecX unit(load_patch.rows());
+    unit.setZero();
+    unit(2) = 1.0;
+    const VecX force = load_patch.transpose() * unit;
+    VecX u;
+    try {
+        u = op.solve_unshifted(force);
+    } catch (const RunError&) {
+        SparseCholesky direct(eigen_options.ordering);
+        direct.compute(km.stiffness);
+        u = direct.solve(force);
+    }
+    const Real deflection = (load_patch * u)(2);
+    if (!(deflection > 0.0)) {
+        throw RunError("offline stage: the static deflection under the unit patch load is " +
+                       std::to_string(deflection) + " m; K is not a stable plate");
+    }
+    result.timings.static_s = seconds_since(start);
+
+    ModalBasis& basis = result.basis;
+    basis.eigenvalues = result.eigen.eigenvalues;
+    basis.frequencies_hz = result.eigen.frequencies_hz();
+    basis.shift = result.eigen.shift;
+    basis.k1_n_per_m = 1.0 / deflection;
+    const Real w1 = 2.0 * pi * basis.frequencies_hz(0);
+    basis.m1_kg = basis.k1_n_per_m / (w1 * w1);
+    if (io.container) {
+        basis.container = io.container->operator_matrix * result.eigen.modes;
+    }
+    basis.impact = io.impact.operator_matrix * result.eigen.modes;
+    basis.sensor = io.sensor * result.eigen.modes;
+    basis.modal_mass_center_kg = basis.sensor.row(2).transpose().array().square().inverse();
+    if (options.full_modes_in_basis) {
+        basis.full = result.eigen.modes;
+    }
+    Real volume = 0.0;
+    for (Index e = 0; e < result.mesh.element_count(); ++e) {
+        volume += vertex_volume(result.mesh.element_coordinates(e));
+    }
+    basis.plate_mass_kg = result.material.density * volume;
+    basis.container_mass_kg = config.container ? config.container->mass : 0.0;
+    basis.nodes = result.mesh.node_count();
+    basis.dofs = result.dofs.free_dof_count();
+    basis.elements = result.mesh.element_count();
+    result.particles = particle_load(config.particles, config.materials, basis.m1_kg);
+    result.timings.total_s = seconds_since(start_total);
+    return result;
+}
+
+std::filesystem::path basis_cache_dir() {
+    if (const char* dir = std::getenv("PDAMP_CACHE_DIR"); dir != nullptr && *dir != '\0') {
+        return dir;
+    }
+    return std::filesystem::path("results") / ".cache";
+}
+
+std::filesystem::path basis_cache_path(std::uint64_t content_hash) {
+    return basis_cache_dir() / ("basis-" + hash_hex(content_hash) + ".bin");
+}
+
+CachedBasis load_or_compute_basis(const CaseConfig& config, const OfflineOptions& options) {
+    CachedBasis cached;
+    const std::uint64_t hash = fnv1a64(basis_hash_key(config, options));
+    cached.path = basis_cache_path(hash);
+    BasisReadResult read = read_basis_file(cached.path, hash);
+    if (read.status == BasisStatus::ok) {
+        cached.basis = std::move(*read.basis);
+        cached.from_cache = true;
+        return cached;
+    }
+    cached.reason = read.reason;
+    say(options, "basis cache: " + read.reason + "; computing the modes");
+    cached.basis = compute_modes(config, options).basis;
+    write_basis_file(cached.path, cached.basis);
+    return cached;
+}
+
+}  // namespace pdamp

@@ -3,3 +3,6 @@ pdamp_add_module(dem
             particles.cpp neighbour_list.cpp container.cpp fill.cpp world.cpp settle.cpp
     PUBLIC_DEPS pdamp::core pdamp::config
     PRIVATE_DEPS fmt::fmt)
+# The DEM contact loops: sqrt without errno lets the compiler share the law's repeated
+# sqrt(d) and drop the ones whose results the loop does not use (no pdamp code reads errno).
+set_source_files_properties(world.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -8,7 +8,31 @@
 #include "pdamp/dem/fill.hpp"
 #include "pdamp/dem/hertz.hpp"
 
+// The contact loops call contact_force() (inline, in contact_law.hpp) once per contact; GCC
+// declines to inline it for its size, and the call plus the lost common subexpressions (the
+// law takes sqrt(d) several times) cost about half the loop. `flatten` inlines it into the loop.
+#if defined(__GNUC__)
+#define PDAMP_FLATTEN __attribute__((flatten))
+#else
+#define PDAMP_FLATTEN
+#endif
+
 namespace pdamp {
+namespace {
+
+/// The quick test of the wall loop: most particles of a bed touch no wall.
+inline bool clear_of_walls(const ContainerGeometry& g, const Vec3& c, Real r) {
+    if (std::abs(c.z()) >= 0.5 * g.height - r) {
+        return false;
+    }
+    if (g.shape == ContainerShape::box) {
+        return std::abs(c.x()) < 0.5 * g.length - r && std::abs(c.y()) < 0.5 * g.width - r;
+    }
+    const Real reach = 0.5 * g.diameter - r;
+    return c.x() * c.x() + c.y() * c.y() < reach * reach;
+}
+
+}  // namespace
 
 Real EnergyLedger::relative_residual() const {
     const Real scale = std::abs(dissipated()) + kinetic() + std::abs(elastic) +
@@ -118,12 +142,13 @@ void DemWorld::sync_sizes() {
     const auto features = static_cast<std::size_t>(m_container.feature_count());
     m_wall_history.resize(n * features);
     m_wall_mask.resize(n, 0);
-    if (m_options.skin <= 0.0 && !m_particles.empty()) {
+    if (m_options.skin <= 0.0 && !m_particles.empty() && n != m_sized_for) {
         const Real skin = 0.2 * m_particles.max_radius();
         if (skin != m_neighbours.skin()) {
             m_neighbours.set_skin(skin);
         }
     }
+    m_sized_for = n;
 }
 
 void DemWorld::update_neighbours() {
@@ -146,7 +171,7 @@ void DemWorld::update_neighbours() {
     m_pair_active.swap(m_pair_active_swap);
 }
 
-void DemWorld::pair_forces(Real dt) {
+PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
     const auto pairs = m_neighbours.pairs();
     const NeighbourPair* pair = pairs.data();
     const std::size_t count = pairs.size();
@@ -205,7 +230,7 @@ void DemWorld::pair_forces(Real dt) {
     m_pair_contacts = contacts;
 }
 
-void DemWorld::wall_forces(Real dt) {
+PDAMP_FLATTEN void DemWorld::wall_forces(Real dt) {
     const Index n = m_particles.size();
     const int features = m_container.feature_count();
     const RigidMotion& motion = m_container_motion;
@@ -218,11 +243,12 @@ void DemWorld::wall_forces(Real dt) {
     for (Index k = 0; k < n; ++k) {
         const Real r = m_particles.radius[k];
         const Vec3 x = m_particles.position[k];
-        const WallHits hits = wall_contacts(m_container, motion.to_body(x), r);
+        const Vec3 xb = motion.to_body(x);
         const std::uint8_t old_mask = m_wall_mask[k];
-        if (hits.count == 0 && old_mask == 0) {
+        if (old_mask == 0 && clear_of_walls(m_container, xb, r)) {
             continue;
         }
+        const WallHits hits = wall_contacts(m_container, xb, r);
         std::uint8_t new_mask = 0;
         ContactHistory* history = &m_wall_history[static_cast<std::size_t>(k * features)];
         const ContactParameters& p = m_wall_params[static_cast<std::size_t>(m_species_of[k])];

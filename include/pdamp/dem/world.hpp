@@ -195,7 +195,8 @@ class DemWorld {
     Index m_wall_contacts = 0;
     Real m_max_wall_overlap_ratio = 0.0;
 
-    EnergyLedger m_flows;  // the cumulative terms and `initial`
+    std::size_t m_sized_for = 0;  // particle count the per-particle arrays were sized for
+    EnergyLedger m_flows;         // the cumulative terms and `initial`
     bool m_forces_valid = false;
     bool m_ledger_started = false;
     Real m_time = 0.0;

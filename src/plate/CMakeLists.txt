@@ -1,0 +1,3 @@
+pdamp_add_module(plate
+    SOURCES rigid_plate.cpp
+    PUBLIC_DEPS pdamp::dem)

@@ -1,0 +1,82 @@
+// Speed of the DEM step on settled beds (issue 4): particle-steps per second for 150, 2 000 and
+// 20 000 steel spheres of 4 mm resting under gravity in an aluminium box, dt = 1e-6 s, one
+// thread. Each bed is filled (two close-packed layers, a cavity 8.5 mm high as in the study,
+// the floor square sized for the count) and settled once, outside the timing; the timed loop
+// then steps the resting bed.
+//
+//     bench_dem --benchmark_counters_tabular=true
+//
+// Counters: particle_steps/s (the target figure), contacts/particle (particle-particle
+// contacts counted at both ends, plus wall contacts, per particle), rebuilds (neighbour-list
+// builds during the timed steps).
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "pdamp/config/load.hpp"
+#include "pdamp/dem/fill.hpp"
+#include "pdamp/dem/settle.hpp"
+#include "pdamp/dem/world.hpp"
+
+namespace pdamp {
+namespace {
+
+constexpr Real radius = 0.002;
+constexpr Real height = 0.0085;
+
+std::unique_ptr<DemWorld> settled_bed(Index count) {
+    // The smallest square floor (1 mm steps) whose two layers hold the count at 90 %.
+    Real side = 0.01;
+    while (static_cast<Real>(fill_capacity(ContainerGeometry::box(side, side, height), radius)) *
+               0.9 <
+           static_cast<Real>(count)) {
+        side += 0.001;
+    }
+    auto world = std::make_unique<DemWorld>(
+        load_materials(PDAMP_SOURCE_DIR "/configs/materials.toml"),
+        ContainerGeometry::box(side, side, height), "aluminium");
+    world->fill(count, radius, "steel", 1);
+    const SettleResult r = settle(*world, {.dt = 1e-6, .max_time = 0.02, .min_time = 0.01});
+    (void)r;
+    return world;
+}
+
+DemWorld& bed(Index count) {
+    static std::map<Index, std::unique_ptr<DemWorld>> beds;
+    auto& slot = beds[count];
+    if (!slot) {
+        slot = settled_bed(count);
+    }
+    return *slot;
+}
+
+void BM_SettledBed(benchmark::State& state) {
+    const Index count = state.range(0);
+    DemWorld& world = bed(count);
+    const Index builds_before = world.neighbours().builds();
+    Index steps = 0;
+    for (auto _ : state) {
+        world.step(1e-6);
+        ++steps;
+    }
+    const auto n = static_cast<Real>(count);
+    state.counters["particle_steps/s"] =
+        benchmark::Counter(n * static_cast<Real>(steps), benchmark::Counter::kIsRate);
+    state.counters["contacts/particle"] =
+        (2.0 * static_cast<Real>(world.pair_contacts()) +
+         static_cast<Real>(world.wall_contacts_now())) /
+        n;
+    state.counters["pairs/particle"] = static_cast<Real>(world.neighbours().pairs().size()) / n;
+    state.counters["kinetic_ratio"] = kinetic_ratio(world);
+    state.counters["rebuilds"] = static_cast<Real>(world.neighbours().builds() - builds_before);
+}
+
+BENCHMARK(BM_SettledBed)->Arg(150)->Arg(2000)->Arg(20000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace pdamp
+
+BENCHMARK_MAIN();

@@ -1,0 +1,235 @@
+#include <cmath>
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "pdamp/core/constants.hpp"
+#include "pdamp/dem/fill.hpp"
+#include "pdamp/dem/random.hpp"
+#include "pdamp/dem/settle.hpp"
+#include "pdamp/dem/world.hpp"
+
+namespace pdamp {
+namespace {
+
+/// Steel spheres and an aluminium container, with the pair properties given.
+MaterialTable materials(Real restitution, Real mu_s, Real mu_k) {
+    MaterialTable t;
+    t.add_material({"steel", 7850.0, 210e9, 0.30});
+    t.add_material({"aluminium", 2700.0, 70e9, 0.33});
+    t.add_material({"acrylic", 1190.0, 3.2e9, 0.35});
+    for (const char* other : {"steel", "aluminium", "acrylic"}) {
+        t.set_restitution("steel", other, restitution);
+        t.set_friction_static("steel", other, mu_s);
+        t.set_friction_kinetic("steel", other, mu_k);
+    }
+    return t;
+}
+
+constexpr Real radius = 0.002;
+
+TEST(DemWorld, SettledBedRestsOnTheFloorAndTheWrenchCarriesItsWeight) {
+    // mu_k = mu_s: with mu_k < mu_s the contact law keeps a bed from coming fully to rest (see
+    // the note in the DEM report); this test is about the walls and the wrench.
+    const ContainerGeometry box = ContainerGeometry::box(0.02, 0.02, 0.0085);
+    DemWorld world(materials(0.5, 0.3, 0.3), box, "aluminium");
+    world.fill(fill_capacity(box, radius), radius, "steel", 3);
+    const SettleResult r = settle(world, {.dt = 2e-6, .max_time = 0.3, .min_time = 0.02});
+    EXPECT_TRUE(r.at_rest) << "kinetic ratio " << r.kinetic_ratio;
+    const Particles& p = world.particles();
+    Real weight = 0.0;
+    Vec3 gravity_moment = Vec3::Zero();
+    for (Index k = 0; k < p.size(); ++k) {
+        weight += p.mass[k] * standard_gravity;
+        gravity_moment += p.position[k].cross(p.mass[k] * world.options().gravity);
+        EXPECT_TRUE(world.container().contains(p.position[k], 0.97 * radius)) << k;
+    }
+    // At rest the walls carry the bed: the reaction on the container is its weight, and its
+    // moment about the container origin is that of the weights.
+    // Averaged over 10 ms: the resting bed still vibrates a little about its equilibrium.
+    Wrench w;
+    for (int s = 0; s < 5000; ++s) {
+        world.step(2e-6);
+        w.force += world.container_wrench().force / 5000.0;
+        w.moment += world.container_wrench().moment / 5000.0;
+    }
+    EXPECT_NEAR(w.force.z() / -weight, 1.0, 1e-3);
+    EXPECT_NEAR(w.force.x() / weight, 0.0, 1e-3);
+    EXPECT_NEAR(w.force.y() / weight, 0.0, 1e-3);
+    EXPECT_NEAR((w.moment - gravity_moment).norm() / (weight * 0.01), 0.0, 2e-3);
+    // Two layers of 20: all of the lower one touch the floor.
+    EXPECT_GT(world.wall_contacts_now(), 20);
+    const Real per_particle = 2.0 * static_cast<Real>(world.pair_contacts()) / 40.0;
+    EXPECT_GT(per_particle, 1.0);
+}
+
+/// The ledger's relative residual after 10 ms of a box of colliding, sliding, settling spheres.
+EnergyLedger settling_ledger(Real dt) {
+    DemWorld world(materials(0.7, 0.3, 0.3), ContainerGeometry::box(0.016, 0.016, 0.02),
+                   "aluminium");
+    world.fill(30, radius, "steel", 11);
+    // Kick them so the run has collisions of every kind (sphere-sphere, walls, sliding).
+    Random random(2);
+    for (Index k = 0; k < world.particles().size(); ++k) {
+        world.particles().velocity[k] = 0.3 * random.in_unit_ball();
+        world.particles().angular_velocity[k] = 100.0 * random.in_unit_ball();
+    }
+    world.evaluate_forces();
+    world.reset_energy();
+    const auto steps = static_cast<int>(std::llround(0.01 / dt));
+    for (int s = 0; s < steps; ++s) {
+        world.step(dt);
+    }
+    return world.energy();
+}
+
+TEST(DemWorld, EnergyLedgerClosesToFirstOrderInASettlingRun) {
+    const EnergyLedger coarse = settling_ledger(2e-7);  // ~80 steps a contact at 0.3 m/s
+    const EnergyLedger fine = settling_ledger(1e-7);
+    EXPECT_GT(coarse.normal_damping, 0.0);
+    EXPECT_GT(coarse.tangential_damping, 0.0);
+    EXPECT_GT(coarse.friction, 0.0);
+    EXPECT_GT(coarse.dissipated(), 0.3 * (coarse.initial - coarse.potential));
+    // The contact law books each step's dissipation with the end-of-step force (a rectangle
+    // rule) where velocity Verlet's work is the trapezoid, so the residual is first order in dt:
+    // measured 6e-3 and 3e-3 (the 1e-4 would need the trapezoid booking, see report).
+    EXPECT_LT(coarse.relative_residual(), 1e-2);
+    const Real ratio = coarse.relative_residual() / fine.relative_residual();
+    EXPECT_GT(ratio, 1.7);
+    EXPECT_LT(ratio, 2.4);
+}
+
+/// Largest |E(t) - E(0)| over E(0) for an elastic, frictionless gas of spheres in a box
+/// without gravity, over a fixed time.
+Real elastic_energy_error(Real dt) {
+    DemWorld world(materials(1.0, 0.0, 0.0), ContainerGeometry::box(0.014, 0.014, 0.014),
+                   "aluminium", {.gravity = Vec3::Zero()});
+    world.fill(20, radius, "steel", 5);
+    Random random(8);
+    for (Index k = 0; k < world.particles().size(); ++k) {
+        world.particles().velocity[k] = 1.0 * random.in_unit_ball();
+    }
+    world.evaluate_forces();
+    world.reset_energy();
+    const Real e0 = world.energy().mechanical();
+    const auto steps = static_cast<int>(std::llround(2e-3 / dt));
+    Real worst = 0.0;
+    for (int s = 0; s < steps; ++s) {
+        world.step(dt);
+        if (s % 4 == 3) {
+            worst = std::max(worst, std::abs(world.energy().mechanical() - e0));
+        }
+    }
+    const EnergyLedger e = world.energy();
+    EXPECT_EQ(e.friction, 0.0);
+    EXPECT_NEAR(e.normal_damping, 0.0, 1e-20);
+    return worst / e0;
+}
+
+TEST(DemWorld, ElasticFrictionlessRunConservesEnergyToSecondOrder) {
+    const Real coarse = elastic_energy_error(4e-7);
+    const Real fine = elastic_energy_error(2e-7);
+    EXPECT_LT(coarse, 1e-3);
+    const Real ratio = coarse / fine;
+    EXPECT_GT(ratio, 3.0) << coarse << " " << fine;
+    EXPECT_LT(ratio, 5.5) << coarse << " " << fine;
+}
+
+TEST(DemWorld, SameSeedGivesBitIdenticalTrajectories) {
+    auto run = [](std::uint64_t seed) {
+        const ContainerGeometry cylinder = ContainerGeometry::cylinder(0.02, 0.0085);
+        DemWorld world(materials(0.8, 0.3, 0.25), cylinder, "aluminium");
+        world.fill(fill_capacity(cylinder, radius) - 3, radius, "steel", seed);
+        RigidMotion m;
+        for (int s = 0; s < 4000; ++s) {
+            const Real t = (s + 1) * 2e-6;
+            m.position = Vec3(2e-4 * std::sin(900.0 * t), 0.0, 3e-4 * std::sin(1300.0 * t));
+            m.velocity = Vec3(0.18 * std::cos(900.0 * t), 0.0, 0.39 * std::cos(1300.0 * t));
+            m.angular_velocity = Vec3(0.0, 2.0 * std::cos(700.0 * t), 0.0);
+            m.rotation = rotation_from_vector(Vec3(0.0, 2.0 / 700.0 * std::sin(700.0 * t), 0.0));
+            world.set_container_motion(m);
+            world.step(2e-6);
+        }
+        return world;
+    };
+    const DemWorld a = run(9);
+    const DemWorld b = run(9);
+    const DemWorld c = run(10);
+    auto same = [](const std::vector<Vec3>& x, const std::vector<Vec3>& y) {
+        return x.size() == y.size() &&
+               std::memcmp(x.data(), y.data(), x.size() * sizeof(Vec3)) == 0;
+    };
+    const Particles& pa = a.particles();
+    const Particles& pb = b.particles();
+    EXPECT_TRUE(same(pa.position, pb.position));
+    EXPECT_TRUE(same(pa.velocity, pb.velocity));
+    EXPECT_TRUE(same(pa.angular_velocity, pb.angular_velocity));
+    EXPECT_TRUE(same(pa.force, pb.force));
+    EXPECT_TRUE(same(pa.torque, pb.torque));
+    EXPECT_EQ(std::memcmp(&a.container_wrench(), &b.container_wrench(), sizeof(Wrench)), 0);
+    EXPECT_EQ(a.energy().friction, b.energy().friction);
+    EXPECT_FALSE(same(pa.position, c.particles().position));
+}
+
+/// Shakes a full box along all three axes and about two, at up to ~40 g.
+TEST(DemWorld, HardShakingLosesNoParticle) {
+    const ContainerGeometry box = ContainerGeometry::box(0.024, 0.024, 0.0085);
+    DemWorld world(materials(0.9, 0.3, 0.25), box, "aluminium");
+    world.fill(fill_capacity(box, radius), radius, "steel", 4);
+    const Real dt = 1e-6;
+    RigidMotion m;
+    Real worst = 0.0;
+    const Vec3 amp(2e-3, 1.5e-3, 1e-3);                       // m
+    const Vec3 omega(2 * pi * 25, 2 * pi * 31, 2 * pi * 37);  // rad/s: 5, 5.7, 5.5 * 9.8 g
+    const Real tilt = 0.05;                                   // rad
+    for (int s = 0; s < 40000; ++s) {
+        const Real t = (s + 1) * dt;
+        for (int a = 0; a < 3; ++a) {
+            m.position[a] = amp[a] * std::sin(omega[a] * t);
+            m.velocity[a] = amp[a] * omega[a] * std::cos(omega[a] * t);
+        }
+        const Vec3 theta(tilt * std::sin(2 * pi * 20 * t), tilt * std::sin(2 * pi * 23 * t), 0);
+        m.rotation = rotation_from_vector(theta);
+        m.angular_velocity = Vec3(tilt * 2 * pi * 20 * std::cos(2 * pi * 20 * t),
+                                  tilt * 2 * pi * 23 * std::cos(2 * pi * 23 * t), 0.0);
+        world.set_container_motion(m);
+        world.step(dt);
+        worst = std::max(worst, world.max_wall_overlap_ratio());
+    }
+    // Peak accelerations amp omega^2: 49, 57, 54 m/s^2 plus the tilt's.
+    Index escaped = 0;
+    for (Index k = 0; k < world.particles().size(); ++k) {
+        escaped += box.contains(m.to_body(world.particles().position[k]), 0.0) ? 0 : 1;
+    }
+    EXPECT_EQ(escaped, 0);
+    EXPECT_LT(worst, 0.03);
+    EXPECT_GT(worst, 0.0);
+}
+
+TEST(DemWorld, ImpactorReboundsFromTheRigidPlateWithThePairsRestitution) {
+    const Real e = 0.8;
+    DemWorld world(materials(e, 0.4, 0.4), ContainerGeometry::box(0.02, 0.02, 0.01), "aluminium",
+                   {.gravity = Vec3::Zero()});
+    const Real r = 0.00635;
+    const Real v = 4.41;
+    world.set_impactor(r, "steel", "acrylic", Vec3(0.0, 0.0, 0.0025 + r + 1e-6),
+                       Vec3(0.0, 0.0, -v));
+    world.set_plate_surface(Vec3(0.0, 0.0, 0.0025), Vec3::Zero());
+    const Real dt = 5e-8;
+    Vec3 impulse = Vec3::Zero();
+    Real peak = 0.0;
+    for (int s = 0; s < 40000; ++s) {
+        world.step(dt);
+        impulse += dt * world.plate_force();
+        peak = std::max(peak, -world.plate_force().z());
+    }
+    const Impactor& imp = *world.impactor();
+    EXPECT_GT(imp.velocity.z(), 0.0);
+    EXPECT_NEAR(imp.velocity.z() / v, e, 0.005 * e);
+    // The plate took the opposite of the ball's momentum change (to the step's rectangle sum).
+    EXPECT_NEAR(impulse.z(), -imp.mass * (imp.velocity.z() + v), 1e-3 * imp.mass * v);
+    EXPECT_GT(peak, 100.0);
+}
+
+}  // namespace
+}  // namespace pdamp

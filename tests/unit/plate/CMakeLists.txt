@@ -1,0 +1,3 @@
+pdamp_add_test(test_plate
+    SOURCES test_rigid_plate.cpp
+    DEPS pdamp::plate)

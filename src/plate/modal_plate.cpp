@@ -1,0 +1,170 @@
+#include "pdamp/plate/modal_plate.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "pdamp/core/error.hpp"
+
+namespace pdamp {
+
+RayleighDamping RayleighDamping::from_ratios(Real omega1, Real zeta1, Real omega2, Real zeta2) {
+    if (!(omega1 > 0.0 && omega2 > 0.0) || omega1 == omega2) {
+        throw InputError(
+            "Rayleigh damping from two ratios needs two distinct positive "
+            "frequencies");
+    }
+    // Solve [1/(2 w1)  w1/2; 1/(2 w2)  w2/2] (alpha, beta) = (zeta1, zeta2).
+    const Real determinant = (omega2 / omega1 - omega1 / omega2) / 4.0;
+    return {(zeta1 * omega2 / 2.0 - zeta2 * omega1 / 2.0) / determinant,
+            (zeta2 / (2.0 * omega1) - zeta1 / (2.0 * omega2)) / determinant};
+}
+
+ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
+                       const ModalPlateGeometry& geometry)
+    : m_geometry(geometry) {
+    const Index n = basis.mode_count();
+    if (n == 0) {
+        throw RunError("modal plate: the basis has no modes");
+    }
+    if (basis.impact.cols() != n || basis.sensor.cols() != n || basis.impact.rows() != 3 ||
+        basis.sensor.rows() != 3 ||
+        (basis.container.size() > 0 &&
+         (basis.container.rows() != 6 || basis.container.cols() != n))) {
+        throw RunError("modal plate: the basis's coupling blocks do not match its " +
+                       std::to_string(n) + " modes");
+    }
+    m_container = basis.container.size() > 0 ? basis.container : MatX::Zero(6, n);
+    m_impact = basis.impact;
+    m_sensor_z = basis.sensor.row(2).transpose();
+    m_omega2 = basis.eigenvalues;
+    m_zeta.resize(n);
+    for (Index i = 0; i < n; ++i) {
+        if (!(m_omega2(i) > 0.0)) {
+            throw RunError("modal plate: mode " + std::to_string(i + 1) +
+                           " has a non-positive eigenvalue " + std::to_string(m_omega2(i)) +
+                           " (the plate is not fully clamped)");
+        }
+        m_zeta(i) = damping.ratio(std::sqrt(m_omega2(i)));
+        if (!(m_zeta(i) >= 0.0)) {
+            throw InputError("modal plate: Rayleigh damping gives mode " + std::to_string(i + 1) +
+                             " a negative damping ratio " + std::to_string(m_zeta(i)));
+        }
+    }
+    m_q = VecX::Zero(n);
+    m_qdot = VecX::Zero(n);
+    update_kinematics();
+}
+
+void ModalPlate::prepare_propagator(Real dt) {
+    const Index n = mode_count();
+    m_e11.resize(n);
+    m_e12.resize(n);
+    m_e21.resize(n);
+    m_e22.resize(n);
+    for (Index i = 0; i < n; ++i) {
+        const Real omega = std::sqrt(m_omega2(i));
+        const Real zeta = m_zeta(i);
+        const Real decay = std::exp(-zeta * omega * dt);
+        // exp(A dt) = e^{-zeta w dt} [C + zeta w S, S; -w^2 S, C - zeta w S] with C, S the
+        // cos/sin (under-damped), cosh/sinh (over-damped) pair over the (pseudo-)frequency:
+        // C = cos(w_d dt), S = sin(w_d dt) / w_d; at critical damping C = 1, S = dt.
+        Real c = 1.0, s = dt;
+        const Real detuning = 1.0 - zeta * zeta;
+        if (std::abs(detuning) > 1e-10) {
+            const Real omega_d = omega * std::sqrt(std::abs(detuning));
+            if (detuning > 0.0) {
+                c = std::cos(omega_d * dt);
+                s = std::sin(omega_d * dt) / omega_d;
+            } else {
+                c = std::cosh(omega_d * dt);
+                s = std::sinh(omega_d * dt) / omega_d;
+            }
+        }
+        m_e11(i) = decay * (c + zeta * omega * s);
+        m_e12(i) = decay * s;
+        m_e21(i) = -decay * m_omega2(i) * s;
+        m_e22(i) = decay * (c - zeta * omega * s);
+    }
+    m_dt = dt;
+}
+
+VecX ModalPlate::generalised_forces(const PlateLoads& loads) const {
+    // The basis gives (t, theta) at the patch point c; the DEM's moment is about the container
+    // origin o, so the moment about c is M_o + (o - c) x F.
+    const Vec3 arm = m_kinematics.container.position - m_geometry.container_patch_point -
+                     Vec3(m_container.topRows<3>() * m_q);
+    Vec6 wrench;
+    wrench.head<3>() = loads.container.force;
+    wrench.tail<3>() = loads.container.moment + arm.cross(loads.container.force);
+    return m_container.transpose() * wrench + m_impact.transpose() * loads.impact_force;
+}
+
+void ModalPlate::advance(const PlateLoads& loads, Real dt) {
+    if (!(dt > 0.0)) {
+        throw RunError("modal plate: time step " + std::to_string(dt) + " is not positive");
+    }
+    if (dt != m_dt) {
+        prepare_propagator(dt);
+    }
+    const VecX force = generalised_forces(loads);
+    Real dissipated = 0.0, work = 0.0;
+    for (Index i = 0; i < mode_count(); ++i) {
+        const Real q_static = force(i) / m_omega2(i);
+        const Real x = m_q(i) - q_static;
+        const Real v = m_qdot(i);
+        const Real x_next = m_e11(i) * x + m_e12(i) * v;
+        const Real v_next = m_e21(i) * x + m_e22(i) * v;
+        const Real two_zeta_omega = 2.0 * m_zeta(i) * std::sqrt(m_omega2(i));
+        // Rayleigh dissipation, trapezoidal in time (relative error ~ (w dt)^2 / 12).
+        dissipated += two_zeta_omega * 0.5 * (v * v + v_next * v_next) * dt;
+        // The work of a force held over the step is exact: f (q_{n+1} - q_n).
+        work += force(i) * (x_next - x);
+        m_q(i) = x_next + q_static;
+        m_qdot(i) = v_next;
+    }
+    m_energy.dissipated_rayleigh += dissipated;
+    m_energy.input_work += work;
+    m_time += dt;
+    update_kinematics();
+}
+
+void ModalPlate::set_static_state(const PlateLoads& loads) {
+    // The load's generalised forces depend on where the container is (the moment arm), which
+    // the static deflection moves: a second pass settles it to the plate's small-rotation
+    // accuracy.
+    for (int pass = 0; pass < 2; ++pass) {
+        m_q = generalised_forces(loads).cwiseQuotient(m_omega2);
+        m_qdot.setZero();
+        update_kinematics();
+    }
+    m_energy = {};
+    m_energy.strain = 0.5 * m_q.dot(m_omega2.cwiseProduct(m_q));
+}
+
+void ModalPlate::update_kinematics() {
+    const Vec6 displacement = m_container * m_q;
+    const Vec6 velocity = m_container * m_qdot;
+    const Vec3 theta = displacement.tail<3>();
+    const Vec3 omega = velocity.tail<3>();
+    RigidMotion& container = m_kinematics.container;
+    container.rotation = rotation_from_vector(theta);
+    const Vec3 patch_point = m_geometry.container_patch_point + displacement.head<3>();
+    const Vec3 arm =
+        container.rotation * (m_geometry.container_origin - m_geometry.container_patch_point);
+    container.position = patch_point + arm;
+    container.velocity = velocity.head<3>() + omega.cross(arm);
+    container.angular_velocity = omega;
+
+    m_kinematics.impact.rest_point = m_geometry.impact_rest_point;
+    m_kinematics.impact.displacement = m_impact * m_q;
+    m_kinematics.impact.velocity = m_impact * m_qdot;
+
+    m_energy.kinetic = 0.5 * m_qdot.squaredNorm();
+    m_energy.strain = 0.5 * m_q.dot(m_omega2.cwiseProduct(m_q));
+}
+
+PlateSensors ModalPlate::sensors() const {
+    return {m_sensor_z.dot(m_q), m_sensor_z.dot(m_qdot)};
+}
+
+}  // namespace pdamp

@@ -1,0 +1,175 @@
+// The modal plate's propagator against the analytic response of damped oscillators, its
+// energy ledger, its preload and the rigid motion of its coupling points.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "pdamp/core/constants.hpp"
+#include "pdamp/core/error.hpp"
+#include "pdamp/plate/modal_plate.hpp"
+
+namespace pdamp {
+namespace {
+
+/// A basis of independent modes, each moving the impact patch and the sensor vertically by
+/// its unit coordinate, and the container patch by the given 6-vector.
+ModalBasis toy_basis(const std::vector<Real>& frequencies_hz,
+                     const Vec6& container_shape = Vec6::Zero()) {
+    ModalBasis basis;
+    const auto n = static_cast<Index>(frequencies_hz.size());
+    basis.eigenvalues.resize(n);
+    basis.frequencies_hz.resize(n);
+    basis.impact = MatX::Zero(3, n);
+    basis.sensor = MatX::Zero(3, n);
+    basis.container = MatX::Zero(6, n);
+    for (Index i = 0; i < n; ++i) {
+        const Real omega = 2.0 * pi * frequencies_hz[static_cast<std::size_t>(i)];
+        basis.eigenvalues(i) = omega * omega;
+        basis.frequencies_hz(i) = frequencies_hz[static_cast<std::size_t>(i)];
+        basis.impact(2, i) = 1.0;
+        basis.sensor(2, i) = 1.0;
+        basis.container.col(i) = container_shape;
+    }
+    return basis;
+}
+
+PlateLoads impact_load(Real force_z) {
+    PlateLoads loads;
+    loads.impact_force = Vec3(0.0, 0.0, force_z);
+    return loads;
+}
+
+/// Free decay of q'' + 2 zeta w q' + w^2 q = 0 from q(0) = q0, q'(0) = 0.
+Real free_decay(Real q0, Real omega, Real zeta, Real t) {
+    if (zeta == 1.0) {
+        return q0 * std::exp(-omega * t) * (1.0 + omega * t);
+    }
+    if (zeta < 1.0) {
+        const Real omega_d = omega * std::sqrt(1.0 - zeta * zeta);
+        return q0 * std::exp(-zeta * omega * t) *
+               (std::cos(omega_d * t) + zeta * omega / omega_d * std::sin(omega_d * t));
+    }
+    const Real r1 = -omega * (zeta - std::sqrt(zeta * zeta - 1.0));
+    const Real r2 = -omega * (zeta + std::sqrt(zeta * zeta - 1.0));
+    return q0 * (r2 * std::exp(r1 * t) - r1 * std::exp(r2 * t)) / (r2 - r1);
+}
+
+class Propagator : public ::testing::TestWithParam<std::tuple<Real, Real>> {};
+
+TEST_P(Propagator, IsExactForFreeDecayAndStepLoadAtAnyStep) {
+    const auto [zeta, dt] = GetParam();
+    const Real f_hz = 90.0;
+    const Real omega = 2.0 * pi * f_hz;
+    ModalPlate plate(toy_basis({f_hz}), {2.0 * zeta * omega, 0.0}, {});
+    ASSERT_NEAR(plate.damping_ratios()(0), zeta, 1e-14);
+
+    // Released from the static deflection under 1 N: q0 = 1 / w^2.
+    plate.set_static_state(impact_load(1.0));
+    const Real q0 = 1.0 / (omega * omega);
+    EXPECT_NEAR(plate.sensors().center_displacement, q0, 1e-15 * q0);
+    for (int step = 1; step <= 200; ++step) {
+        plate.advance(PlateLoads{}, dt);
+        const Real t = step * dt;
+        ASSERT_NEAR(plate.sensors().center_displacement, free_decay(q0, omega, zeta, t), 1e-11 * q0)
+            << "step " << step;
+    }
+
+    // A step load from rest: q = (f / w^2) (1 - free decay of unit amplitude).
+    ModalPlate loaded(toy_basis({f_hz}), {2.0 * zeta * omega, 0.0}, {});
+    for (int step = 1; step <= 200; ++step) {
+        loaded.advance(impact_load(1.0), dt);
+        const Real t = step * dt;
+        ASSERT_NEAR(loaded.sensors().center_displacement, q0 - free_decay(q0, omega, zeta, t),
+                    1e-11 * q0);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(UnderCriticalOverDamped, Propagator,
+                         ::testing::Combine(::testing::Values(0.0, 0.02, 0.7, 1.0, 2.5),
+                                            ::testing::Values(1e-6, 1e-4, 3e-3)));
+
+TEST(ModalPlate, EnergyLedgerBalancesUnderAnArbitraryLoad) {
+    ModalPlate plate(toy_basis({90.0, 210.0, 1500.0, 7000.0}), {2.0, 2e-6}, {});
+    const Real dt = 1e-6;
+    for (int step = 0; step < 20000; ++step) {
+        const Real t = step * dt;
+        plate.advance(impact_load(std::sin(2.0 * pi * 300.0 * t) + (t < 2e-4 ? 50.0 : 0.0)), dt);
+    }
+    const PlateEnergy e = plate.energy();
+    EXPECT_GT(e.dissipated_rayleigh, 0.0);
+    EXPECT_NEAR(e.input_work, e.kinetic + e.strain + e.dissipated_rayleigh, 1e-5 * e.input_work);
+}
+
+TEST(ModalPlate, PreloadedPlateStaysAtRestUnderItsPreload) {
+    ModalPlate plate(toy_basis({90.0, 300.0}, (Vec6() << 0, 0, 1, 0.5, 0, 0).finished()),
+                     {1.0, 1e-6}, {Vec3(0, 0, -0.0025), Vec3(0, 0, -0.0115), Vec3(0, 0, 0.0025)});
+    PlateLoads preload;
+    preload.container.force = Vec3(0.0, 0.0, -0.4);
+    preload.container.moment = Vec3(1e-3, 0.0, 0.0);
+    plate.set_static_state(preload);
+    const VecX q0 = plate.modal_coordinates();
+    ASSERT_GT(q0.norm(), 0.0);
+    for (int step = 0; step < 5000; ++step) {
+        plate.advance(preload, 2e-7);
+    }
+    EXPECT_LT((plate.modal_coordinates() - q0).norm(), 1e-9 * q0.norm());
+    EXPECT_LT(plate.modal_velocities().norm(), 1e-9 * q0.norm() * 2.0 * pi * 90.0);
+}
+
+TEST(ModalPlate, ContainerMovesRigidlyWithThePatch) {
+    // One mode whose unit coordinate lifts the patch by 1 mm and tilts it by 0.01 rad about x.
+    const Vec6 shape = (Vec6() << 0, 0, 1e-3, 1e-2, 0, 0).finished();
+    const ModalPlateGeometry geometry{Vec3(0, 0, -0.0025), Vec3(0, 0, -0.0125), Vec3(0, 0, 0.0025)};
+    ModalPlate plate(toy_basis({90.0}, shape), {}, geometry);
+    PlateLoads loads;
+    loads.container.force = Vec3(0, 0, 1.0);
+    plate.set_static_state(loads);
+    const Real q = plate.modal_coordinates()(0);
+    const RigidMotion& container = plate.kinematics().container;
+    // The origin hangs 10 mm below c: rotating by theta about x swings it by theta x arm.
+    const Vec3 theta(1e-2 * q, 0, 0);
+    const Vec3 arm = rotation_from_vector(theta) * Vec3(0, 0, -0.01);
+    EXPECT_NEAR(
+        (container.position - (geometry.container_patch_point + Vec3(0, 0, 1e-3 * q) + arm)).norm(),
+        0.0, 1e-15);
+    EXPECT_NEAR((container.rotation - rotation_from_vector(theta)).norm(), 0.0, 1e-15);
+}
+
+TEST(ModalPlate, ForceOffTheOriginMakesAMomentAboutThePatch) {
+    // A tilting mode only: a vertical force at the origin does no work on it, a horizontal one
+    // does, through the 10 mm lever arm between the origin and the patch point.
+    const Vec6 tilt = (Vec6() << 0, 0, 0, 1.0, 0, 0).finished();
+    ModalPlate plate(toy_basis({90.0}, tilt), {},
+                     {Vec3(0, 0, -0.0025), Vec3(0, 0, -0.0125), Vec3::Zero()});
+    PlateLoads vertical, sideways;
+    vertical.container.force = Vec3(0, 0, 1.0);
+    sideways.container.force = Vec3(0, 1.0, 0);
+    EXPECT_NEAR(plate.generalised_forces(vertical)(0), 0.0, 1e-15);
+    // M_c = (o - c) x F = (0, 0, -0.01) x (0, 1, 0) = (0.01, 0, 0).
+    EXPECT_NEAR(plate.generalised_forces(sideways)(0), 0.01, 1e-15);
+}
+
+TEST(RayleighDamping, FromTwoRatiosReproducesThem) {
+    const Real w1 = 2.0 * pi * 90.0, w6 = 2.0 * pi * 330.0;
+    const RayleighDamping damping = RayleighDamping::from_ratios(w1, 0.015, w6, 0.015);
+    EXPECT_NEAR(damping.ratio(w1), 0.015, 1e-15);
+    EXPECT_NEAR(damping.ratio(w6), 0.015, 1e-15);
+    EXPECT_GT(damping.alpha, 0.0);
+    EXPECT_GT(damping.beta, 0.0);
+    // Between the two frequencies the ratio dips below the target, above them it grows.
+    EXPECT_LT(damping.ratio(2.0 * pi * 170.0), 0.015);
+    EXPECT_GT(damping.ratio(2.0 * pi * 3000.0), 0.05);
+}
+
+TEST(ModalPlate, RefusesABasisThatCannotBeRight) {
+    ModalBasis unclamped = toy_basis({90.0});
+    unclamped.eigenvalues(0) = 0.0;
+    EXPECT_THROW(ModalPlate plate(unclamped, {}, {}), RunError);
+    ModalBasis mismatched = toy_basis({90.0, 100.0});
+    mismatched.impact = MatX::Zero(3, 1);
+    EXPECT_THROW(ModalPlate plate(mismatched, {}, {}), RunError);
+}
+
+}  // namespace
+}  // namespace pdamp

@@ -32,6 +32,11 @@ inline bool clear_of_walls(const ContainerGeometry& g, const Vec3& c, Real r) {
     return c.x() * c.x() + c.y() * c.y() < reach * reach;
 }
 
+/// What a contact's springs hold after its last step.
+inline Real elastic_energy_of(const ContactParameters& p, const ContactHistory& h) {
+    return h.overlap > 0.0 ? elastic_energy(p, h.overlap, h.spring) : 0.0;
+}
+
 }  // namespace
 
 Real EnergyLedger::relative_residual() const {
@@ -142,6 +147,8 @@ void DemWorld::sync_sizes() {
     const auto features = static_cast<std::size_t>(m_container.feature_count());
     m_wall_history.resize(n * features);
     m_wall_mask.resize(n, 0);
+    m_predicted_velocity.resize(n, Vec3::Zero());
+    m_predicted_spin.resize(n, Vec3::Zero());
     if (m_options.skin <= 0.0 && !m_particles.empty() && n != m_sized_for) {
         const Real skin = 0.2 * m_particles.max_radius();
         if (skin != m_neighbours.skin()) {
@@ -178,6 +185,8 @@ PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
     const Vec3* x = m_particles.position.data();
     const Vec3* v = m_particles.velocity.data();
     const Vec3* w = m_particles.angular_velocity.data();
+    const Vec3* pv = m_predicted_velocity.data();
+    const Vec3* pw = m_predicted_spin.data();
     const Real* r = m_particles.radius.data();
     Vec3* f = m_particles.force.data();
     Vec3* t = m_particles.torque.data();
@@ -186,6 +195,7 @@ PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
     ContactHistory* history = m_pair_history.data();
     std::uint8_t* active = m_pair_active.data();
     ContactEnergy energy;
+    Real separation = 0.0;
     Index contacts = 0;
     for (std::size_t k = 0; k < count; ++k) {
         const std::int32_t i = pair[k].i;
@@ -195,6 +205,11 @@ PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
         const Real dist2 = dx.squaredNorm();
         if (dist2 >= reach * reach) {
             if (active[k]) {
+                // The contact broke: what its springs held at its last step is lost.
+                separation +=
+                    elastic_energy_of(m_pair_params[static_cast<std::size_t>(species[i]) * s +
+                                                    static_cast<std::size_t>(species[j])],
+                                      history[k]);
                 active[k] = 0;
                 history[k] = ContactHistory{};
             }
@@ -213,7 +228,8 @@ PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
         const Vec3 arm_i = -r[i] * n;
         const Vec3 arm_j = r[j] * n;
         const Vec3 vrel = (v[i] + w[i].cross(arm_i)) - (v[j] + w[j].cross(arm_j));
-        const ContactForce c = contact_force(p, {reach - dist, n, vrel}, h, dt);
+        const Vec3 urel = (pv[i] + pw[i].cross(arm_i)) - (pv[j] + pw[j].cross(arm_j));
+        const ContactForce c = contact_force(p, {reach - dist, n, vrel, urel - vrel}, h, dt);
         f[i] += c.force;
         f[j] -= c.force;
         t[i] += arm_i.cross(c.tangential_force);
@@ -227,6 +243,7 @@ PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
     m_flows.tangential_damping += energy.tangential_damping;
     m_flows.friction += energy.friction;
     m_flows.tangential_stiffening += energy.tangential_stiffening;
+    m_flows.separation += separation;
     m_pair_contacts = contacts;
 }
 
@@ -237,6 +254,7 @@ PDAMP_FLATTEN void DemWorld::wall_forces(Real dt) {
     const Mat3& rot = motion.rotation;
     Wrench wrench;
     ContactEnergy energy;
+    Real separation = 0.0;
     Real work = 0.0;
     Index contacts = 0;
     Real worst = 0.0;
@@ -256,7 +274,11 @@ PDAMP_FLATTEN void DemWorld::wall_forces(Real dt) {
             const WallHit& hit = hits.hit[static_cast<std::size_t>(h)];
             const Vec3 normal = rot * hit.normal;
             const Vec3 point = motion.to_world(hit.point);
+            // The wall point's velocity at the end of the step (for the dashpots and the work)
+            // and over the step (for the spring's drift).
             const Vec3 wall_velocity = motion.velocity_at(point);
+            const Vec3 wall_drift =
+                0.5 * (wall_velocity + m_previous_container_motion.velocity_at(point));
             ContactHistory state = history[hit.feature];
             if ((old_mask >> hit.feature) & 1U) {
                 state.spring = rotate_into_tangent_plane(state.spring, normal);
@@ -264,9 +286,12 @@ PDAMP_FLATTEN void DemWorld::wall_forces(Real dt) {
                 state = ContactHistory{};
             }
             const Vec3 arm = -r * normal;
-            const Vec3 vrel = m_particles.velocity[k] + m_particles.angular_velocity[k].cross(arm) -
-                              wall_velocity;
-            const ContactForce c = contact_force(p, {hit.overlap, normal, vrel}, state, dt);
+            const Vec3 vrel =
+                m_particles.velocity[k] + m_particles.angular_velocity[k].cross(arm) - wall_drift;
+            const Vec3 urel =
+                m_predicted_velocity[k] + m_predicted_spin[k].cross(arm) - wall_velocity;
+            const ContactForce c =
+                contact_force(p, {hit.overlap, normal, vrel, urel - vrel}, state, dt);
             m_particles.force[k] += c.force;
             m_particles.torque[k] += arm.cross(c.tangential_force);
             wrench.force -= c.force;
@@ -281,6 +306,7 @@ PDAMP_FLATTEN void DemWorld::wall_forces(Real dt) {
         const auto ended = static_cast<std::uint8_t>(old_mask & ~new_mask);
         for (int feature = 0; feature < features; ++feature) {
             if ((ended >> feature) & 1U) {
+                separation += elastic_energy_of(p, history[feature]);
                 history[feature] = ContactHistory{};
             }
         }
@@ -292,6 +318,7 @@ PDAMP_FLATTEN void DemWorld::wall_forces(Real dt) {
     m_flows.friction += energy.friction;
     m_flows.tangential_stiffening += energy.tangential_stiffening;
     m_flows.wall_work += work;
+    m_flows.separation += separation;
     m_wall_contacts = contacts;
     m_max_wall_overlap_ratio = worst;
 }
@@ -302,11 +329,16 @@ void DemWorld::impactor_force(Real dt) {
         return;
     }
     Impactor& imp = *m_impactor;
+    const Vec3 previous_force = imp.force;
+    const Vec3 previous_torque = imp.torque;
     imp.force = imp.mass * m_options.gravity;
     imp.torque = Vec3::Zero();
     const Vec3 normal = Vec3::UnitZ();
     const Real overlap = imp.radius - (imp.position.z() - m_plate_point.z());
     if (overlap <= 0.0) {
+        if (m_plate_active) {
+            m_flows.separation += elastic_energy_of(m_plate_params, m_plate_history);
+        }
         m_plate_active = false;
         m_plate_history = {};
         return;
@@ -318,8 +350,14 @@ void DemWorld::impactor_force(Real dt) {
         state = ContactHistory{};
     }
     const Vec3 arm = -imp.radius * normal;
-    const Vec3 vrel = imp.velocity + imp.angular_velocity.cross(arm) - m_plate_velocity;
-    const ContactForce c = contact_force(m_plate_params, {overlap, normal, vrel}, state, dt);
+    const Vec3 vrel = imp.velocity + imp.angular_velocity.cross(arm) -
+                      0.5 * (m_plate_velocity + m_previous_plate_velocity);
+    const Vec3 urel =
+        imp.velocity + (0.5 * dt / imp.mass) * previous_force +
+        (imp.angular_velocity + (0.5 * dt / imp.inertia) * previous_torque).cross(arm) -
+        m_plate_velocity;
+    const ContactForce c =
+        contact_force(m_plate_params, {overlap, normal, vrel, urel - vrel}, state, dt);
     imp.force += c.force;
     imp.torque += arm.cross(c.tangential_force);
     m_plate_force = -c.force;
@@ -348,7 +386,13 @@ void DemWorld::compute_forces(Real dt) {
 }
 
 void DemWorld::evaluate_forces() {
-    // dt = 0: the springs do not advance and no energy is booked.
+    // dt = 0: the springs do not advance and no energy is booked; the walls have not moved.
+    sync_sizes();
+    m_predicted_velocity.assign(m_particles.velocity.begin(), m_particles.velocity.end());
+    m_predicted_spin.assign(m_particles.angular_velocity.begin(),
+                            m_particles.angular_velocity.end());
+    m_previous_container_motion = m_container_motion;
+    m_previous_plate_velocity = m_plate_velocity;
     compute_forces(0.0);
     if (!m_ledger_started) {
         reset_energy();
@@ -371,9 +415,15 @@ void DemWorld::step(Real dt) {
     const Vec3* t = m_particles.torque.data();
     const Real* inv_m = m_particles.inv_mass.data();
     const Real* inv_i = m_particles.inv_inertia.data();
+    Vec3* pv = m_predicted_velocity.data();
+    Vec3* pw = m_predicted_spin.data();
     for (Index k = 0; k < n; ++k) {
-        v[k] += (half * inv_m[k]) * f[k];
-        w[k] += (half * inv_i[k]) * t[k];
+        const Vec3 dv = (half * inv_m[k]) * f[k];
+        const Vec3 dw = (half * inv_i[k]) * t[k];
+        v[k] += dv;
+        w[k] += dw;
+        pv[k] = v[k] + dv;
+        pw[k] = w[k] + dw;
         x[k] += dt * v[k];
     }
     if (m_impactor) {
@@ -392,6 +442,8 @@ void DemWorld::step(Real dt) {
         imp.velocity += (half / imp.mass) * imp.force;
         imp.angular_velocity += (half / imp.inertia) * imp.torque;
     }
+    m_previous_container_motion = m_container_motion;
+    m_previous_plate_velocity = m_plate_velocity;
     m_time += dt;
     ++m_steps;
     for (Index k = 0; k < n; ++k) {
@@ -403,45 +455,29 @@ void DemWorld::step(Real dt) {
 }
 
 Real DemWorld::elastic_energy() const {
+    // Each active contact's history holds its overlap and spring of the last evaluation.
     Real u = 0.0;
     const auto pairs = m_neighbours.pairs();
     const std::size_t s = m_species.size();
     for (std::size_t k = 0; k < pairs.size() && k < m_pair_active.size(); ++k) {
-        if (!m_pair_active[k]) {
-            continue;
-        }
-        const std::int32_t i = pairs[k].i;
-        const std::int32_t j = pairs[k].j;
-        const Real d = m_particles.radius[i] + m_particles.radius[j] -
-                       (m_particles.position[i] - m_particles.position[j]).norm();
-        if (d > 0.0) {
+        if (m_pair_active[k]) {
             const ContactParameters& p =
-                m_pair_params[static_cast<std::size_t>(m_species_of[i]) * s +
-                              static_cast<std::size_t>(m_species_of[j])];
-            u += pdamp::elastic_energy(p, d, m_pair_history[k].spring);
+                m_pair_params[static_cast<std::size_t>(m_species_of[pairs[k].i]) * s +
+                              static_cast<std::size_t>(m_species_of[pairs[k].j])];
+            u += elastic_energy_of(p, m_pair_history[k]);
         }
     }
-    const int features = m_container.feature_count();
-    for (Index k = 0; k < m_particles.size() && k < static_cast<Index>(m_wall_mask.size()); ++k) {
-        if (m_wall_mask[k] == 0) {
-            continue;
-        }
-        const WallHits hits =
-            wall_contacts(m_container, m_container_motion.to_body(m_particles.position[k]),
-                          m_particles.radius[k]);
-        const ContactParameters& p = m_wall_params[static_cast<std::size_t>(m_species_of[k])];
-        for (int h = 0; h < hits.count; ++h) {
-            const WallHit& hit = hits.hit[static_cast<std::size_t>(h)];
-            u += pdamp::elastic_energy(
-                p, hit.overlap,
-                m_wall_history[static_cast<std::size_t>(k * features + hit.feature)].spring);
+    const auto features = static_cast<std::size_t>(m_container.feature_count());
+    for (std::size_t k = 0; k < m_wall_mask.size(); ++k) {
+        for (std::size_t f = 0; f < features; ++f) {
+            if ((m_wall_mask[k] >> f) & 1U) {
+                u += elastic_energy_of(m_wall_params[static_cast<std::size_t>(m_species_of[k])],
+                                       m_wall_history[k * features + f]);
+            }
         }
     }
     if (m_impactor && m_plate_active) {
-        const Real d = m_impactor->radius - (m_impactor->position.z() - m_plate_point.z());
-        if (d > 0.0) {
-            u += pdamp::elastic_energy(m_plate_params, d, m_plate_history.spring);
-        }
+        u += elastic_energy_of(m_plate_params, m_plate_history);
     }
     return u;
 }
@@ -471,7 +507,8 @@ EnergyLedger DemWorld::energy() const {
 
 void DemWorld::reset_energy() {
     if (!m_forces_valid) {
-        compute_forces(0.0);
+        m_ledger_started = true;  // so that evaluate_forces() does not call back here
+        evaluate_forces();
     }
     m_flows = EnergyLedger{};
     m_flows.initial = energy().mechanical();
@@ -480,31 +517,27 @@ void DemWorld::reset_energy() {
 
 std::vector<HertzPair> DemWorld::hertz_pairs() const {
     std::vector<HertzPair> out;
-    auto material = [&](std::int32_t m) -> const Material& {
-        return m_materials.material(m_material_names[static_cast<std::size_t>(m)]);
+    auto name = [&](std::int32_t m) -> const std::string& {
+        return m_material_names[static_cast<std::size_t>(m)];
     };
-    auto mass = [&](const Species& s) {
-        return material(s.material).density * (4.0 / 3.0) * pi * s.radius * s.radius * s.radius;
+    auto body = [&](const Species& s) {
+        return sphere_body(m_materials.material(name(s.material)), s.radius);
     };
-    const Material& wall = material(m_wall_material);
+    const ContactBody wall = wall_body(m_materials.material(name(m_wall_material)));
     for (const Species& a : m_species) {
-        const Material& ma = material(a.material);
         for (const Species& b : m_species) {
-            const Material& mb = material(b.material);
-            out.push_back({effective_mass(mass(a), mass(b)), effective_radius(a.radius, b.radius),
-                           effective_modulus(ma.youngs_modulus, ma.poisson_ratio, mb.youngs_modulus,
-                                             mb.poisson_ratio)});
+            out.push_back(
+                hertz_pair(body(a), body(b),
+                           m_materials.pair(name(a.material), name(b.material)).restitution));
         }
-        out.push_back({mass(a), a.radius,
-                       effective_modulus(ma.youngs_modulus, ma.poisson_ratio, wall.youngs_modulus,
-                                         wall.poisson_ratio)});
+        out.push_back(hertz_pair(
+            body(a), wall, m_materials.pair(name(a.material), name(m_wall_material)).restitution));
     }
     if (m_impactor) {
-        const Material& mi = material(m_impactor->material);
-        const Material& plate = material(m_plate_material);
-        out.push_back({m_impactor->mass, m_impactor->radius,
-                       effective_modulus(mi.youngs_modulus, mi.poisson_ratio, plate.youngs_modulus,
-                                         plate.poisson_ratio)});
+        const std::string& material = name(m_impactor->material);
+        out.push_back(hertz_pair(sphere_body(m_materials.material(material), m_impactor->radius),
+                                 wall_body(m_materials.material(name(m_plate_material))),
+                                 m_materials.pair(material, name(m_plate_material)).restitution));
     }
     return out;
 }

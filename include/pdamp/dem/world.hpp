@@ -184,6 +184,11 @@ class DemWorld {
     std::vector<std::uint8_t> m_pair_active, m_pair_active_swap;
     std::vector<ContactHistory> m_wall_history;  // particle x feature
     std::vector<std::uint8_t> m_wall_mask;       // per particle, bit per feature
+    // Velocities predicted a half kick on under the previous forces (v_{n+1/2} + dt/2 F_n/m):
+    // what the dashpots see (contact_law.hpp, "Which velocity").
+    std::vector<Vec3> m_predicted_velocity, m_predicted_spin;
+    RigidMotion m_previous_container_motion;
+    Vec3 m_previous_plate_velocity = Vec3::Zero();
 
     RigidMotion m_container_motion;
     Vec3 m_plate_point = Vec3::Zero();

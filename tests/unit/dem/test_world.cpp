@@ -65,7 +65,7 @@ TEST(DemWorld, SettledBedRestsOnTheFloorAndTheWrenchCarriesItsWeight) {
 
 /// The ledger's relative residual after 10 ms of a box of colliding, sliding, settling spheres.
 EnergyLedger settling_ledger(Real dt) {
-    DemWorld world(materials(0.7, 0.3, 0.3), ContainerGeometry::box(0.016, 0.016, 0.02),
+    DemWorld world(materials(0.7, 0.3, 0.25), ContainerGeometry::box(0.016, 0.016, 0.02),
                    "aluminium");
     world.fill(30, radius, "steel", 11);
     // Kick them so the run has collisions of every kind (sphere-sphere, walls, sliding).
@@ -83,20 +83,18 @@ EnergyLedger settling_ledger(Real dt) {
     return world.energy();
 }
 
-TEST(DemWorld, EnergyLedgerClosesToFirstOrderInASettlingRun) {
+TEST(DemWorld, EnergyLedgerClosesInASettlingRun) {
     const EnergyLedger coarse = settling_ledger(2e-7);  // ~80 steps a contact at 0.3 m/s
     const EnergyLedger fine = settling_ledger(1e-7);
-    EXPECT_GT(coarse.normal_damping, 0.0);
-    EXPECT_GT(coarse.tangential_damping, 0.0);
-    EXPECT_GT(coarse.friction, 0.0);
-    EXPECT_GT(coarse.dissipated(), 0.3 * (coarse.initial - coarse.potential));
-    // The contact law books each step's dissipation with the end-of-step force (a rectangle
-    // rule) where velocity Verlet's work is the trapezoid, so the residual is first order in dt:
-    // measured 6e-3 and 3e-3 (the 1e-4 would need the trapezoid booking, see report).
-    EXPECT_LT(coarse.relative_residual(), 1e-2);
-    const Real ratio = coarse.relative_residual() / fine.relative_residual();
-    EXPECT_GT(ratio, 1.7);
-    EXPECT_LT(ratio, 2.4);
+    EXPECT_GT(fine.normal_damping, 0.0);
+    EXPECT_GT(fine.tangential_damping, 0.0);
+    EXPECT_GT(fine.friction, 0.0);
+    EXPECT_GT(fine.dissipated(), 0.3 * (fine.initial - fine.potential));  // most of it went
+    // Measured 2.0e-4 and 4.0e-5: the predicted-velocity dashpots and the trapezoidal spring
+    // terms of the contact law make the balance second order in dt.
+    EXPECT_LT(fine.relative_residual(), 1e-4)
+        << "residual " << fine.residual() << " J of " << fine.dissipated() << " J dissipated";
+    EXPECT_GT(coarse.relative_residual() / fine.relative_residual(), 3.0);
 }
 
 /// Largest |E(t) - E(0)| over E(0) for an elastic, frictionless gas of spheres in a box
@@ -203,6 +201,11 @@ TEST(DemWorld, HardShakingLosesNoParticle) {
     }
     EXPECT_EQ(escaped, 0);
     EXPECT_LT(worst, 0.03);
+    const EnergyLedger e = world.energy();
+    // The walls did the work that drove the bed (measured 0.011 J); the ledger books it, so
+    // the balance still closes (measured 4.9e-3 at this coarse step and violent motion).
+    EXPECT_GT(e.wall_work, 1e-3);
+    EXPECT_LT(e.relative_residual(), 2e-2);
     EXPECT_GT(worst, 0.0);
 }
 

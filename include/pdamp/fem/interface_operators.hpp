@@ -89,6 +89,10 @@ struct RigidBodyInertia {
                                           const Vec3& reference_point);
 
 /// M + T^T M_c T (T: 6 x n, M: n x n, full storage): the rigid body carried by the patch.
+/// The added term couples every DOF of the patch with every other (a dense block of
+/// (3 x patch nodes)^2 entries, rank 6): cheap for products, but a factorisation of
+/// K - sigma M with sigma != 0 fills that block in. Where that matters, keep M and the
+/// low-rank term apart (apply T^T (M_c (T x)) on the fly) or factorise at sigma = 0.
 [[nodiscard]] SpMat add_rigid_body_mass(const SpMat& mass, const SpMat& patch_operator,
                                         const Mat6& body_mass);
 

@@ -90,6 +90,9 @@ TEST(GmshReader, ErrorsNameTheFileAndLine) {
     std::string bad_tag = good;
     bad_tag.replace(bad_tag.find("2 1 2 3 4"), 9, "2 1 2 3 99");
     expect_input_error(bad_tag, "node 99, which $Nodes does not define");
+    std::string unused_group = good;
+    unused_group.replace(unused_group.find("1 0 0 0 0 1 1 1 1 0"), 19, "1 0 0 0 0 1 1 1 5 0");
+    expect_input_error(unused_group, "the physical group \"clamped\" has no surface elements");
     expect_input_error("hello\n", "bad.msh:1: expected a section header");
     expect_input_error("", "empty file");
     EXPECT_THROW((void)read_gmsh_mesh("/nonexistent/plate.msh"), InputError);

@@ -197,24 +197,43 @@ PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
     ContactEnergy energy;
     Real separation = 0.0;
     Index contacts = 0;
+    // Pass 1, branch-free: the listed pairs that touch now. About half the listed pairs do not,
+    // in no pattern a branch predictor could learn; the contact pass then runs without them.
+    m_touching.resize(count);
+    std::int32_t* touching = m_touching.data();
+    std::size_t touching_count = 0;
     for (std::size_t k = 0; k < count; ++k) {
+        const std::int32_t i = pair[k].i;
+        const std::int32_t j = pair[k].j;
+        const Real reach = r[i] + r[j];
+        touching[touching_count] = static_cast<std::int32_t>(k);
+        touching_count += (x[i] - x[j]).squaredNorm() < reach * reach ? 1 : 0;
+    }
+    // Contacts that broke: the active ones not touching (rare). What their springs held at
+    // their last step is lost.
+    std::size_t next = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+        if (next < touching_count && static_cast<std::size_t>(touching[next]) == k) {
+            ++next;
+            continue;
+        }
+        if (active[k]) {
+            const std::int32_t i = pair[k].i;
+            const std::int32_t j = pair[k].j;
+            separation += elastic_energy_of(m_pair_params[static_cast<std::size_t>(species[i]) * s +
+                                                          static_cast<std::size_t>(species[j])],
+                                            history[k]);
+            active[k] = 0;
+            history[k] = ContactHistory{};
+        }
+    }
+    for (std::size_t t_index = 0; t_index < touching_count; ++t_index) {
+        const auto k = static_cast<std::size_t>(touching[t_index]);
         const std::int32_t i = pair[k].i;
         const std::int32_t j = pair[k].j;
         const Vec3 dx = x[i] - x[j];
         const Real reach = r[i] + r[j];
         const Real dist2 = dx.squaredNorm();
-        if (dist2 >= reach * reach) {
-            if (active[k]) {
-                // The contact broke: what its springs held at its last step is lost.
-                separation +=
-                    elastic_energy_of(m_pair_params[static_cast<std::size_t>(species[i]) * s +
-                                                    static_cast<std::size_t>(species[j])],
-                                      history[k]);
-                active[k] = 0;
-                history[k] = ContactHistory{};
-            }
-            continue;
-        }
         const Real dist = std::sqrt(dist2);
         const Vec3 n = dx / dist;
         const ContactParameters& p = m_pair_params[static_cast<std::size_t>(species[i]) * s +

@@ -182,6 +182,7 @@ class DemWorld {
     NeighbourList m_neighbours;
     std::vector<ContactHistory> m_pair_history, m_pair_history_swap;
     std::vector<std::uint8_t> m_pair_active, m_pair_active_swap;
+    std::vector<std::int32_t> m_touching;        // scratch: listed pairs in contact now
     std::vector<ContactHistory> m_wall_history;  // particle x feature
     std::vector<std::uint8_t> m_wall_mask;       // per particle, bit per feature
     // Velocities predicted a half kick on under the previous forces (v_{n+1/2} + dt/2 F_n/m):

@@ -10,11 +10,11 @@
 // contacts counted at both ends, plus wall contacts, per particle), rebuilds (neighbour-list
 // builds during the timed steps).
 
-#include <benchmark/benchmark.h>
-
 #include <cmath>
 #include <map>
 #include <memory>
+
+#include <benchmark/benchmark.h>
 
 #include "pdamp/config/load.hpp"
 #include "pdamp/dem/fill.hpp"
@@ -35,12 +35,27 @@ std::unique_ptr<DemWorld> settled_bed(Index count) {
            static_cast<Real>(count)) {
         side += 0.001;
     }
-    auto world = std::make_unique<DemWorld>(
-        load_materials(PDAMP_SOURCE_DIR "/configs/materials.toml"),
-        ContainerGeometry::box(side, side, height), "aluminium");
-    world->fill(count, radius, "steel", 1);
-    const SettleResult r = settle(*world, {.dt = 1e-6, .max_time = 0.02, .min_time = 0.01});
-    (void)r;
+    const ContainerGeometry box = ContainerGeometry::box(side, side, height);
+    const MaterialTable materials = load_materials(PDAMP_SOURCE_DIR "/configs/materials.toml");
+    // Settle quickly in a world with strong damping and mu_k = mu_s (the bed jams instead of
+    // bouncing and rolling for a long time; its resting overlaps depend on the stiffness alone),
+    // then place the particles at rest in a world of the library's materials and let the
+    // tangential springs load for 2 ms.
+    MaterialTable damped = materials;
+    for (const char* other : {"steel", "aluminium"}) {
+        damped.set_restitution("steel", other, 0.2);
+        damped.set_friction_kinetic("steel", other, materials.pair("steel", other).friction_static);
+    }
+    DemWorld settling(damped, box, "aluminium");
+    settling.fill(count, radius, "steel", 1);
+    (void)settle(settling, {.dt = 2e-6, .max_time = 0.05, .kinetic_fraction = 1e-7});
+    auto world = std::make_unique<DemWorld>(materials, box, "aluminium");
+    for (const Vec3& x : settling.particles().position) {
+        world->add_particle(x, radius, "steel");
+    }
+    for (int s = 0; s < 2000; ++s) {
+        world->step(1e-6);
+    }
     return world;
 }
 
@@ -65,10 +80,9 @@ void BM_SettledBed(benchmark::State& state) {
     const auto n = static_cast<Real>(count);
     state.counters["particle_steps/s"] =
         benchmark::Counter(n * static_cast<Real>(steps), benchmark::Counter::kIsRate);
-    state.counters["contacts/particle"] =
-        (2.0 * static_cast<Real>(world.pair_contacts()) +
-         static_cast<Real>(world.wall_contacts_now())) /
-        n;
+    state.counters["contacts/particle"] = (2.0 * static_cast<Real>(world.pair_contacts()) +
+                                           static_cast<Real>(world.wall_contacts_now())) /
+                                          n;
     state.counters["pairs/particle"] = static_cast<Real>(world.neighbours().pairs().size()) / n;
     state.counters["kinetic_ratio"] = kinetic_ratio(world);
     state.counters["rebuilds"] = static_cast<Real>(world.neighbours().builds() - builds_before);

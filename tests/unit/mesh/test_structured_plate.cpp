@@ -151,3 +151,39 @@ TEST(StructuredPlate, BadSpecIsAnInputError) {
 
 }  // namespace
 }  // namespace pdamp
+
+namespace pdamp {
+namespace {
+
+// The checks above can fail: each defect is seen by the census.
+TEST(FaceCensus, DetectsDefects) {
+    const Tet10Mesh good = make_plate_mesh(PlateMeshSpec{1.0, 1.0, 1.0, 2, 2, 2, 0.0, 0.0});
+    const FaceCensus clean = face_census(good);
+    EXPECT_EQ(clean.mismatched_faces + clean.inconsistent_pairs + clean.overshared_faces, 0);
+
+    // An element turned inside out (vertices 1, 2 swapped with their edges).
+    Tet10Mesh inverted = good;
+    const Index e = good.element_count() / 2;
+    std::swap(inverted.elements(1, e), inverted.elements(2, e));
+    std::swap(inverted.elements(4, e), inverted.elements(6, e));
+    std::swap(inverted.elements(8, e), inverted.elements(9, e));
+    EXPECT_GT(face_census(inverted).inconsistent_pairs, 0);
+    EXPECT_LT(vertex_volume(inverted.element_coordinates(e)), 0.0);
+
+    // A mid-edge node not shared with the neighbours.
+    Tet10Mesh split = good;
+    split.nodes.conservativeResize(3, good.node_count() + 1);
+    split.nodes.col(good.node_count()) = good.nodes.col(good.elements(4, e));
+    split.elements(4, e) = good.node_count();
+    EXPECT_GT(face_census(split).mismatched_faces, 0);
+    EXPECT_EQ(count_duplicate_nodes(split, 1e-9), 1);
+
+    // The same element twice: its faces are in three elements or more.
+    Tet10Mesh doubled = good;
+    doubled.elements.conservativeResize(10, good.element_count() + 1);
+    doubled.elements.col(good.element_count()) = good.elements.col(e);
+    EXPECT_GT(face_census(doubled).overshared_faces, 0);
+}
+
+}  // namespace
+}  // namespace pdamp

@@ -169,6 +169,38 @@ TEST(DemWorld, SameSeedGivesBitIdenticalTrajectories) {
     EXPECT_FALSE(same(pa.position, c.particles().position));
 }
 
+TEST(DemWorld, ContactHistorySurvivesNeighbourRebuilds) {
+    // The listed pairs differ with the skin and the list is rebuilt at other times, but the
+    // touching pairs, their order and their carried-over springs must not: two skins give
+    // bit-identical trajectories only if every rebuild hands each contact its own history.
+    auto run = [](Real skin) {
+        const ContainerGeometry box = ContainerGeometry::box(0.02, 0.02, 0.0085);
+        DemWorld world(materials(0.6, 0.4, 0.3), box, "aluminium", {.skin = skin});
+        world.fill(fill_capacity(box, radius) - 2, radius, "steel", 21);
+        RigidMotion m;
+        for (int s = 0; s < 20000; ++s) {
+            const Real t = (s + 1) * 2e-6;
+            m.position = Vec3(1e-3 * std::sin(400.0 * t), 5e-4 * std::sin(300.0 * t), 0.0);
+            m.velocity = Vec3(0.4 * std::cos(400.0 * t), 0.15 * std::cos(300.0 * t), 0.0);
+            world.set_container_motion(m);
+            world.step(2e-6);
+        }
+        return world;
+    };
+    const DemWorld thin = run(1e-4);
+    const DemWorld thick = run(8e-4);
+    EXPECT_GT(thin.neighbours().builds(), 3 * thick.neighbours().builds());
+    EXPECT_GT(thick.neighbours().builds(), 3);
+    EXPECT_GT(thin.energy().friction, 0.0);
+    const Particles& a = thin.particles();
+    const Particles& b = thick.particles();
+    EXPECT_EQ(std::memcmp(a.position.data(), b.position.data(), a.position.size() * sizeof(Vec3)),
+              0);
+    EXPECT_EQ(std::memcmp(a.angular_velocity.data(), b.angular_velocity.data(),
+                          a.angular_velocity.size() * sizeof(Vec3)),
+              0);
+}
+
 /// Shakes a full box along all three axes and about two, at up to ~40 g.
 TEST(DemWorld, HardShakingLosesNoParticle) {
     const ContainerGeometry box = ContainerGeometry::box(0.024, 0.024, 0.0085);

@@ -201,6 +201,68 @@ TEST(DemWorld, ContactHistorySurvivesNeighbourRebuilds) {
               0);
 }
 
+TEST(DemWorld, WallVelocityIsGalileanAndRotationUsesOmegaCrossR) {
+    // A bed in a container gliding at constant velocity V, the particles starting with V too,
+    // moves as the bed at rest, shifted by V t: the walls' velocities enter only relative to
+    // the particles'.
+    const ContainerGeometry box = ContainerGeometry::box(0.016, 0.016, 0.0085);
+    const Vec3 glide(0.7, -0.4, 0.0);
+    auto run = [&](bool moving) {
+        DemWorld world(materials(0.6, 0.4, 0.3), box, "aluminium");
+        world.fill(fill_capacity(box, radius), radius, "steel", 5);
+        if (moving) {
+            for (Vec3& v : world.particles().velocity) {
+                v = glide;
+            }
+        }
+        RigidMotion m;
+        for (int s = 0; s < 6000; ++s) {
+            if (moving) {
+                m.position = (s + 1) * 2e-6 * glide;
+                m.velocity = glide;
+            }
+            world.set_container_motion(m);
+            world.step(2e-6);
+        }
+        return world;
+    };
+    const DemWorld rest = run(false);
+    const DemWorld glider = run(true);
+    Real worst = 0.0;
+    for (Index k = 0; k < rest.particles().size(); ++k) {
+        const Vec3 shifted = glider.particles().position[k] - glider.container_motion().position;
+        worst = std::max(worst, (shifted - rest.particles().position[k]).norm());
+    }
+    // Rounding differs (positions carry V t) and the bed's collisions amplify it; a wall
+    // velocity taken wrongly would put the two beds millimetres apart.
+    EXPECT_LT(worst, 1e-8);
+    // The bed has landed (floor contacts), and the gliding walls did work on it.
+    EXPECT_GE(rest.wall_contacts_now(), 10);
+    EXPECT_GT(std::abs(glider.energy().wall_work), 1e-7);
+
+    // A sphere resting on the floor of a container spinning about its axis is dragged along by
+    // friction until it turns with the floor: its velocity becomes omega x r.
+    DemWorld spin(materials(0.5, 0.5, 0.5), ContainerGeometry::cylinder(0.04, 0.0085), "aluminium");
+    spin.add_particle(Vec3(0.01, 0.0, -0.00425 + radius - 2e-7), radius, "steel");
+    RigidMotion m;
+    const Real omega = 10.0;
+    for (int s = 0; s < 60000; ++s) {
+        const Real t = (s + 1) * 2e-6;
+        m.angular_velocity = Vec3(0.0, 0.0, omega);
+        m.rotation = rotation_from_vector(Vec3(0.0, 0.0, omega * t));
+        spin.set_container_motion(m);
+        spin.step(2e-6);
+    }
+    const Vec3 x = spin.particles().position[0];
+    const Vec3 floor_velocity = m.velocity_at(x - Vec3(0.0, 0.0, radius));
+    // Rolling without slip on the floor, in the rotating frame the sphere still drifts slowly
+    // (no rolling resistance), so compare the contact point's velocity with the floor's.
+    const Vec3 contact_velocity = spin.particles().velocity[0] +
+                                  spin.particles().angular_velocity[0].cross(Vec3(0, 0, -radius));
+    EXPECT_NEAR((contact_velocity - floor_velocity).norm(), 0.0, 1e-3 * floor_velocity.norm());
+    EXPECT_GT(floor_velocity.norm(), 0.05);
+}
+
 /// Shakes a full box along all three axes and about two, at up to ~40 g.
 TEST(DemWorld, HardShakingLosesNoParticle) {
     const ContainerGeometry box = ContainerGeometry::box(0.024, 0.024, 0.0085);
@@ -264,6 +326,30 @@ TEST(DemWorld, ImpactorReboundsFromTheRigidPlateWithThePairsRestitution) {
     // The plate took the opposite of the ball's momentum change (to the step's rectangle sum).
     EXPECT_NEAR(impulse.z(), -imp.mass * (imp.velocity.z() + v), 1e-3 * imp.mass * v);
     EXPECT_GT(peak, 100.0);
+}
+
+TEST(DemWorld, ImpactorOnAMovingPlateReboundsRelativeToIt) {
+    // The plate surface rising at u: the ball's speed relative to it is reversed times e.
+    const Real e = 0.8;
+    DemWorld world(materials(e, 0.4, 0.4), ContainerGeometry::box(0.02, 0.02, 0.01), "aluminium",
+                   {.gravity = Vec3::Zero()});
+    const Real r = 0.00635;
+    const Real v = 3.0;
+    const Real u = 1.0;
+    const Real dt = 5e-8;
+    world.set_impactor(r, "steel", "acrylic", Vec3(0.0, 0.0, r + 1e-6), Vec3(0.0, 0.0, -v));
+    Real plate = 0.0;
+    for (int s = 0; s < 40000; ++s) {
+        plate += u * dt;
+        world.set_plate_surface(Vec3(0.0, 0.0, plate), Vec3(0.0, 0.0, u));
+        world.step(dt);
+    }
+    const Impactor& imp = *world.impactor();
+    EXPECT_NEAR((imp.velocity.z() - u) / (v + u), e, 0.005 * e);
+    // The plate did work on the ball (it hit it while moving up); the ledger books it.
+    const EnergyLedger l = world.energy();
+    EXPECT_GT(l.plate_work, 0.0);
+    EXPECT_LT(l.relative_residual(), 1e-4);
 }
 
 }  // namespace

@@ -125,10 +125,12 @@ EigenResult solve_lowest_modes(const ShiftInvertOperator& op, const SpMat& k, co
     a_int ido = 0;
     a_int info = 1;  // resid holds the start vector
     const auto at = [&](a_int pointer) { return workd.data() + pointer - 1; };
+    Clock::duration in_operator{};
     while (true) {
         arpack::saupd(ido, arpack::bmat::generalized, dofs, arpack::which::largest_magnitude, nev,
                       options.arpack_tolerance, resid.data(), ncv, v.data(), dofs, iparam, ipntr,
                       workd.data(), workl.data(), lworkl, info);
+        const auto applied = Clock::now();
         if (ido == -1) {
             op.perform_op(at(ipntr[0]), at(ipntr[1]));
         } else if (ido == 1) {
@@ -138,7 +140,9 @@ EigenResult solve_lowest_modes(const ShiftInvertOperator& op, const SpMat& k, co
         } else {
             break;
         }
+        in_operator += Clock::now() - applied;
     }
+    result.operator_s = std::chrono::duration<Real>(in_operator).count();
     result.iterations = iparam[2];
     result.converged = iparam[4];
     result.operator_applications = iparam[8];

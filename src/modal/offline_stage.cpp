@@ -182,7 +182,9 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
     result.timings.iterate_s = seconds_since(start);
     say(options, std::to_string(result.eigen.converged) + " Ritz pairs converged in " +
                      std::to_string(result.eigen.iterations) + " restarts, " +
-                     std::to_string(result.eigen.operator_applications) + " operator applications");
+                     std::to_string(result.eigen.operator_applications) +
+                     " operator applications (" + std::to_string(result.eigen.operator_s) +
+                     " s of solves), checks " + std::to_string(result.eigen.check_s) + " s");
 
     // k1: a unit vertical force spread over the patch, its mean vertical deflection read back
     // through the same operator (rigid-fit translation of the container patch, or the impact

@@ -55,6 +55,7 @@ struct EigenResult {
     CholeskyStats cholesky;
     Real factorise_s = 0.0;  ///< forming and factorising K - sigma M
     Real iterate_s = 0.0;    ///< ARPACK's iterations and the Ritz vectors
+    Real operator_s = 0.0;   ///< of iterate_s: applying OP and M (the CHOLMOD solves)
     Real check_s = 0.0;      ///< normalisation, residuals, orthogonality
 
     /// w / (2 pi), Hz.

@@ -35,7 +35,7 @@ namespace pdamp {
 /// Grading of the structured mesh towards the clamped edges and the centre
 /// (structured_plate.hpp), chosen by the mesh-convergence study of f1 (the modal tests): the
 /// config has no keys for them yet.
-inline constexpr Real default_edge_grading = 0.5;
+inline constexpr Real default_edge_grading = 0.7;
 inline constexpr Real default_centre_grading = 0.0;
 
 /// Version of the algorithms a basis depends on (mesh split, elements, patches, solver);

@@ -14,48 +14,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A small plate with a box container and steel particles: fast, and every key has a value.
-constexpr const char* small_case = R"(
-description = "small test plate"
-[plate]
-length = "200 mm"
-width = "160 mm"
-thickness = "4 mm"
-material = "acrylic"
-[mesh]
-source = "structured"
-nx = 12
-ny = 10
-nz = 1
-[modes]
-count = 4
-[damping]
-zeta = [0.01, 0.01]
-zeta_modes = [1, 2]
-[container]
-shape = "box"
-inner_length = "30 mm"
-inner_width = "30 mm"
-inner_height = "8 mm"
-wall_thickness = "2 mm"
-wall_material = "aluminium"
-mass = "20 g"
-[particles]
-material = "steel"
-diameter = "4 mm"
-mass_ratio = "10 %"
-[impactor]
-material = "steel"
-diameter = "12.7 mm"
-drop_height = "100 mm"
-[time]
-duration = "0.01 s"
-output_interval = "1 ms"
-settle_time = "0.01 s"
-)";
-
 CaseConfig small_config() {
-    return parse_case(small_case, fs::path(PDAMP_SOURCE_DIR) / "configs" / "small_case.toml");
+    // A small plate with a box container and steel particles: fast, and every key has a value.
+    return load_case(fs::path(PDAMP_SOURCE_DIR) / "tests" / "data" / "modal_small_plate.toml");
 }
 
 TEST(ModesOutput, JsonHasTheInterfaceKeysWithConsistentValues) {

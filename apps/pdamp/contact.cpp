@@ -1,11 +1,287 @@
+// pdamp contact: one binary collision (sphere-sphere or sphere-wall) with the configured contact
+// law, for calibration; writes contact.json.
+//
+//     pdamp contact --material steel --diameter "4 mm" --speed 1 --angle 30
+//     pdamp contact --material steel --target wall --other acrylic --diameter 12.7mm --speed 4.41
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
+#include "pdamp/config/load.hpp"
+#include "pdamp/core/atomic_file.hpp"
+#include "pdamp/core/constants.hpp"
+#include "pdamp/core/error.hpp"
+#include "pdamp/core/units.hpp"
+#include "pdamp/dem/binary_collision.hpp"
+#include "pdamp/dem/hertz.hpp"
 
 namespace pdamp::app {
+namespace {
+
+struct ContactOptions {
+    CommonOptions common;
+    std::string materials_file = "configs/materials.toml";
+    std::string material;
+    std::string target = "sphere";
+    std::string other;
+    std::string diameter;
+    std::string other_diameter;
+    std::string speed;
+    std::string angle = "0";
+    std::string omega = "0";
+    std::optional<Real> restitution;
+    std::optional<Real> friction;
+    std::string dt;
+};
+
+Real quantity(const std::string& option, const std::string& text, Dimension dimension) {
+    try {
+        return parse_quantity(text, dimension);
+    } catch (const std::invalid_argument& error) {
+        throw InputError(fmt::format("{}: {}", option, error.what()));
+    }
+}
+
+// --angle: a bare number is in degrees (INTERFACE.md); "0.5 rad" or "30 deg" also work.
+Real angle_radians(const std::string& text) {
+    try {
+        std::size_t used = 0;
+        const Real degrees = std::stod(text, &used);
+        if (text.find_first_not_of(" \t", used) == std::string::npos) {
+            return degrees * pi / 180.0;
+        }
+    } catch (const std::logic_error&) {
+        // Not a bare number: read it with its unit below.
+    }
+    return quantity("--angle", text, Dimension::angle);
+}
+
+// --set for this command edits the material library: materials.<name>.<property>=VALUE or
+// <restitution|friction_static|friction_kinetic>.<a>-<b>=VALUE.
+void apply_override(MaterialTable& table, const std::string& assignment) {
+    const SourceLocation where{"--set"};
+    const auto equals = assignment.find('=');
+    if (equals == std::string::npos) {
+        throw InputError(where, assignment, "expected KEY=VALUE");
+    }
+    const std::string key = assignment.substr(0, equals);
+    const std::string value = assignment.substr(equals + 1);
+    const auto dot = key.find('.');
+    const std::string head = key.substr(0, dot);
+    const std::string rest = dot == std::string::npos ? "" : key.substr(dot + 1);
+    if (head == "materials") {
+        const auto second = rest.find('.');
+        if (second == std::string::npos) {
+            throw InputError(where, key, "expected materials.<name>.<property>");
+        }
+        Material material = table.material(rest.substr(0, second));
+        const std::string property = rest.substr(second + 1);
+        if (property == "density") {
+            material.density = quantity(key, value, Dimension::density);
+        } else if (property == "youngs_modulus") {
+            material.youngs_modulus = quantity(key, value, Dimension::pressure);
+        } else if (property == "poisson_ratio") {
+            material.poisson_ratio = quantity(key, value, Dimension::dimensionless);
+        } else {
+            throw InputError(where, key,
+                             "unknown material property (density, youngs_modulus, poisson_ratio)");
+        }
+        table.add_material(material, where);
+        return;
+    }
+    const auto dash = rest.find('-');
+    if (dash == std::string::npos ||
+        (head != "restitution" && head != "friction_static" && head != "friction_kinetic")) {
+        throw InputError(where, key,
+                         "pdamp contact takes --set materials.<name>.<property>=V or "
+                         "<restitution|friction_static|friction_kinetic>.<a>-<b>=V");
+    }
+    const std::string a = rest.substr(0, dash);
+    const std::string b = rest.substr(dash + 1);
+    const Real number = quantity(key, value, Dimension::dimensionless);
+    if (head == "restitution") {
+        table.set_restitution(a, b, number, where);
+    } else if (head == "friction_static") {
+        table.set_friction_static(a, b, number, where);
+    } else {
+        table.set_friction_kinetic(a, b, number, where);
+    }
+}
+
+nlohmann::json number_or_null(Real x) {
+    return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+
+int run_contact(const ContactOptions& options) {
+    MaterialTable table = load_materials(options.materials_file);
+    for (const std::string& assignment : options.common.overrides) {
+        apply_override(table, assignment);
+    }
+    table.validate();
+
+    const bool wall = options.target == "wall";
+    const std::string other_name = options.other.empty() ? options.material : options.other;
+    const bool rigid = other_name == "rigid";
+    if (rigid && !wall) {
+        throw InputError("--other rigid is an infinitely stiff wall: use it with --target wall");
+    }
+    const Material& material = table.material(options.material);
+    const Real radius = 0.5 * quantity("--diameter", options.diameter, Dimension::length);
+
+    BinaryCollision collision;
+    collision.body = sphere_body(material, radius);
+    Material other_material{"rigid", infinite, infinite, 0.0};
+    if (!rigid) {
+        other_material = table.material(other_name);
+    }
+    if (wall) {
+        collision.other = rigid ? rigid_wall_body() : wall_body(other_material);
+        if (!options.other_diameter.empty()) {
+            throw InputError("--other-diameter is for --target sphere");
+        }
+    } else {
+        const Real other_radius =
+            options.other_diameter.empty()
+                ? radius
+                : 0.5 * quantity("--other-diameter", options.other_diameter, Dimension::length);
+        collision.other = sphere_body(other_material, other_radius);
+    }
+    // The pair's table values; a rigid wall takes those of the sphere's material with itself.
+    collision.pair = table.pair(options.material, rigid ? options.material : other_name);
+    if (options.restitution) {
+        collision.pair.restitution = *options.restitution;
+    }
+    if (options.friction) {
+        collision.pair.friction_static = *options.friction;
+        collision.pair.friction_kinetic = *options.friction;
+    }
+    collision.speed = quantity("--speed", options.speed, Dimension::velocity);
+    collision.angle = angle_radians(options.angle);
+    collision.spin = quantity("--omega", options.omega, Dimension::angular_velocity);
+    if (!options.dt.empty()) {
+        collision.dt = quantity("--dt", options.dt, Dimension::time);
+    }
+
+    const BinaryCollisionResult r = simulate_binary_collision(collision);
+
+    const ContactBody& a = collision.body;
+    const ContactBody& b = collision.other;
+    const Real e_star =
+        effective_modulus(a.youngs_modulus, a.poisson_ratio, b.youngs_modulus, b.poisson_ratio);
+    const Real r_star = effective_radius(a.radius, b.radius);
+    const Real m_star = effective_mass(a.mass, b.mass);
+    nlohmann::json out;
+    out["contact_time_s"] = r.contact_time;
+    out["max_overlap_m"] = r.max_overlap;
+    out["max_normal_force_n"] = r.max_normal_force;
+    out["restitution_normal"] = r.restitution_normal;
+    out["rebound_speed_m_s"] = r.rebound_speed;
+    out["rebound_angle_deg"] = r.rebound_angle * 180.0 / pi;
+    out["rebound_omega_rad_s"] = r.rebound_spin;
+    out["restitution_tangential"] = number_or_null(r.restitution_tangential);
+    out["other_rebound_omega_rad_s"] = r.other_rebound_spin;
+    out["dt_s"] = r.dt;
+    out["steps"] = r.steps;
+    out["hertz_elastic"] = {
+        {"contact_time_s", hertz_contact_time(m_star, r_star, e_star, collision.speed)},
+        {"max_overlap_m", hertz_max_overlap(m_star, r_star, e_star, collision.speed)},
+        {"max_normal_force_n", hertz_max_force(m_star, r_star, e_star, collision.speed)}};
+    out["energy"] = {{"kinetic_before_j", r.kinetic_energy_before},
+                     {"kinetic_after_j", r.kinetic_energy_after},
+                     {"normal_damping_j", r.energy.normal_damping},
+                     {"tangential_damping_j", r.energy.tangential_damping},
+                     {"friction_j", r.energy.friction},
+                     {"tangential_stiffening_j", r.energy.tangential_stiffening},
+                     {"separation_j", r.separation_loss}};
+    // The two bodies' properties as [sphere, other]; null for an infinite value.
+    const std::string other_label = rigid ? "rigid" : other_name;
+    out["inputs"] = {{"target", wall ? "wall" : "sphere"},
+                     {"material", {options.material, other_label}},
+                     {"density",
+                      {material.density,
+                       wall ? nlohmann::json(nullptr) : number_or_null(other_material.density)}},
+                     {"youngs_modulus", {a.youngs_modulus, number_or_null(b.youngs_modulus)}},
+                     {"poisson_ratio", {a.poisson_ratio, b.poisson_ratio}},
+                     {"radius", {a.radius, number_or_null(b.radius)}},
+                     {"mass", {a.mass, number_or_null(b.mass)}},
+                     {"effective_modulus", e_star},
+                     {"effective_radius", r_star},
+                     {"effective_mass", m_star},
+                     {"speed", collision.speed},
+                     {"angle_deg", collision.angle * 180.0 / pi},
+                     {"omega", collision.spin},
+                     {"restitution", collision.pair.restitution},
+                     {"friction", collision.pair.friction_static},
+                     {"friction_kinetic", collision.pair.friction_kinetic},
+                     {"materials_file", options.materials_file}};
+
+    const std::filesystem::path dir = options.common.out_dir.empty()
+                                          ? std::filesystem::path("results/contact")
+                                          : std::filesystem::path(options.common.out_dir);
+    write_file_atomically(dir / "contact.json", out.dump(2) + "\n");
+
+    fmt::print(
+        "{} sphere ({:.4g} mm) on a {} {}, {:.4g} m/s at {:.4g} deg, e = {:.4g}, mu = {:.4g}\n",
+        options.material, 2e3 * radius, other_label, wall ? "wall" : "sphere", collision.speed,
+        collision.angle * 180.0 / pi, collision.pair.restitution, collision.pair.friction_static);
+    fmt::print("  contact time        {:.4g} us ({} steps of {:.3g} ns)\n", r.contact_time * 1e6,
+               r.steps, r.dt * 1e9);
+    fmt::print("  max overlap         {:.4g} um\n", r.max_overlap * 1e6);
+    fmt::print("  max normal force    {:.4g} N\n", r.max_normal_force);
+    fmt::print("  restitution         {:.4f} normal, {:.4f} tangential\n", r.restitution_normal,
+               r.restitution_tangential);
+    fmt::print("  rebound             {:.4g} m/s at {:.4g} deg, spin {:.4g} rad/s\n",
+               r.rebound_speed, r.rebound_angle * 180.0 / pi, r.rebound_spin);
+    fmt::print("wrote {}\n", (dir / "contact.json").string());
+    return 0;
+}
+
+}  // namespace
 
 void add_contact_command(CLI::App& app, int& exit_code) {
-    CLI::App* command = app.add_subcommand("contact", "the DEM contact calibration (issue 4)");
-    command->allow_extras();
-    command->callback([&exit_code] { exit_code = not_built_yet("contact", "the DEM contact calibration (issue 4)"); });
+    auto options = std::make_shared<ContactOptions>();
+    CLI::App* command = app.add_subcommand(
+        "contact", "A binary collision (sphere-sphere or sphere-wall) with the contact law");
+    add_common_options(*command, options->common);
+    command->add_option("--materials", options->materials_file, "Material library (TOML)")
+        ->capture_default_str();
+    command->add_option("--material", options->material, "The sphere's material")->required();
+    command->add_option("--target", options->target, "What it strikes")
+        ->check(CLI::IsMember({"sphere", "wall"}))
+        ->capture_default_str();
+    command->add_option("--other", options->other,
+                        "The other body's material, or 'rigid' for an infinitely stiff wall "
+                        "(default: the sphere's)");
+    command->add_option("--diameter", options->diameter, "The sphere's diameter (m, or '4 mm')")
+        ->required();
+    command->add_option("--other-diameter", options->other_diameter,
+                        "The other sphere's diameter (default: equal)");
+    command->add_option("--speed", options->speed, "Speed of approach (m/s)")->required();
+    command
+        ->add_option("--angle", options->angle,
+                     "Angle of the approach velocity from the normal (degrees)")
+        ->capture_default_str();
+    command
+        ->add_option("--omega", options->omega,
+                     "Initial spin about the axis normal to the plane of impact (rad/s; "
+                     "positive: the rolling sense)")
+        ->capture_default_str();
+    command->add_option("--restitution", options->restitution,
+                        "Coefficient of restitution (default: the pair's)");
+    command->add_option("--friction", options->friction,
+                        "Friction coefficient, static and kinetic (default: the pair's)");
+    command->add_option("--dt", options->dt, "Time step (default: automatic)");
+    command->callback([options, &exit_code] { exit_code = run_contact(*options); });
 }
 
 }  // namespace pdamp::app

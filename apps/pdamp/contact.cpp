@@ -231,7 +231,7 @@ int run_contact(const ContactOptions& options) {
     write_file_atomically(dir / "contact.json", out.dump(2) + "\n");
 
     fmt::print(
-        "{} sphere ({:.4g} mm) on a {} {}, {:.4g} m/s at {:.4g} deg, e = {:.4g}, mu = {:.4g}\n",
+        "{} sphere ({:.4g} mm) against {} {}: {:.4g} m/s at {:.4g} deg, e = {:.4g}, mu = {:.4g}\n",
         options.material, 2e3 * radius, other_label, wall ? "wall" : "sphere", collision.speed,
         collision.angle * 180.0 / pi, collision.pair.restitution, collision.pair.friction_static);
     fmt::print("  contact time        {:.4g} us ({} steps of {:.3g} ns)\n", r.contact_time * 1e6,

@@ -1,5 +1,6 @@
 #include "pdamp/dem/fill.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -108,6 +109,20 @@ std::vector<Vec3> fill_container(const ContainerGeometry& geometry, Index count,
     for (Vec3& c : centres) {
         c += (0.999 * jitter) * random.in_unit_ball();
     }
+    // Number the particles column by column (rows of one diameter in y, then x, then z), so
+    // that neighbours in a bed of few layers have nearby indices: the contact loop then finds
+    // both particles of a pair in cache (layer-by-layer numbering puts the particles above and
+    // below each other N/layers apart).
+    const Real cell = 2.0 * radius;
+    auto row = [&](const Vec3& c) { return std::floor(c.y() / cell); };
+    std::sort(centres.begin(), centres.end(), [&](const Vec3& a, const Vec3& b) {
+        const Real ra = row(a);
+        const Real rb = row(b);
+        if (ra != rb) {
+            return ra < rb;
+        }
+        return a.x() != b.x() ? a.x() < b.x() : a.z() < b.z();
+    });
     return centres;
 }
 

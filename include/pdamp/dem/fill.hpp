@@ -9,7 +9,8 @@
 // then holds two layers where a cubic lattice would hold one. Layers are filled from the floor
 // up; the top, partly filled layer takes a random subset of its sites; each centre is then
 // moved by a random vector of length under (a - d)/2 (so no two spheres overlap, and none
-// touches a wall) to break the lattice's symmetry.
+// touches a wall) to break the lattice's symmetry. The centres are returned in column order
+// (rows in y, then x, then z), which keeps neighbours close in memory.
 
 #include <cstdint>
 #include <vector>

@@ -97,5 +97,53 @@ TEST(PlatePhysics, FirstFrequencyConvergesUnderMeshRefinement) {
     EXPECT_LT(errors.back(), 0.006);
 }
 
+// The same plate meshed by Gmsh (unstructured TET10, tests/unit/mesh/data/plate.geo) and by
+// the structured generator: two different discretisations of one problem agree on f1.
+TEST(PlatePhysics, GmshMeshGivesTheStructuredF1) {
+    if (!fs::exists("/usr/bin/gmsh")) {
+        GTEST_SKIP() << "gmsh is not installed";
+    }
+    const fs::path msh = fs::path(::testing::TempDir()) / "plate_modal_test.msh";
+    const std::string command =
+        "/usr/bin/gmsh -3 -order 2 -format msh41 " +
+        (source_dir / "tests" / "unit" / "mesh" / "data" / "plate.geo").string() +
+        " -setnumber size 0.009 -o " + msh.string() + " > /dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const std::string gmsh_case = R"(
+materials_file = "../../configs/materials.toml"
+[plate]
+length = "400 mm"
+width = "400 mm"
+thickness = "5 mm"
+material = "acrylic"
+[mesh]
+source = "gmsh"
+file = ")" + msh.string() + R"("
+[modes]
+count = 2
+[impactor]
+material = "steel"
+diameter = "12.7 mm"
+drop_height = "990 mm"
+[time]
+duration = "0.5 s"
+output_interval = "50 us"
+settle_time = "0.3 s"
+)";
+    const CaseConfig gmsh =
+        parse_case(gmsh_case, source_dir / "tests" / "data" / "gmsh_plate.toml");
+    const CaseConfig structured = load_case(
+        source_dir / "configs" / "plate_bare.toml",
+        {"modes.count=2", "damping.zeta_modes=[1, 2]", "mesh.nx=32", "mesh.ny=32", "mesh.nz=2"});
+    const OfflineResult a = compute_modes(gmsh);
+    const OfflineResult b = compute_modes(structured);
+    const Real fa = a.basis.frequencies_hz(0), fb = b.basis.frequencies_hz(0);
+    std::printf("f1: gmsh %.4f Hz (%ld DOFs), structured %.4f Hz (%ld DOFs), %+.3f %%\n", fa,
+                static_cast<long>(a.basis.dofs), fb, static_cast<long>(b.basis.dofs),
+                100.0 * (fa / fb - 1.0));
+    EXPECT_NEAR(fa / fb, 1.0, 0.005);
+    EXPECT_NEAR(a.basis.plate_mass_kg, b.basis.plate_mass_kg, 1e-9);
+}
+
 }  // namespace
 }  // namespace pdamp

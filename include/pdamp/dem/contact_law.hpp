@@ -37,7 +37,10 @@
 // - f_N is NOT clamped at zero: near the end of a contact the dashpot outweighs the vanishing
 //   spring and f_N turns slightly attractive while the bodies separate. Clamping it (LIGGGHTS'
 //   `limitForce on`) would raise the restitution well above e (e = 0.1 gives 0.25), so the
-//   exact alpha(e) above holds only unclamped; LIGGGHTS' default is the same.
+//   exact alpha(e) above holds only unclamped; LIGGGHTS' default is the same. The Coulomb
+//   limit takes |f_N|, so the attractive tail also carries friction: in gross sliding the
+//   tangential impulse is mu int |f_N| dt, above mu (1 + e) m* v_n by 0.3 % at e = 0.9, 7 % at
+//   e = 0.5 and 28 % at e = 0.1 (measured, steel on a rigid wall).
 // - Tangential (Mindlin's no-slip form, as Tsuji): f_T = -k_T d^{1/2} s - c_T u_t, with the
 //   spring (tangential displacement) s kept per contact, k_T = 8 G* sqrt(R*) (1/G* =
 //   (2 - nu_a)/G_a + (2 - nu_b)/G_b; for equal spheres 8 G* sqrt(R*) d^{1/2} =
@@ -84,7 +87,10 @@
 // Which velocity. The dashpot makes the force depend on velocity, and velocity Verlet computes
 // the forces at x_{n+1} before v_{n+1} is known. With velocity_correction = 0 the dashpots see
 // v_{n+1/2}, half a step late, and restitution and ledger are first order in dt; the predicted
-// velocity makes both second order (measured in tests/unit/dem/test_binary_collision.cpp).
+// velocity makes both second order. Measured (steel on a rigid wall, 1 m/s at 30 deg,
+// mu = 0.3/0.25), e = 0.1 at its automatic step (189 steps a contact): restitution +0.28 % and
+// ledger mismatch 1.5e-4 of the energy lost with the prediction, against -0.97 % and 7.9e-3
+// without; at 30 steps a contact +1.7 % / 8.5e-3 against -5.9 % / 5.5e-2.
 // binary_collision.cpp shows the prediction.
 
 #include <cmath>
@@ -115,7 +121,7 @@ struct ContactBody {
 /// The coefficients of one material pair, computed once (make_contact_parameters) and used for
 /// every contact of the pair. Forces are f_N = normal_stiffness d^{3/2}
 /// + normal_damping d^{1/4} d' and f_T = -tangential_stiffness d^{1/2} s
-/// - tangential_damping d^{1/4} v_t.
+/// - tangential_damping d^{1/4} u_t.
 struct ContactParameters {
     Real normal_stiffness = 0.0;      ///< k_N = (4/3) E* sqrt(R*), N/m^{3/2}
     Real normal_damping = 0.0;        ///< alpha sqrt(m* k_N), N s/m^{5/4}

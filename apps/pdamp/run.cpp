@@ -1,12 +1,137 @@
+// pdamp run CONFIG [--model modal|full|rigid]: the online stage. Fills and settles the bed,
+// preloads the plate, drops the ball and integrates the coupled plate and DEM; writes
+// summary.json, timeseries.csv and damping_per_cycle.csv in the results folder.
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <unistd.h>
+
+#include <fmt/core.h>
+
 #include "commands.hpp"
+#include "pdamp/analysis/run_outputs.hpp"
+#include "pdamp/config/load.hpp"
+#include "pdamp/sim/impact_run.hpp"
 
 namespace pdamp::app {
+namespace {
+
+std::atomic<bool> stop_requested{false};
+
+extern "C" void request_stop(int) {
+    stop_requested.store(true);
+}
+
+/// A bar on a terminal, a line every 10 % otherwise.
+std::function<void(const RunProgress&)> progress_printer() {
+    const bool terminal = ::isatty(::fileno(stderr)) != 0;
+    auto last_decile = std::make_shared<std::map<std::string, int>>();
+    return [terminal, last_decile](const RunProgress& progress) {
+        if (terminal) {
+            const int filled = static_cast<int>(progress.fraction * 40.0);
+            fmt::print(stderr, "\r{:<8} [{:<40}] {:5.1f} %", progress.phase,
+                       std::string(static_cast<std::size_t>(filled), '#'),
+                       100.0 * progress.fraction);
+            if (progress.fraction >= 1.0) {
+                fmt::print(stderr, "\n");
+            }
+            return;
+        }
+        const int decile = static_cast<int>(progress.fraction * 10.0);
+        auto [entry, inserted] = last_decile->try_emplace(progress.phase, -1);
+        if (decile > entry->second) {
+            entry->second = decile;
+            fmt::print(stderr, "{}: {} %\n", progress.phase, 10 * decile);
+        }
+    };
+}
+
+void print_summary(const RunResult& result, const RunFiles& files) {
+    fmt::print(
+        "model {}: {} particles (lambda = {:.2f} %), m1 = {:.4f} kg, f1 = {:.2f} Hz, {} "
+        "modes\n",
+        result.model, result.particle_count, 100.0 * result.mass_ratio, result.m1_kg, result.f1_hz,
+        result.mode_count);
+    fmt::print("dt = {:.4g} s, {} steps; rebound speed {}\n", result.dt_s, result.steps,
+               result.rebound_speed_m_s ? fmt::format("{:.3f} m/s", *result.rebound_speed_m_s)
+                                        : std::string("(no rebound)"));
+    if (files.metrics.metrics) {
+        const ResponseMetrics& m = *files.metrics.metrics;
+        fmt::print(
+            "peak {:.4g} mm, zeta_eq {:.4f} (log decrement {:.4f}) over {:.3f}-{:.3f} s, "
+            "f {:.2f} Hz, settling {:.4g} s, rms {:.4g} mm\n",
+            m.peak_displacement_m * 1e3, m.equivalent_damping_ratio, m.log_decrement,
+            m.window_begin_s, m.window_end_s, m.dominant_frequency_hz, m.settling_time_s,
+            m.rms_displacement_m * 1e3);
+    } else {
+        fmt::print("metrics unavailable: {}\n", files.metrics.unavailable);
+    }
+    const RunEnergy& e = result.energy;
+    fmt::print(
+        "energy: input {:.4g} J; dissipated contact {:.4g}, friction {:.4g}, Rayleigh "
+        "{:.4g}; balance error {:.2e}\n",
+        e.input_j, e.dissipated_contact_j, e.dissipated_friction_j, e.dissipated_rayleigh_j,
+        e.balance_relative_error);
+    const auto impact = result.phase_times_s.find("impact");
+    const Real impact_s = impact != result.phase_times_s.end() ? impact->second : 0.0;
+    fmt::print("wall {:.2f} s (impact {:.2f} s, plate {:.1f} %), {:.3g} particle-steps/s\n",
+               result.wall_time_s, impact_s,
+               impact_s > 0 ? 100.0 * result.plate_time_s / impact_s : 0.0,
+               result.particle_steps_per_s);
+    fmt::print("wrote {}\n", files.summary.parent_path().string());
+}
+
+}  // namespace
 
 void add_run_command(CLI::App& app, int& exit_code) {
-    CLI::App* command = app.add_subcommand("run", "the online stage (issue 5)");
-    command->allow_extras();
-    command->callback(
-        [&exit_code] { exit_code = not_built_yet("run", "the online stage (issue 5)"); });
+    struct Options {
+        std::string config;
+        std::string model;
+        CommonOptions common;
+    };
+    auto options = std::make_shared<Options>();
+    CLI::App* command =
+        app.add_subcommand("run",
+                           "Online stage: the ball's impact on the plate with its damper; writes "
+                           "summary.json and timeseries.csv");
+    command->add_option("CONFIG", options->config, "Case file (TOML)")->required();
+    command->add_option("--model", options->model, "Plate model (default: plate.model)")
+        ->check(CLI::IsMember({"modal", "full", "rigid"}));
+    add_common_options(*command, options->common);
+    command->callback([options, &exit_code] {
+        const CaseConfig config = load_case(options->config, options->common.overrides);
+        RunOptions run_options;
+        if (!options->model.empty()) {
+            run_options.model = options->model == "modal"  ? PlateModelKind::modal
+                                : options->model == "full" ? PlateModelKind::full
+                                                           : PlateModelKind::rigid;
+        }
+        if (!options->common.quiet) {
+            run_options.progress = progress_printer();
+        }
+        stop_requested.store(false);
+        run_options.stop_requested = &stop_requested;
+        std::signal(SIGINT, request_stop);
+        std::signal(SIGTERM, request_stop);
+
+        const RunResult result = run_impact(config, run_options);
+        const RunFiles files =
+            write_run_outputs(options->common.results_dir(options->config), config, result);
+        if (!options->common.quiet) {
+            print_summary(result, files);
+        }
+        if (result.status != RunStatus::completed) {
+            fmt::print(stderr, "run {}: {}; the results so far are in {}\n",
+                       to_string(result.status), result.error,
+                       files.summary.parent_path().string());
+            exit_code = 1;
+            return;
+        }
+        exit_code = 0;
+    });
 }
 
 }  // namespace pdamp::app

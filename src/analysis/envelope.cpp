@@ -1,6 +1,8 @@
 #include "pdamp/analysis/envelope.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "pdamp/core/error.hpp"
 
@@ -24,29 +26,35 @@ Peak refine(std::span<const Real> t, std::span<const Real> w, std::size_t i) {
 
 }  // namespace
 
-std::vector<Peak> envelope_peaks(std::span<const Real> t, std::span<const Real> w) {
+std::vector<Peak> envelope_peaks(std::span<const Real> t, std::span<const Real> w,
+                                 Real min_separation_s) {
     if (t.size() != w.size()) {
         throw InputError("envelope: time and signal differ in length");
     }
-    std::vector<Peak> peaks;
-    std::size_t best = 0;
-    bool open = false;  // a half cycle is being scanned
-    for (std::size_t i = 0; i < w.size(); ++i) {
-        if (w[i] == 0.0) {
-            continue;
-        }
-        if (open && std::signbit(w[i]) != std::signbit(w[best])) {
-            peaks.push_back(refine(t, w, best));
-            open = false;
-        }
-        if (!open || std::abs(w[i]) > std::abs(w[best])) {
-            best = i;
-            open = true;
+    // Local maxima of |w| (a plateau counts once, at its first sample).
+    std::vector<std::size_t> candidates;
+    for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+        const Real a = std::abs(w[i]);
+        if (a > 0.0 && (i == 0 || a >= std::abs(w[i - 1])) && a > std::abs(w[i + 1])) {
+            candidates.push_back(i);
         }
     }
-    // The last half cycle counts only when it has turned: its extreme is not the last sample.
-    if (open && best + 1 < w.size()) {
-        peaks.push_back(refine(t, w, best));
+    std::vector<std::size_t> by_size = candidates;
+    std::stable_sort(by_size.begin(), by_size.end(),
+                     [&](std::size_t a, std::size_t b) { return std::abs(w[a]) > std::abs(w[b]); });
+    std::vector<std::size_t> kept;  // sorted by time
+    for (const std::size_t i : by_size) {
+        const auto next = std::lower_bound(kept.begin(), kept.end(), i);
+        const bool far_after = next == kept.begin() || t[i] - t[*(next - 1)] >= min_separation_s;
+        const bool far_before = next == kept.end() || t[*next] - t[i] >= min_separation_s;
+        if (far_after && far_before) {
+            kept.insert(next, i);
+        }
+    }
+    std::vector<Peak> peaks;
+    peaks.reserve(kept.size());
+    for (const std::size_t i : kept) {
+        peaks.push_back(refine(t, w, i));
     }
     return peaks;
 }

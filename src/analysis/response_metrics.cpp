@@ -15,7 +15,22 @@ ResponseMetrics analyse_response(std::span<const Real> t, std::span<const Real> 
         throw RunError("response metrics: need at least 8 samples of equal length in t and w");
     }
     ResponseMetrics metrics;
-    metrics.envelope = envelope_peaks(t, w);
+    const Real dt = (t.back() - t.front()) / static_cast<Real>(t.size() - 1);
+    // The spectrum is taken over the ringing part of the record: up to the last sample where
+    // |w| still reaches the window's end fraction of its largest value (a Hann window over a
+    // record that has long decayed would weigh the silence).
+    Real largest = 0.0;
+    for (const Real value : w) {
+        largest = std::max(largest, std::abs(value));
+    }
+    std::size_t ringing = w.size();
+    while (ringing > 8 && std::abs(w[ringing - 1]) < options.window_end_fraction * largest) {
+        --ringing;
+    }
+    metrics.dominant_frequency_hz =
+        dominant_frequency(w.first(ringing), dt, options.min_frequency_hz);
+    metrics.envelope =
+        envelope_peaks(t, w, options.peak_separation_periods / metrics.dominant_frequency_hz);
     if (metrics.envelope.size() < 3) {
         throw RunError("response metrics: the record holds fewer than three half cycles");
     }
@@ -34,14 +49,6 @@ ResponseMetrics analyse_response(std::span<const Real> t, std::span<const Real> 
             break;
         }
     }
-
-    const auto begin = static_cast<std::size_t>(
-        std::lower_bound(t.begin(), t.end(), metrics.window_begin_s) - t.begin());
-    const auto end = static_cast<std::size_t>(
-        std::upper_bound(t.begin(), t.end(), metrics.window_end_s) - t.begin());
-    const Real dt = (t.back() - t.front()) / static_cast<Real>(t.size() - 1);
-    metrics.dominant_frequency_hz =
-        dominant_frequency(w.subspan(begin, end - begin), dt, options.min_frequency_hz);
 
     const DecayFit fit = fit_decay(metrics.envelope, metrics.window_begin_s, metrics.window_end_s,
                                    metrics.dominant_frequency_hz);

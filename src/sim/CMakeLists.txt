@@ -1,3 +1,3 @@
 pdamp_add_module(sim
-    SOURCES case_estimates.cpp time_step_choice.cpp
-    PUBLIC_DEPS pdamp::config pdamp::dem)
+    SOURCES case_estimates.cpp impact_run.cpp time_step_choice.cpp
+    PUBLIC_DEPS pdamp::config pdamp::dem pdamp::modal pdamp::plate)

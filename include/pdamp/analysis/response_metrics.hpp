@@ -25,13 +25,15 @@ struct ResponseMetricsOptions {
     Real settling_fraction = 0.10;
     /// Spectral content below this is ignored when choosing the dominant frequency.
     Real min_frequency_hz = 1.0;
+    /// Envelope extremes closer than this many dominant periods are one half cycle's.
+    Real peak_separation_periods = 0.35;
 };
 
 struct ResponseMetrics {
     Real peak_displacement_m = 0.0;  ///< largest |w| of the record
     Real first_peak_m = 0.0;         ///< signed extreme of the first half cycle
     Real first_peak_time_s = 0.0;
-    Real dominant_frequency_hz = 0.0;
+    Real dominant_frequency_hz = 0.0;  ///< over the whole record
     Real window_begin_s = 0.0;
     Real window_end_s = 0.0;
     Real equivalent_damping_ratio = 0.0;

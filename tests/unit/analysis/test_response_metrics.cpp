@@ -127,11 +127,27 @@ TEST(DecayFit, TooFewPeaksIsARunError) {
 
 TEST(Envelope, OnePeakPerHalfCycleAtTheSinePeaks) {
     const Signal signal = sample([](Real t) { return std::sin(2.0 * pi * 50.0 * t); }, 0.1, 1e-4);
-    const std::vector<Peak> peaks = envelope_peaks(signal.t, signal.w);
+    const std::vector<Peak> peaks = envelope_peaks(signal.t, signal.w, 0.35 / 50.0);
     ASSERT_EQ(peaks.size(), 10u);
     for (std::size_t k = 0; k < peaks.size(); ++k) {
         EXPECT_NEAR(peaks[k].time_s, (0.25 + 0.5 * static_cast<Real>(k)) / 50.0, 1e-6);
         EXPECT_NEAR(peaks[k].value, k % 2 == 0 ? 1.0 : -1.0, 1e-6);
+    }
+}
+
+TEST(Envelope, RippleAtTheZeroCrossingsMakesNoExtraHalfCycles) {
+    // A 50 Hz decay carrying 5 % of 2 kHz ripple crosses zero several times near each node.
+    const Signal signal = sample(
+        [](Real t) {
+            return std::exp(-5.0 * t) * std::sin(2.0 * pi * 50.0 * t) +
+                   0.05 * std::sin(2.0 * pi * 2000.0 * t);
+        },
+        0.2, 1e-5);
+    const std::vector<Peak> peaks = envelope_peaks(signal.t, signal.w, 0.35 / 50.0);
+    ASSERT_EQ(peaks.size(), 20u);
+    for (std::size_t k = 0; k < peaks.size(); ++k) {
+        EXPECT_NEAR(peaks[k].time_s, (0.25 + 0.5 * static_cast<Real>(k)) / 50.0, 0.3e-3);
+        EXPECT_EQ(peaks[k].value > 0.0, k % 2 == 0);
     }
 }
 

@@ -1,0 +1,46 @@
+#pragma once
+// The results folder of `pdamp run` (INTERFACE.md, "Outputs"):
+//
+//   summary.json            every key INTERFACE.md lists, the fit window, the status
+//   timeseries.csv          io/timeseries_csv.hpp
+//   damping_per_cycle.csv   time_s, amplitude_m, damping_ratio: one row a cycle of the
+//                           centre displacement (particle damping depends on the amplitude)
+//
+// Each file is written atomically; a run that stopped early still writes all three, with its
+// status and error in the summary.
+//
+//     RunFiles files = write_run_outputs("results/fig8b", config, run_impact(config));
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "pdamp/analysis/response_metrics.hpp"
+#include "pdamp/config/case_config.hpp"
+#include "pdamp/sim/impact_run.hpp"
+
+namespace pdamp {
+
+/// The metrics of the centre displacement, or the reason they could not be computed (a record
+/// too short or too quiet).
+struct RunMetrics {
+    std::optional<ResponseMetrics> metrics;
+    std::string unavailable;
+};
+
+[[nodiscard]] RunMetrics run_metrics(const RunResult& result);
+
+[[nodiscard]] nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& result,
+                                              const RunMetrics& metrics);
+
+struct RunFiles {
+    std::filesystem::path summary, timeseries, damping_per_cycle;
+    RunMetrics metrics;
+};
+
+RunFiles write_run_outputs(const std::filesystem::path& folder, const CaseConfig& config,
+                           const RunResult& result);
+
+}  // namespace pdamp

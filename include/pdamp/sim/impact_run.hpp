@@ -1,0 +1,114 @@
+#pragma once
+// One simulated case, through the four phases of DESIGN.md ("Simulation phases"):
+//
+//   1. fill     N particles (from lambda and m1, or given) placed without overlap, seeded
+//   2. settle   they fall under gravity in the container held fixed, until at rest
+//   3. preload  the bed's mean wall wrench applied statically to the plate; container and bed
+//               moved with it, so the plate starts in equilibrium
+//   4. impact   the ball starts just above the plate with the speed of its free fall, and the
+//               plate, the container and the bed ring freely, coupled every DEM step
+//
+// The coupling is staggered (plate/plate_model.hpp, "Timing"): the plate advances over a step
+// with the DEM's loads of the step's start held, then the DEM advances with the walls where the
+// plate put them. Outputs are relative to the preloaded equilibrium, from t = 0 at the start
+// of the impact phase.
+//
+//     RunResult result = run_impact(config, {});
+//     if (result.status != RunStatus::completed) { /* result.error says why; the series is kept */
+//     }
+
+#include <atomic>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pdamp/config/case_config.hpp"
+#include "pdamp/core/types.hpp"
+#include "pdamp/dem/rigid_motion.hpp"
+
+namespace pdamp {
+
+/// The histories written to timeseries.csv, one entry an output interval.
+struct RunSeries {
+    std::vector<Real> t_s;
+    std::vector<Real> w_center_m;          ///< centre displacement, up positive, from the preload
+    std::vector<Real> v_center_m_s;        ///< centre velocity
+    std::vector<Real> impactor_height_m;   ///< lowest point of the ball above the undeformed top
+    std::vector<Real> impactor_speed_m_s;  ///< vertical velocity of the ball, up positive
+    std::vector<Real> container_w_m;  ///< vertical displacement of the container from the preload
+    std::vector<Real> particle_kinetic_j;
+    std::vector<std::vector<Real>> modal_coordinates;  ///< per output, the first modes' q
+};
+
+enum class RunStatus { completed, interrupted, failed };
+
+struct RunEnergy {
+    Real input_j = 0.0;      ///< the ball's kinetic energy at the start of the impact phase
+    Real kinetic_j = 0.0;    ///< of every body (particles, ball, plate) at the end
+    Real potential_j = 0.0;  ///< gravitational, change since the start of the impact phase
+    Real strain_j = 0.0;     ///< plate strain and contact elastic energy, change since the start
+    Real dissipated_contact_j = 0.0;   ///< normal and tangential dashpots
+    Real dissipated_friction_j = 0.0;  ///< Coulomb sliding
+    Real dissipated_rayleigh_j = 0.0;  ///< the plate's Rayleigh damping
+    /// |energy now + dissipated - energy at the start| / input
+    Real balance_relative_error = 0.0;
+};
+
+struct RunResult {
+    std::string model;
+    int particle_count = 0;
+    Real particle_mass_kg = 0.0;
+    Real mass_ratio = 0.0;  ///< as realised by the integer count
+    Real m1_kg = 0.0;
+    Real f1_hz = 0.0;
+    int mode_count = 0;
+    Real rayleigh_alpha = 0.0;
+    Real rayleigh_beta = 0.0;
+    Real dt_s = 0.0;
+    Index steps = 0;  ///< impact-phase steps taken
+    Real impact_speed_m_s = 0.0;
+    /// The ball's vertical speed when it first left the plate (up positive); nullopt if it
+    /// never did within the run.
+    std::optional<Real> rebound_speed_m_s;
+    Real settle_time_s = 0.0;
+    bool settled = true;
+    Wrench preload;  ///< the bed's mean wrench on the container
+
+    RunSeries series;
+    RunEnergy energy;
+
+    Real wall_time_s = 0.0;
+    std::map<std::string, Real> phase_times_s;  ///< basis, fill, settle, preload, impact
+    Real plate_time_s = 0.0;                    ///< wall time inside the plate model (impact)
+    Real particle_steps_per_s = 0.0;            ///< particles x steps / impact wall time
+
+    RunStatus status = RunStatus::completed;
+    std::string error;  ///< why the run stopped early
+};
+
+struct RunProgress {
+    std::string phase;
+    Real fraction = 0.0;  ///< of the phase
+};
+
+struct RunOptions {
+    /// Overrides plate.model.
+    std::optional<PlateModelKind> model;
+    /// Modal coordinates kept in the series (the lowest modes).
+    int modal_columns = 10;
+    std::function<void(const RunProgress&)> progress;
+    /// Set (by a signal handler, say) to stop the run after the current step, keeping its
+    /// results.
+    const std::atomic<bool>* stop_requested = nullptr;
+};
+
+/// Runs the case. InputError for a case that cannot be run (a model not built, particles that
+/// do not fit); a failure midway (non-finite state, blow-up) ends the run with status failed
+/// and the error naming the step, the time and the particle or mode, keeping what was recorded.
+[[nodiscard]] RunResult run_impact(const CaseConfig& config, const RunOptions& options = {});
+
+[[nodiscard]] std::string_view to_string(RunStatus status);
+
+}  // namespace pdamp

@@ -1,0 +1,125 @@
+#include "pdamp/analysis/run_outputs.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "pdamp/core/atomic_file.hpp"
+#include "pdamp/core/error.hpp"
+#include "pdamp/io/modes_output.hpp"
+#include "pdamp/io/timeseries_csv.hpp"
+
+namespace pdamp {
+namespace {
+
+/// JSON has no infinity: a quantity that does not exist (a run that never settled) is null.
+nlohmann::json finite_or_null(Real value) {
+    return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+RunMetrics run_metrics(const RunResult& result) {
+    RunMetrics out;
+    try {
+        out.metrics = analyse_response(result.series.t_s, result.series.w_center_m);
+    } catch (const RunError& error) {
+        out.unavailable = error.what();
+    }
+    return out;
+}
+
+nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& result,
+                                const RunMetrics& metrics) {
+    nlohmann::json j;
+    j["model"] = result.model;
+    j["status"] = to_string(result.status);
+    if (!result.error.empty()) {
+        j["error"] = result.error;
+    }
+    j["particle_count"] = result.particle_count;
+    j["particle_mass_kg"] = result.particle_mass_kg;
+    j["mass_ratio"] = result.mass_ratio;
+    j["m1_kg"] = result.m1_kg;
+    j["f1_hz"] = result.f1_hz;
+    j["mode_count"] = result.mode_count;
+    j["rayleigh_alpha"] = result.rayleigh_alpha;
+    j["rayleigh_beta"] = result.rayleigh_beta;
+    j["dt_s"] = result.dt_s;
+    j["steps"] = result.steps;
+    j["impact_speed_m_s"] = result.impact_speed_m_s;
+    j["rebound_speed_m_s"] = result.rebound_speed_m_s ? nlohmann::json(*result.rebound_speed_m_s)
+                                                      : nlohmann::json(nullptr);
+    j["settle_time_s"] = result.settle_time_s;
+    j["settled"] = result.settled;
+    j["preload_force_n"] = {result.preload.force.x(), result.preload.force.y(),
+                            result.preload.force.z()};
+
+    const std::string metric_keys[] = {"peak_displacement_m", "equivalent_damping_ratio",
+                                       "log_decrement",       "settling_time_s",
+                                       "rms_displacement_m",  "dominant_frequency_hz"};
+    if (metrics.metrics) {
+        const ResponseMetrics& m = *metrics.metrics;
+        j["peak_displacement_m"] = m.peak_displacement_m;
+        j["first_peak_m"] = m.first_peak_m;
+        j["first_peak_time_s"] = m.first_peak_time_s;
+        j["equivalent_damping_ratio"] = m.equivalent_damping_ratio;
+        j["log_decrement"] = m.log_decrement;
+        j["settling_time_s"] = finite_or_null(m.settling_time_s);
+        j["rms_displacement_m"] = m.rms_displacement_m;
+        j["dominant_frequency_hz"] = m.dominant_frequency_hz;
+        j["fit_window_s"] = {m.window_begin_s, m.window_end_s};
+        j["fit_window"] = "from the first peak to where the envelope falls below 5 % of it";
+    } else {
+        for (const std::string& key : metric_keys) {
+            j[key] = nullptr;
+        }
+        j["metrics_unavailable"] = metrics.unavailable;
+    }
+
+    const RunEnergy& e = result.energy;
+    j["energy"] = {{"input_j", e.input_j},
+                   {"kinetic_j", e.kinetic_j},
+                   {"potential_j", e.potential_j},
+                   {"strain_j", e.strain_j},
+                   {"dissipated_contact_j", e.dissipated_contact_j},
+                   {"dissipated_friction_j", e.dissipated_friction_j},
+                   {"dissipated_rayleigh_j", e.dissipated_rayleigh_j},
+                   {"balance_relative_error", e.balance_relative_error}};
+    j["wall_time_s"] = result.wall_time_s;
+    j["phase_times_s"] = result.phase_times_s;
+    j["plate_time_s"] = result.plate_time_s;
+    const auto impact = result.phase_times_s.find("impact");
+    j["plate_time_share"] = impact != result.phase_times_s.end() && impact->second > 0.0
+                                ? result.plate_time_s / impact->second
+                                : 0.0;
+    j["particle_steps_per_s"] = result.particle_steps_per_s;
+    j["config"] = config_json(config);
+    return j;
+}
+
+RunFiles write_run_outputs(const std::filesystem::path& folder, const CaseConfig& config,
+                           const RunResult& result) {
+    RunFiles files;
+    files.metrics = run_metrics(result);
+    files.timeseries = folder / "timeseries.csv";
+    write_timeseries_csv(files.timeseries, result.series);
+
+    files.damping_per_cycle = folder / "damping_per_cycle.csv";
+    fmt::memory_buffer cycles;
+    fmt::format_to(std::back_inserter(cycles), "time_s,amplitude_m,damping_ratio\n");
+    if (files.metrics.metrics) {
+        for (const CycleDamping& cycle : files.metrics.metrics->cycles) {
+            fmt::format_to(std::back_inserter(cycles), "{},{},{}\n", cycle.time_s, cycle.amplitude,
+                           cycle.damping_ratio);
+        }
+    }
+    write_file_atomically(files.damping_per_cycle, fmt::to_string(cycles));
+
+    files.summary = folder / "summary.json";
+    write_file_atomically(files.summary,
+                          run_summary_json(config, result, files.metrics).dump(2) + "\n");
+    return files;
+}
+
+}  // namespace pdamp

@@ -1,0 +1,340 @@
+#include "pdamp/sim/impact_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "pdamp/core/constants.hpp"
+#include "pdamp/core/error.hpp"
+#include "pdamp/dem/container.hpp"
+#include "pdamp/dem/settle.hpp"
+#include "pdamp/dem/world.hpp"
+#include "pdamp/modal/offline_stage.hpp"
+#include "pdamp/plate/modal_plate.hpp"
+#include "pdamp/plate/rigid_plate.hpp"
+#include "pdamp/sim/case_estimates.hpp"
+#include "pdamp/sim/time_step_choice.hpp"
+
+namespace pdamp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Real seconds_since(Clock::time_point start) {
+    return std::chrono::duration<Real>(Clock::now() - start).count();
+}
+
+/// Where the coupling points sit on the undeformed plate. The container hangs under the plate
+/// centre, its lid bonded to the bottom face: the cavity centre lies a wall and half the
+/// cavity below it. The basis gives the container patch's motion at the footprint's centroid,
+/// the centre of the bottom face for a footprint centred on the plate.
+ModalPlateGeometry plate_geometry(const CaseConfig& config) {
+    const Real half_thickness = config.plate.thickness / 2.0;
+    ModalPlateGeometry geometry;
+    geometry.container_patch_point = Vec3(0.0, 0.0, -half_thickness);
+    geometry.container_origin = geometry.container_patch_point;
+    if (config.container) {
+        geometry.container_origin.z() -=
+            config.container->wall_thickness + config.container->inner_height / 2.0;
+    }
+    geometry.impact_rest_point = Vec3(config.impactor.x, config.impactor.y, half_thickness);
+    return geometry;
+}
+
+RayleighDamping rayleigh_damping(const CaseConfig& config, const ModalBasis& basis) {
+    if (!config.damping.zeta) {
+        return {config.damping.alpha, config.damping.beta};
+    }
+    const auto [i, j] = config.damping.zeta_modes;
+    if (std::max(i, j) > basis.mode_count()) {
+        throw InputError(config.location_of("damping.zeta_modes"), "damping.zeta_modes",
+                         "mode " + std::to_string(std::max(i, j)) + " is beyond the " +
+                             std::to_string(basis.mode_count()) + " modes of the basis");
+    }
+    const auto& zeta = *config.damping.zeta;
+    return RayleighDamping::from_ratios(std::sqrt(basis.eigenvalues(i - 1)), zeta[0],
+                                        std::sqrt(basis.eigenvalues(j - 1)), zeta[1]);
+}
+
+/// The particles' kinetic energy (without the impactor), J.
+Real particle_kinetic_energy(const Particles& p) {
+    Real energy = 0.0;
+    for (Index k = 0; k < p.size(); ++k) {
+        energy += 0.5 * p.mass[k] * p.velocity[k].squaredNorm() +
+                  0.5 * p.inertia[k] * p.angular_velocity[k].squaredNorm();
+    }
+    return energy;
+}
+
+/// Throws RunError naming the first particle, ball or plate quantity that is not finite or
+/// has left the container.
+void check_state(const DemWorld& world, const PlateModel& plate, Index step, Real time) {
+    const auto where = [&] {
+        return "step " + std::to_string(step) + " (t = " + std::to_string(time) + " s): ";
+    };
+    const Particles& p = world.particles();
+    const RigidMotion& container = world.container_motion();
+    for (Index k = 0; k < p.size(); ++k) {
+        if (!p.position[k].allFinite() || !p.velocity[k].allFinite() ||
+            !p.angular_velocity[k].allFinite()) {
+            throw RunError(where() + "particle " + std::to_string(k) + " has a non-finite state");
+        }
+        // A sphere more than a radius outside the cavity has passed through a wall.
+        if (!world.container().contains(container.to_body(p.position[k]), 0.0, -p.radius[k])) {
+            throw RunError(where() + "particle " + std::to_string(k) +
+                           " left the container (the time step is too large for the contacts)");
+        }
+    }
+    if (const auto& ball = world.impactor();
+        ball && (!ball->position.allFinite() || !ball->velocity.allFinite())) {
+        throw RunError(where() + "the impactor has a non-finite state");
+    }
+    const PlateSensors sensors = plate.sensors();
+    if (!std::isfinite(sensors.center_displacement) || !std::isfinite(sensors.center_velocity)) {
+        throw RunError(where() + "the plate's centre displacement is not finite");
+    }
+    if (const auto* modal = dynamic_cast<const ModalPlate*>(&plate)) {
+        for (Index i = 0; i < modal->mode_count(); ++i) {
+            if (!std::isfinite(modal->modal_coordinates()(i))) {
+                throw RunError(where() + "mode " + std::to_string(i + 1) +
+                               " has a non-finite coordinate");
+            }
+        }
+    }
+}
+
+}  // namespace
+
+std::string_view to_string(RunStatus status) {
+    switch (status) {
+        case RunStatus::completed:
+            return "completed";
+        case RunStatus::interrupted:
+            return "interrupted";
+        case RunStatus::failed:
+            return "failed";
+    }
+    return "unknown";
+}
+
+RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
+    const auto run_start = Clock::now();
+    const auto report = [&](const std::string& phase, Real fraction) {
+        if (options.progress) {
+            options.progress({phase, fraction});
+        }
+    };
+    RunResult result;
+    const PlateModelKind kind = options.model.value_or(config.plate.model);
+    if (kind == PlateModelKind::full) {
+        throw InputError(config.location_of("plate.model"), "plate.model",
+                         "the full FEM plate model is not built yet; use \"modal\" or \"rigid\"");
+    }
+    result.model = kind == PlateModelKind::modal ? "modal" : "rigid";
+
+    // The basis gives m1, and so the particle count, for every model.
+    auto phase_start = Clock::now();
+    report("basis", 0.0);
+    const CachedBasis cached = load_or_compute_basis(config);
+    const ModalBasis& basis = cached.basis;
+    result.phase_times_s["basis"] = seconds_since(phase_start);
+    result.m1_kg = basis.m1_kg;
+    result.f1_hz = basis.frequencies_hz(0);
+    result.mode_count = static_cast<int>(basis.mode_count());
+    const ParticleLoad load = particle_load(config.particles, config.materials, basis.m1_kg);
+    result.particle_count = load.count;
+    result.particle_mass_kg = load.particle_mass_kg;
+    result.mass_ratio = load.mass_ratio;
+    const RayleighDamping damping = rayleigh_damping(config, basis);
+    result.rayleigh_alpha = damping.alpha;
+    result.rayleigh_beta = damping.beta;
+    const TimeStepChoice step_choice = choose_time_step(config);
+    const Real dt = step_choice.dt_s;
+    result.dt_s = dt;
+
+    // 1. Fill. Without a container (the bare plate) the DEM holds only the ball; its walls are
+    // a placeholder that nothing touches.
+    phase_start = Clock::now();
+    const ModalPlateGeometry geometry = plate_geometry(config);
+    const ContainerGeometry container = config.container
+                                            ? ContainerGeometry::from_config(*config.container)
+                                            : ContainerGeometry::box(1.0, 1.0, 1.0);
+    DemWorld world(config.materials, container,
+                   config.container ? config.container->wall_material : config.plate.material);
+    RigidMotion rest;
+    rest.position = geometry.container_origin;
+    world.set_container_motion(rest);
+    if (load.count > 0) {
+        world.fill(load.count, config.particles.diameter / 2.0, config.particles.material,
+                   config.particles.seed);
+    }
+    result.phase_times_s["fill"] = seconds_since(phase_start);
+
+    // 2. Settle in the fixed container. Nothing moves faster than a fall through the cavity,
+    // so the step resolves contacts at that speed (with a margin) rather than the ball's.
+    phase_start = Clock::now();
+    report("settle", 0.0);
+    Wrench preload;
+    if (load.count > 0) {
+        CaseConfig settling = config;
+        settling.impactor.enabled = false;
+        settling.time.dt = 0.0;
+        settling.time.max_contact_speed =
+            std::max(0.5, 2.0 * std::sqrt(2.0 * standard_gravity * config.container->inner_height));
+        const Real settle_dt = std::max(dt, choose_time_step(settling).dt_s);
+        const SettleResult settled = settle(
+            world, {.dt = settle_dt, .max_time = std::max(config.time.settle_time, settle_dt)});
+        result.settle_time_s = settled.time;
+        result.settled = settled.at_rest;
+
+        // 3. Preload: the bed's wrench averaged over a millisecond at rest, so the contact
+        // chatter of a resting bed does not set the plate ringing.
+        RigidPlate fixed(rest);
+        const auto averaging_steps = static_cast<Index>(std::ceil(1e-3 / dt));
+        for (Index s = 0; s < averaging_steps; ++s) {
+            fixed.advance({world.container_wrench(), Vec3::Zero()}, dt);
+            world.step(dt);
+        }
+        preload = fixed.mean_container_wrench();
+    }
+    result.preload = preload;
+    result.phase_times_s["settle"] = seconds_since(phase_start);
+
+    phase_start = Clock::now();
+    std::unique_ptr<PlateModel> plate;
+    if (kind == PlateModelKind::modal) {
+        auto modal = std::make_unique<ModalPlate>(basis, damping, geometry);
+        modal->set_static_state({preload, Vec3::Zero()});
+        plate = std::move(modal);
+    } else {
+        plate = std::make_unique<RigidPlate>(rest, geometry.impact_rest_point);
+    }
+    // Container and bed move with the preloaded plate, rigidly.
+    const RigidMotion preloaded = plate->kinematics().container;
+    Particles& particles = world.particles();
+    for (Index k = 0; k < particles.size(); ++k) {
+        particles.position[k] = preloaded.to_world(rest.to_body(particles.position[k]));
+        particles.velocity[k] = preloaded.rotation * particles.velocity[k];
+    }
+    world.set_container_motion(preloaded);
+    const Real w_reference = plate->sensors().center_displacement;
+    const Real container_reference = preloaded.position.z();
+
+    // 4. The ball starts a small gap above the plate with the speed it has there after its
+    // fall, so it strikes at sqrt(2 g H).
+    const ImpactPatch surface = plate->kinematics().impact;
+    world.set_plate_surface(surface.point(), surface.velocity);
+    Real ball_mass = 0.0;
+    if (config.impactor.enabled) {
+        const Real radius = config.impactor.diameter / 2.0;
+        const Real gap = std::min(1e-5, 0.5 * config.impactor.drop_height);
+        const Real speed = std::sqrt(2.0 * standard_gravity * (config.impactor.drop_height - gap));
+        world.set_impactor(radius, config.impactor.material, config.plate.material,
+                           surface.point() + Vec3(0.0, 0.0, radius + gap), Vec3(0.0, 0.0, -speed));
+        ball_mass = world.impactor()->mass;
+        result.impact_speed_m_s = impact_speed(config.impactor);
+        result.energy.input_j = 0.5 * ball_mass * speed * speed;
+    }
+    world.evaluate_forces();
+    world.reset_energy();
+    const EnergyLedger dem_start = world.energy();
+    const PlateEnergy plate_start = plate->energy();
+    result.phase_times_s["preload"] = seconds_since(phase_start);
+
+    // The impact phase.
+    phase_start = Clock::now();
+    const auto* modal = dynamic_cast<const ModalPlate*>(plate.get());
+    const int modal_columns =
+        modal ? static_cast<int>(std::min<Index>(options.modal_columns, modal->mode_count())) : 0;
+    const auto record = [&] {
+        RunSeries& series = result.series;
+        const PlateSensors sensors = plate->sensors();
+        series.t_s.push_back(static_cast<Real>(result.steps) * dt);
+        series.w_center_m.push_back(sensors.center_displacement - w_reference);
+        series.v_center_m_s.push_back(sensors.center_velocity);
+        const auto& ball = world.impactor();
+        series.impactor_height_m.push_back(
+            ball ? ball->position.z() - ball->radius - config.plate.thickness / 2.0 : 0.0);
+        series.impactor_speed_m_s.push_back(ball ? ball->velocity.z() : 0.0);
+        series.container_w_m.push_back(world.container_motion().position.z() - container_reference);
+        series.particle_kinetic_j.push_back(particle_kinetic_energy(world.particles()));
+        if (modal_columns > 0) {
+            const VecX& q = modal->modal_coordinates();
+            series.modal_coordinates.emplace_back(q.data(), q.data() + modal_columns);
+        }
+    };
+
+    const auto total_steps = static_cast<Index>(std::ceil(config.time.duration / dt - 1e-9));
+    const Index output_every =
+        std::max<Index>(1, static_cast<Index>(std::llround(config.time.output_interval / dt)));
+    const Index progress_every = std::max<Index>(1, total_steps / 100);
+    record();
+    bool in_contact = false;
+    Real plate_seconds = 0.0;
+    try {
+        for (Index s = 1; s <= total_steps; ++s) {
+            const auto plate_start_time = Clock::now();
+            plate->advance({world.container_wrench(), world.plate_force()}, dt);
+            const PlateKinematics kinematics = plate->kinematics();
+            plate_seconds += seconds_since(plate_start_time);
+            world.set_container_motion(kinematics.container);
+            world.set_plate_surface(kinematics.impact.point(), kinematics.impact.velocity);
+            world.step(dt);
+            result.steps = s;
+
+            const bool touching = world.plate_force().squaredNorm() > 0.0;
+            if (in_contact && !touching && !result.rebound_speed_m_s) {
+                result.rebound_speed_m_s = world.impactor()->velocity.z();
+            }
+            in_contact = touching;
+            if (s % output_every == 0) {
+                check_state(world, *plate, s, static_cast<Real>(s) * dt);
+                record();
+            }
+            if (s % progress_every == 0) {
+                report("impact", static_cast<Real>(s) / static_cast<Real>(total_steps));
+            }
+            if (options.stop_requested && options.stop_requested->load()) {
+                result.status = RunStatus::interrupted;
+                result.error = "interrupted at step " + std::to_string(s) +
+                               " (t = " + std::to_string(static_cast<Real>(s) * dt) + " s)";
+                break;
+            }
+        }
+    } catch (const RunError& error) {
+        result.status = RunStatus::failed;
+        result.error = error.what();
+    }
+    const Real impact_seconds = seconds_since(phase_start);
+    result.phase_times_s["impact"] = impact_seconds;
+    result.plate_time_s = plate_seconds;
+    if (impact_seconds > 0.0 && load.count > 0) {
+        result.particle_steps_per_s =
+            static_cast<Real>(load.count) * static_cast<Real>(result.steps) / impact_seconds;
+    }
+
+    // The energy ledger of the whole system since the start of the impact phase.
+    const EnergyLedger dem = world.energy();
+    const PlateEnergy plate_energy = plate->energy();
+    RunEnergy& energy = result.energy;
+    energy.kinetic_j = dem.kinetic() + plate_energy.kinetic;
+    energy.potential_j = dem.potential - dem_start.potential;
+    energy.strain_j =
+        (plate_energy.strain - plate_start.strain) + (dem.elastic - dem_start.elastic);
+    energy.dissipated_contact_j =
+        dem.normal_damping + dem.tangential_damping - dem.tangential_stiffening + dem.separation;
+    energy.dissipated_friction_j = dem.friction;
+    energy.dissipated_rayleigh_j =
+        plate_energy.dissipated_rayleigh - plate_start.dissipated_rayleigh;
+    const Real start = dem_start.mechanical() + plate_start.kinetic + plate_start.strain;
+    const Real now = dem.mechanical() + plate_energy.kinetic + plate_energy.strain +
+                     dem.dissipated() + energy.dissipated_rayleigh_j;
+    const Real scale =
+        energy.input_j > 0.0 ? energy.input_j : std::max(std::abs(energy.potential_j), 1e-300);
+    energy.balance_relative_error = std::abs(now - start) / scale;
+
+    result.wall_time_s = seconds_since(run_start);
+    return result;
+}
+
+}  // namespace pdamp

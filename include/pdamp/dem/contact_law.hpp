@@ -235,7 +235,7 @@ struct ContactForce {
     const Real damping = p.tangential_damping * std::sqrt(root_d);
     const Vec3 trial_spring = history.spring + drift_velocity * dt;
     const Vec3 trial = -stiffness * trial_spring - damping * damping_velocity;
-    const Real trial_norm = trial.norm();
+    const Real trial2 = trial.squaredNorm();
     const Real normal_magnitude = std::abs(normal_force);
     const Real limit =
         (history.sliding ? p.friction_kinetic : p.friction_static) * normal_magnitude;
@@ -243,14 +243,14 @@ struct ContactForce {
     TangentialForce result;
     result.stiffening = 0.5 * p.tangential_stiffness * (root_d - std::sqrt(history.overlap)) *
                         history.spring.dot(trial_spring);
-    if (trial_norm <= limit) {
+    if (trial2 <= limit * limit) {  // no square root on the common, sticking path
         result.force = trial;
         result.history = {trial_spring, overlap, false};
         result.damping_loss = damping * damping_velocity.squaredNorm() * dt;
         return result;
     }
     const Real slip = p.friction_kinetic * normal_magnitude;
-    result.force = trial * (slip / trial_norm);
+    result.force = trial * (slip / std::sqrt(trial2));
     // Radial return: the spring is shortened along itself to carry at most the slip force,
     // never lengthened (when the dashpot, not the spring, tipped the contact into sliding).
     const Real spring_force = stiffness * trial_spring.norm();

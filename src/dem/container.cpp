@@ -68,46 +68,4 @@ bool ContainerGeometry::contains(const Vec3& c, Real radius, Real clearance) con
     return reach >= 0.0 && c.x() * c.x() + c.y() * c.y() <= reach * reach;
 }
 
-WallHits wall_contacts(const ContainerGeometry& g, const Vec3& c, Real radius) {
-    WallHits hits;
-    auto plane = [&](std::int32_t feature, int axis, Real side, Real half) {
-        // Face at x_axis = side * half, inward normal -side e_axis; distance inward.
-        const Real distance = half - side * c[axis];
-        const Real overlap = radius - distance;
-        if (overlap > 0.0) {
-            WallHit& h = hits.hit[static_cast<std::size_t>(hits.count++)];
-            h.feature = feature;
-            h.overlap = overlap;
-            h.normal = Vec3::Zero();
-            h.normal[axis] = -side;
-            h.point = c;
-            h.point[axis] = side * half;
-        }
-    };
-    if (g.shape == ContainerShape::box) {
-        plane(0, 0, -1.0, 0.5 * g.length);
-        plane(1, 0, 1.0, 0.5 * g.length);
-        plane(2, 1, -1.0, 0.5 * g.width);
-        plane(3, 1, 1.0, 0.5 * g.width);
-        plane(4, 2, -1.0, 0.5 * g.height);
-        plane(5, 2, 1.0, 0.5 * g.height);
-        return hits;
-    }
-    const Real wall = 0.5 * g.diameter;
-    const Real r = std::hypot(c.x(), c.y());
-    const Real overlap = radius - (wall - r);
-    if (overlap > 0.0) {
-        WallHit& h = hits.hit[static_cast<std::size_t>(hits.count++)];
-        h.feature = 0;
-        h.overlap = overlap;
-        // On the axis (only possible for a sphere wider than the cavity) any radial direction
-        // is as good as another; take x.
-        h.normal = r > 0.0 ? Vec3(-c.x() / r, -c.y() / r, 0.0) : Vec3(-1.0, 0.0, 0.0);
-        h.point = Vec3(-wall * h.normal.x(), -wall * h.normal.y(), c.z());
-    }
-    plane(1, 2, -1.0, 0.5 * g.height);
-    plane(2, 2, 1.0, 0.5 * g.height);
-    return hits;
-}
-
 }  // namespace pdamp

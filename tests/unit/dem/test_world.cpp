@@ -263,32 +263,31 @@ TEST(DemWorld, WallVelocityIsGalileanAndRotationUsesOmegaCrossR) {
     EXPECT_GT(floor_velocity.norm(), 0.05);
 }
 
-/// Shakes a full box along all three axes and about two, at up to ~40 g.
+/// Shakes a full box along all three axes and about two, at up to ~50 g.
 TEST(DemWorld, HardShakingLosesNoParticle) {
     const ContainerGeometry box = ContainerGeometry::box(0.024, 0.024, 0.0085);
     DemWorld world(materials(0.9, 0.3, 0.25), box, "aluminium");
     world.fill(fill_capacity(box, radius), radius, "steel", 4);
-    const Real dt = 1e-6;
+    const Real dt = 5e-7;
     RigidMotion m;
     Real worst = 0.0;
-    const Vec3 amp(2e-3, 1.5e-3, 1e-3);                       // m
-    const Vec3 omega(2 * pi * 25, 2 * pi * 31, 2 * pi * 37);  // rad/s: 5, 5.7, 5.5 * 9.8 g
-    const Real tilt = 0.05;                                   // rad
-    for (int s = 0; s < 40000; ++s) {
+    const Vec3 amp(1.5e-3, 1.2e-3, 1e-3);                      // m
+    const Vec3 omega(2 * pi * 80, 2 * pi * 95, 2 * pi * 110);  // amp omega^2: 379, 428, 478 m/s^2
+    const Real tilt = 0.05;                                    // rad, at 40 and 47 Hz
+    for (int s = 0; s < 60000; ++s) {
         const Real t = (s + 1) * dt;
         for (int a = 0; a < 3; ++a) {
             m.position[a] = amp[a] * std::sin(omega[a] * t);
             m.velocity[a] = amp[a] * omega[a] * std::cos(omega[a] * t);
         }
-        const Vec3 theta(tilt * std::sin(2 * pi * 20 * t), tilt * std::sin(2 * pi * 23 * t), 0);
+        const Vec3 theta(tilt * std::sin(2 * pi * 40 * t), tilt * std::sin(2 * pi * 47 * t), 0);
         m.rotation = rotation_from_vector(theta);
-        m.angular_velocity = Vec3(tilt * 2 * pi * 20 * std::cos(2 * pi * 20 * t),
-                                  tilt * 2 * pi * 23 * std::cos(2 * pi * 23 * t), 0.0);
+        m.angular_velocity = Vec3(tilt * 2 * pi * 40 * std::cos(2 * pi * 40 * t),
+                                  tilt * 2 * pi * 47 * std::cos(2 * pi * 47 * t), 0.0);
         world.set_container_motion(m);
         world.step(dt);
         worst = std::max(worst, world.max_wall_overlap_ratio());
     }
-    // Peak accelerations amp omega^2: 49, 57, 54 m/s^2 plus the tilt's.
     Index escaped = 0;
     for (Index k = 0; k < world.particles().size(); ++k) {
         escaped += box.contains(m.to_body(world.particles().position[k]), 0.0) ? 0 : 1;
@@ -296,10 +295,12 @@ TEST(DemWorld, HardShakingLosesNoParticle) {
     EXPECT_EQ(escaped, 0);
     EXPECT_LT(worst, 0.03);
     const EnergyLedger e = world.energy();
-    // The walls did the work that drove the bed (measured 0.011 J); the ledger books it, so
-    // the balance still closes (measured 4.9e-3 at this coarse step and violent motion).
-    EXPECT_GT(e.wall_work, 1e-3);
-    EXPECT_LT(e.relative_residual(), 2e-2);
+    // The walls did the work that drove the bed; the ledger books it, so the balance closes.
+    // Measured (60 spheres): worst wall overlap 0.56 % of the radius, wall work 0.145 J,
+    // relative residual 1.9e-3.
+    EXPECT_GT(e.wall_work, 1e-2);
+    EXPECT_LT(e.relative_residual(), 1e-2);
+
     EXPECT_GT(worst, 0.0);
 }
 

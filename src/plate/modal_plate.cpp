@@ -33,11 +33,15 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
         throw RunError("modal plate: the basis's coupling blocks do not match its " +
                        std::to_string(n) + " modes");
     }
-    m_container = basis.container.size() > 0 ? basis.container : MatX::Zero(6, n);
-    m_impact = basis.impact;
+    m_coupling.setZero(9, n);
+    if (basis.container.size() > 0) {
+        m_coupling.topRows<6>() = basis.container;
+    }
+    m_coupling.bottomRows<3>() = basis.impact;
     m_sensor_z = basis.sensor.row(2).transpose();
     m_omega2 = basis.eigenvalues;
     m_zeta.resize(n);
+    m_two_zeta_omega.resize(n);
     for (Index i = 0; i < n; ++i) {
         if (!(m_omega2(i) > 0.0)) {
             throw RunError("modal plate: mode " + std::to_string(i + 1) +
@@ -45,6 +49,7 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
                            " (the plate is not fully clamped)");
         }
         m_zeta(i) = damping.ratio(std::sqrt(m_omega2(i)));
+        m_two_zeta_omega(i) = 2.0 * m_zeta(i) * std::sqrt(m_omega2(i));
         if (!(m_zeta(i) >= 0.0)) {
             throw InputError("modal plate: Rayleigh damping gives mode " + std::to_string(i + 1) +
                              " a negative damping ratio " + std::to_string(m_zeta(i)));
@@ -52,6 +57,7 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
     }
     m_q = VecX::Zero(n);
     m_qdot = VecX::Zero(n);
+    m_force = VecX::Zero(n);
     update_kinematics();
 }
 
@@ -88,15 +94,20 @@ void ModalPlate::prepare_propagator(Real dt) {
     m_dt = dt;
 }
 
-VecX ModalPlate::generalised_forces(const PlateLoads& loads) const {
+ModalPlate::CouplingVector ModalPlate::coupling_load(const PlateLoads& loads) const {
     // The basis gives (t, theta) at the patch point c; the DEM's moment is about the container
     // origin o, so the moment about c is M_o + (o - c) x F.
-    const Vec3 arm = m_kinematics.container.position - m_geometry.container_patch_point -
-                     Vec3(m_container.topRows<3>() * m_q);
-    Vec6 wrench;
-    wrench.head<3>() = loads.container.force;
-    wrench.tail<3>() = loads.container.moment + arm.cross(loads.container.force);
-    return m_container.transpose() * wrench + m_impact.transpose() * loads.impact_force;
+    const Vec3 patch_point = m_geometry.container_patch_point + m_patch_displacement;
+    const Vec3 arm = m_kinematics.container.position - patch_point;
+    CouplingVector load;
+    load.segment<3>(0) = loads.container.force;
+    load.segment<3>(3) = loads.container.moment + arm.cross(loads.container.force);
+    load.segment<3>(6) = loads.impact_force;
+    return load;
+}
+
+VecX ModalPlate::generalised_forces(const PlateLoads& loads) const {
+    return m_coupling.transpose() * coupling_load(loads);
 }
 
 void ModalPlate::advance(const PlateLoads& loads, Real dt) {
@@ -106,7 +117,8 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
     if (dt != m_dt) {
         prepare_propagator(dt);
     }
-    const VecX force = generalised_forces(loads);
+    m_force.noalias() = m_coupling.transpose() * coupling_load(loads);
+    const VecX& force = m_force;
     Real dissipated = 0.0, work = 0.0;
     for (Index i = 0; i < mode_count(); ++i) {
         const Real q_static = force(i) / m_omega2(i);
@@ -114,9 +126,8 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
         const Real v = m_qdot(i);
         const Real x_next = m_e11(i) * x + m_e12(i) * v;
         const Real v_next = m_e21(i) * x + m_e22(i) * v;
-        const Real two_zeta_omega = 2.0 * m_zeta(i) * std::sqrt(m_omega2(i));
         // Rayleigh dissipation, trapezoidal in time (relative error ~ (w dt)^2 / 12).
-        dissipated += two_zeta_omega * 0.5 * (v * v + v_next * v_next) * dt;
+        dissipated += m_two_zeta_omega(i) * 0.5 * (v * v + v_next * v_next) * dt;
         // The work of a force held over the step is exact: f (q_{n+1} - q_n).
         work += force(i) * (x_next - x);
         m_q(i) = x_next + q_static;
@@ -138,29 +149,32 @@ void ModalPlate::set_static_state(const PlateLoads& loads) {
         update_kinematics();
     }
     m_energy = {};
-    m_energy.strain = 0.5 * m_q.dot(m_omega2.cwiseProduct(m_q));
 }
 
 void ModalPlate::update_kinematics() {
-    const Vec6 displacement = m_container * m_q;
-    const Vec6 velocity = m_container * m_qdot;
-    const Vec3 theta = displacement.tail<3>();
-    const Vec3 omega = velocity.tail<3>();
+    const CouplingVector displacement = m_coupling * m_q;
+    const CouplingVector velocity = m_coupling * m_qdot;
+    const Vec3 theta = displacement.segment<3>(3);
+    const Vec3 omega = velocity.segment<3>(3);
+    m_patch_displacement = displacement.head<3>();
     RigidMotion& container = m_kinematics.container;
     container.rotation = rotation_from_vector(theta);
-    const Vec3 patch_point = m_geometry.container_patch_point + displacement.head<3>();
     const Vec3 arm =
         container.rotation * (m_geometry.container_origin - m_geometry.container_patch_point);
-    container.position = patch_point + arm;
+    container.position = m_geometry.container_patch_point + m_patch_displacement + arm;
     container.velocity = velocity.head<3>() + omega.cross(arm);
     container.angular_velocity = omega;
 
     m_kinematics.impact.rest_point = m_geometry.impact_rest_point;
-    m_kinematics.impact.displacement = m_impact * m_q;
-    m_kinematics.impact.velocity = m_impact * m_qdot;
+    m_kinematics.impact.displacement = displacement.tail<3>();
+    m_kinematics.impact.velocity = velocity.tail<3>();
+}
 
-    m_energy.kinetic = 0.5 * m_qdot.squaredNorm();
-    m_energy.strain = 0.5 * m_q.dot(m_omega2.cwiseProduct(m_q));
+PlateEnergy ModalPlate::energy() const {
+    PlateEnergy energy = m_energy;
+    energy.kinetic = 0.5 * m_qdot.squaredNorm();
+    energy.strain = 0.5 * m_q.dot(m_omega2.cwiseProduct(m_q));
+    return energy;
 }
 
 PlateSensors ModalPlate::sensors() const {

@@ -103,6 +103,14 @@ void check_state(const DemWorld& world, const PlateModel& plate, Index step, Rea
     }
 }
 
+PlateLoads midpoint_extrapolation(const PlateLoads& current, const PlateLoads& previous) {
+    PlateLoads held;
+    held.container.force = 1.5 * current.container.force - 0.5 * previous.container.force;
+    held.container.moment = 1.5 * current.container.moment - 0.5 * previous.container.moment;
+    held.impact_force = 1.5 * current.impact_force - 0.5 * previous.impact_force;
+    return held;
+}
+
 }  // namespace
 
 std::string_view to_string(RunStatus status) {
@@ -271,10 +279,17 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     record();
     bool in_contact = false;
     Real plate_seconds = 0.0;
+    PlateLoads previous_loads{world.container_wrench(), world.plate_force()};
     try {
         for (Index s = 1; s <= total_steps; ++s) {
+            // The plate holds the DEM's loads over its step. Those of the step's start lag the
+            // motion by half a step, a first-order error in the work exchanged; extrapolating to
+            // the middle of the step, 1.5 L_n - 0.5 L_{n-1}, makes the coupling second order.
+            const PlateLoads current{world.container_wrench(), world.plate_force()};
+            const PlateLoads held = midpoint_extrapolation(current, previous_loads);
+            previous_loads = current;
             const auto plate_start_time = Clock::now();
-            plate->advance({world.container_wrench(), world.plate_force()}, dt);
+            plate->advance(held, dt);
             const PlateKinematics kinematics = plate->kinematics();
             plate_seconds += seconds_since(plate_start_time);
             world.set_container_motion(kinematics.container);

@@ -53,7 +53,7 @@ class ModalPlate final : public PlateModel {
     [[nodiscard]] Real time() const override { return m_time; }
     [[nodiscard]] PlateKinematics kinematics() const override { return m_kinematics; }
     [[nodiscard]] PlateSensors sensors() const override;
-    [[nodiscard]] PlateEnergy energy() const override { return m_energy; }
+    [[nodiscard]] PlateEnergy energy() const override;
 
     void advance(const PlateLoads& loads, Real dt) override;
 
@@ -70,13 +70,19 @@ class ModalPlate final : public PlateModel {
     [[nodiscard]] VecX generalised_forces(const PlateLoads& loads) const;
 
   private:
+    using CouplingVector = Eigen::Matrix<Real, 9, 1>;
+
+    /// (force, moment about the patch point, impact force): what (T Phi)^T multiplies.
+    [[nodiscard]] CouplingVector coupling_load(const PlateLoads& loads) const;
     void prepare_propagator(Real dt);
     void update_kinematics();
 
-    MatX m_container;  ///< 6 x n
-    MatX m_impact;     ///< 3 x n
-    VecX m_sensor_z;   ///< n: the vertical displacement at the sensor per unit q
-    VecX m_omega2, m_zeta;
+    /// Rows 0-5: the container patch's (t, theta); rows 6-8: the impact patch, per unit q_i.
+    /// One 9 x n block, so each step's kinematics and loads are one product each.
+    Eigen::Matrix<Real, 9, Eigen::Dynamic> m_coupling;
+    VecX m_sensor_z;  ///< n: the vertical displacement at the sensor per unit q
+    VecX m_omega2, m_zeta, m_two_zeta_omega;
+    VecX m_force;  ///< the generalised forces of the current step
     ModalPlateGeometry m_geometry;
 
     // exp(A dt) per mode for the current dt.
@@ -86,7 +92,8 @@ class ModalPlate final : public PlateModel {
     VecX m_q, m_qdot;
     Real m_time = 0.0;
     PlateKinematics m_kinematics;
-    PlateEnergy m_energy;
+    Vec3 m_patch_displacement = Vec3::Zero();  ///< t, the container patch's translation
+    PlateEnergy m_energy;  ///< the accumulated terms; kinetic and strain come from the state
 };
 
 }  // namespace pdamp

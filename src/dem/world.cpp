@@ -452,9 +452,11 @@ void DemWorld::step(Real dt) {
         imp.position += dt * imp.velocity;
     }
     compute_forces(dt);
+    Real check = 0.0;  // NaN or infinity anywhere makes the sum non-finite
     for (Index k = 0; k < n; ++k) {
         v[k] += (half * inv_m[k]) * f[k];
         w[k] += (half * inv_i[k]) * t[k];
+        check += x[k].sum() + v[k].sum();
     }
     if (m_impactor) {
         Impactor& imp = *m_impactor;
@@ -465,10 +467,12 @@ void DemWorld::step(Real dt) {
     m_previous_plate_velocity = m_plate_velocity;
     m_time += dt;
     ++m_steps;
-    for (Index k = 0; k < n; ++k) {
-        if (!std::isfinite(x[k].x() + x[k].y() + x[k].z())) {
-            throw RunError("DEM: particle " + std::to_string(k) +
-                           " left the finite numbers (time step too large?)");
+    if (!std::isfinite(check)) {
+        for (Index k = 0; k < n; ++k) {
+            if (!std::isfinite(x[k].sum() + v[k].sum())) {
+                throw RunError("DEM: particle " + std::to_string(k) +
+                               " left the finite numbers (time step too large?)");
+            }
         }
     }
 }

@@ -33,8 +33,12 @@
 namespace pdamp {
 
 /// Grading of the structured mesh towards the clamped edges and the centre
-/// (structured_plate.hpp), chosen by the mesh-convergence study of f1 (the modal tests): the
-/// config has no keys for them yet.
+/// (structured_plate.hpp), used until the config has keys for them. 0.7 by the convergence
+/// study of f1 (400 x 400 x 5 mm plate; error against thin-plate theory): at 24 x 24 x 2 boxes
+/// grading 0 / 0.5 / 0.7 / 0.85 give +1.29 / +0.98 / +0.88 / +0.82 %, while k1 (a patch under
+/// a coarse centre) stiffens +2.0 / +2.4 / +2.8 / +3.2 %; 0.7 keeps both within the issue's
+/// bounds on that mesh. Finer meshes take more edge grading (44 x 44 x 1 at 0.9: f1 +0.19 %,
+/// k1 +0.39 %).
 inline constexpr Real default_edge_grading = 0.7;
 inline constexpr Real default_centre_grading = 0.0;
 

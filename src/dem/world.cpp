@@ -235,7 +235,7 @@ PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
         const Real reach = r[i] + r[j];
         const Real dist2 = dx.squaredNorm();
         const Real dist = std::sqrt(dist2);
-        const Vec3 n = dx / dist;
+        const Vec3 n = dx * (1.0 / dist);  // one division, not three
         const ContactParameters& p = m_pair_params[static_cast<std::size_t>(species[i]) * s +
                                                    static_cast<std::size_t>(species[j])];
         ContactHistory h = history[k];

@@ -197,8 +197,10 @@ PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
     ContactEnergy energy;
     Real separation = 0.0;
     Index contacts = 0;
-    // Pass 1, branch-free: the listed pairs that touch now. About half the listed pairs do not,
-    // in no pattern a branch predictor could learn; the contact pass then runs without them.
+    // Pass 1: the listed pairs that touch now, appended without a branch (about half the
+    // listed pairs do not touch, in no pattern a branch predictor could learn), so the contact
+    // pass runs on contacts alone. A contact that broke (active, not touching; rare, so its
+    // branch predicts well) loses what its springs held at its last step.
     m_touching.resize(count);
     std::int32_t* touching = m_touching.data();
     std::size_t touching_count = 0;
@@ -206,20 +208,10 @@ PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
         const std::int32_t i = pair[k].i;
         const std::int32_t j = pair[k].j;
         const Real reach = r[i] + r[j];
+        const bool touches = (x[i] - x[j]).squaredNorm() < reach * reach;
         touching[touching_count] = static_cast<std::int32_t>(k);
-        touching_count += (x[i] - x[j]).squaredNorm() < reach * reach ? 1 : 0;
-    }
-    // Contacts that broke: the active ones not touching (rare). What their springs held at
-    // their last step is lost.
-    std::size_t next = 0;
-    for (std::size_t k = 0; k < count; ++k) {
-        if (next < touching_count && static_cast<std::size_t>(touching[next]) == k) {
-            ++next;
-            continue;
-        }
-        if (active[k]) {
-            const std::int32_t i = pair[k].i;
-            const std::int32_t j = pair[k].j;
+        touching_count += touches ? 1 : 0;
+        if (!touches && active[k]) {
             separation += elastic_energy_of(m_pair_params[static_cast<std::size_t>(species[i]) * s +
                                                           static_cast<std::size_t>(species[j])],
                                             history[k]);

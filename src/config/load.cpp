@@ -354,16 +354,19 @@ ImpactorConfig read_impactor(TableReader& reader, const PlateConfig& plate,
                              const MaterialTable& materials) {
     ImpactorConfig impactor;
     impactor.enabled = reader.boolean("enabled", reader.present());
-    if (!impactor.enabled) {
-        reader.finish();  // an absent or disabled impactor reads nothing more
-        return impactor;
-    }
+    // A disabled (or absent) ball keeps its keys (a sweep may switch it on), checked the same
+    // way; absent ones take the study's ball.
+    const auto required = [&](Real fallback) {
+        return impactor.enabled ? std::nullopt : std::optional<Real>(fallback);
+    };
     impactor.material = reader.string("material", "steel");
     if (!materials.contains(impactor.material)) {
         reader.fail("material", "unknown material '" + impactor.material + "'");
     }
-    impactor.diameter = reader.quantity("diameter", Dimension::length, positive());
-    impactor.drop_height = reader.quantity("drop_height", Dimension::length, positive());
+    impactor.diameter =
+        reader.quantity("diameter", Dimension::length, positive(), required(0.0127));
+    impactor.drop_height =
+        reader.quantity("drop_height", Dimension::length, positive(), required(1.0));
     impactor.x = reader.quantity("x", Dimension::length,
                                  Bounds{-plate.length / 2, true, plate.length / 2, true}, 0.0);
     impactor.y = reader.quantity("y", Dimension::length,

@@ -221,6 +221,18 @@ TEST(Overrides, ReplaceAndAddValues) {
     EXPECT_EQ(config.location_of("particles.material").file, "--set particles.material=copper");
 }
 
+TEST(Overrides, DisabledImpactorKeepsItsCheckedKeys) {
+    const std::string with_ball = std::string(minimal_case) +
+                                  "[impactor]\nmaterial = \"steel\"\ndiameter = 0.0127\n"
+                                  "drop_height = 0.99\n";
+    const CaseConfig config =
+        parse_case(with_ball, virtual_case_file(), {"impactor.enabled=false"});
+    EXPECT_FALSE(config.impactor.enabled);
+    EXPECT_DOUBLE_EQ(config.impactor.drop_height, 0.99);
+    EXPECT_THAT(input_error(with_ball, {"impactor.enabled=false", "impactor.diameter=-1"}),
+                HasSubstr("key 'impactor.diameter': expected a value > 0"));
+}
+
 TEST(Overrides, BareWordWithSpacesIsAString) {
     const CaseConfig config = parse_case(minimal_case, virtual_case_file(), {"plate.width=350 mm"});
     EXPECT_DOUBLE_EQ(config.plate.width, 0.35);

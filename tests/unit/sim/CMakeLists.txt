@@ -1,3 +1,9 @@
 pdamp_add_test(test_sim
     SOURCES test_case_estimates.cpp test_time_step_choice.cpp
     DEPS pdamp::sim fmt::fmt)
+
+# The coupled online stage on coarse meshes (seconds each).
+pdamp_add_test(test_impact_run
+    SOURCES test_impact_run.cpp
+    DEPS pdamp::analysis pdamp::io pdamp::sim
+    LABELS slow)

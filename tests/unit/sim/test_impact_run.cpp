@@ -1,0 +1,137 @@
+// The online stage on the study's cases with a coarse mesh and a short window: the physics a
+// correct coupled run must show (issue 5), and its invariants.
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "pdamp/analysis/response_metrics.hpp"
+#include "pdamp/config/load.hpp"
+#include "pdamp/core/constants.hpp"
+#include "pdamp/io/timeseries_csv.hpp"
+#include "pdamp/sim/impact_run.hpp"
+
+namespace pdamp {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A coarse plate (a few seconds of offline work) with its basis cached in a test folder.
+CaseConfig coarse_case(const std::string& name, std::vector<std::string> overrides) {
+    static const bool cache_set = [] {
+        const fs::path cache = fs::temp_directory_path() / "pdamp_test_sim_cache";
+        ::setenv("PDAMP_CACHE_DIR", cache.c_str(), 1);
+        return true;
+    }();
+    (void)cache_set;
+    overrides.insert(overrides.begin(),
+                     {"mesh.nx=10", "mesh.ny=10", "mesh.nz=1", "modes.count=24"});
+    return load_case(fs::path(PDAMP_SOURCE_DIR) / "configs" / (name + ".toml"), overrides);
+}
+
+TEST(ImpactRun, EmptyBoxRingsAtF1WithTheRayleighRatioOfModeOne) {
+    // 0.3 s: the ball, rebounding at about 1.7 m/s, is back only after 2 v / g = 0.35 s.
+    const CaseConfig config = coarse_case("fig8a_empty", {"time.duration=0.3"});
+    const RunResult run = run_impact(config);
+    ASSERT_EQ(run.status, RunStatus::completed) << run.error;
+    const ResponseMetrics m = analyse_response(run.series.t_s, run.series.w_center_m);
+    const Real zeta1 = (*config.damping.zeta)[0];
+    EXPECT_NEAR(m.equivalent_damping_ratio, zeta1, 0.03 * zeta1);
+    EXPECT_NEAR(m.dominant_frequency_hz, run.f1_hz, 0.005 * run.f1_hz);
+}
+
+TEST(ImpactRun, FirstPeakFollowsTheImpulseOnTheEquivalentMass) {
+    // Impulse-momentum: the ball hands the plate I = m_b (v_in + v_out); the first mode's
+    // equivalent mass m1 then moves off at I / m1 and peaks at that speed over w1. A basis too
+    // small stiffens the plate under the ball (DESIGN.md, "How many modes the impact needs"):
+    // measured +21 % with 24 modes of a 10 x 10 mesh, +10 % with 60 of 16 x 16, +14 % with 200
+    // of the default mesh.
+    const CaseConfig config = coarse_case(
+        "fig8a_empty", {"time.duration=0.03", "mesh.nx=16", "mesh.ny=16", "modes.count=60"});
+    const RunResult run = run_impact(config);
+    ASSERT_EQ(run.status, RunStatus::completed) << run.error;
+    ASSERT_TRUE(run.rebound_speed_m_s.has_value());
+    const Real ball_mass = config.materials.material("steel").density * pi / 6.0 *
+                           std::pow(config.impactor.diameter, 3);
+    const Real impulse = ball_mass * (run.impact_speed_m_s + *run.rebound_speed_m_s);
+    const Real estimate = impulse / (run.m1_kg * 2.0 * pi * run.f1_hz);
+    const ResponseMetrics m = analyse_response(run.series.t_s, run.series.w_center_m);
+    EXPECT_LT(m.first_peak_m, 0.0) << "the struck plate moves down first";
+    EXPECT_NEAR(std::abs(m.first_peak_m), estimate, 0.2 * estimate);
+}
+
+TEST(ImpactRun, PreloadedPlateIsAtRestBeforeTheImpact) {
+    // Without the ball, the preloaded plate must stay where the bed's weight put it.
+    const CaseConfig config =
+        coarse_case("fig8b", {"impactor.enabled=false", "time.duration=0.01"});
+    const RunResult run = run_impact(config);
+    ASSERT_EQ(run.status, RunStatus::completed) << run.error;
+    ASSERT_GT(run.particle_count, 100);
+    Real drift = 0.0;
+    for (const Real w : run.series.w_center_m) {
+        drift = std::max(drift, std::abs(w));
+    }
+    // A first peak is about 0.5 mm; the issue asks the drift to stay under 1e-3 of it.
+    EXPECT_LT(drift, 0.5e-3 * 1e-3);
+}
+
+TEST(ImpactRun, EnergyBalancesAndDampingRises) {
+    const CaseConfig config = coarse_case("fig8b", {"time.duration=0.03"});
+    const RunResult run = run_impact(config);
+    ASSERT_EQ(run.status, RunStatus::completed) << run.error;
+    EXPECT_LT(run.energy.balance_relative_error, 0.01);
+    EXPECT_GT(run.energy.dissipated_contact_j, 0.0);
+    EXPECT_GT(run.energy.dissipated_rayleigh_j, 0.0);
+    // Every joule is accounted for, and none comes from nowhere.
+    const RunEnergy& e = run.energy;
+    EXPECT_NEAR(e.kinetic_j + e.potential_j + e.strain_j + e.dissipated_contact_j +
+                    e.dissipated_friction_j + e.dissipated_rayleigh_j,
+                e.input_j, 0.01 * e.input_j);
+    EXPECT_NEAR(run.mass_ratio, 0.188, 0.002);
+}
+
+TEST(ImpactRun, SameSeedSameSeriesBitForBit) {
+    const CaseConfig config = coarse_case("fig8b", {"time.duration=0.005"});
+    const std::string first = timeseries_csv(run_impact(config).series);
+    const std::string second = timeseries_csv(run_impact(config).series);
+    EXPECT_EQ(first, second);
+    const CaseConfig other_seed = coarse_case("fig8b", {"time.duration=0.005", "particles.seed=2"});
+    EXPECT_NE(timeseries_csv(run_impact(other_seed).series), first);
+}
+
+TEST(ImpactRun, RigidPlateHoldsStill) {
+    const CaseConfig config = coarse_case("fig8b", {"time.duration=0.002"});
+    RunOptions options;
+    options.model = PlateModelKind::rigid;
+    const RunResult run = run_impact(config, options);
+    ASSERT_EQ(run.status, RunStatus::completed) << run.error;
+    EXPECT_EQ(run.model, "rigid");
+    for (const Real w : run.series.w_center_m) {
+        EXPECT_EQ(w, 0.0);
+    }
+    // The ball still bounces off the rigid plate, at its restitution.
+    ASSERT_TRUE(run.rebound_speed_m_s.has_value());
+    EXPECT_NEAR(*run.rebound_speed_m_s / run.impact_speed_m_s,
+                config.materials.pair("steel", "acrylic").restitution, 0.01);
+}
+
+TEST(ImpactRun, FullModelIsRefusedUntilBuilt) {
+    const CaseConfig config = coarse_case("fig8b", {"plate.model=\"full\""});
+    EXPECT_THROW((void)run_impact(config), InputError);
+}
+
+TEST(ImpactRun, StopRequestKeepsWhatWasRecorded) {
+    const CaseConfig config = coarse_case("fig8b", {"time.duration=0.01"});
+    std::atomic<bool> stop{true};
+    RunOptions options;
+    options.stop_requested = &stop;
+    const RunResult run = run_impact(config, options);
+    EXPECT_EQ(run.status, RunStatus::interrupted);
+    EXPECT_EQ(run.steps, 1);
+    EXPECT_FALSE(run.series.t_s.empty());
+}
+
+}  // namespace
+}  // namespace pdamp

@@ -14,11 +14,16 @@
 // inertia is isotropic, so omega' = T / I with no gyroscopic term and the scheme is the same
 // as for translation):
 //     v_{n+1/2} = v_n + dt/2 F_n/m,  x_{n+1} = x_n + dt v_{n+1/2},
-//     F_{n+1} = F(x_{n+1}, v_{n+1/2}, walls at t_{n+1}),  v_{n+1} = v_{n+1/2} + dt/2 F_{n+1}/m.
-// The contact forces take the half-step velocity, the one the positions moved with over the
-// step, so the tangential springs and the dissipation increments are those of the actual
-// motion (see contact_law.hpp, "Energy"). The wall pose and velocity set before step() are
-// those at the end of the step, t_{n+1}.
+//     F_{n+1} = F(x_{n+1}, v_{n+1/2}, u_{n+1}, walls at t_{n+1}),
+//     v_{n+1} = v_{n+1/2} + dt/2 F_{n+1}/m.
+// The tangential springs advance with the half-step velocity v_{n+1/2} (the one the positions
+// moved with) relative to the wall's mean velocity over the step; the dashpots and the energy
+// increments see the predicted full-step velocity u_{n+1} = v_{n+1/2} + dt/2 F_n/m relative to
+// the wall's velocity at t_{n+1} (contact_law.hpp, "Which velocity"), which makes restitution
+// and the energy ledger second order in dt. The wall pose and velocity set before step() are
+// those at the end of the step, t_{n+1}; the plate surface likewise. The wall work booked is
+// F . v_wall(t_{n+1}) dt per contact; a contact that breaks books the elastic energy of its
+// last step as lost (EnergyLedger::separation).
 //
 // Contacts: particle-particle from a Verlet neighbour list (dem/neighbour_list.hpp), their
 // history (tangential spring, sliding flag) kept per listed pair and carried across rebuilds;

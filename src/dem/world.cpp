@@ -263,6 +263,11 @@ PDAMP_FLATTEN void DemWorld::wall_forces(Real dt) {
     const int features = m_container.feature_count();
     const RigidMotion& motion = m_container_motion;
     const Mat3& rot = motion.rotation;
+    // A container at rest now and over the step (settling, the rigid plate) skips the wall
+    // velocities: the same zeros, without their cost.
+    const RigidMotion& before = m_previous_container_motion;
+    const bool moving = !(motion.velocity.isZero(0.0) && motion.angular_velocity.isZero(0.0) &&
+                          before.velocity.isZero(0.0) && before.angular_velocity.isZero(0.0));
     Wrench wrench;
     ContactEnergy energy;
     Real separation = 0.0;
@@ -287,9 +292,12 @@ PDAMP_FLATTEN void DemWorld::wall_forces(Real dt) {
             const Vec3 point = motion.to_world(hit.point);
             // The wall point's velocity at the end of the step (for the dashpots and the work)
             // and over the step (for the spring's drift).
-            const Vec3 wall_velocity = motion.velocity_at(point);
-            const Vec3 wall_drift =
-                0.5 * (wall_velocity + m_previous_container_motion.velocity_at(point));
+            Vec3 wall_velocity = Vec3::Zero();
+            Vec3 wall_drift = Vec3::Zero();
+            if (moving) {
+                wall_velocity = motion.velocity_at(point);
+                wall_drift = 0.5 * (wall_velocity + m_previous_container_motion.velocity_at(point));
+            }
             ContactHistory state = history[hit.feature];
             if ((old_mask >> hit.feature) & 1U) {
                 state.spring = rotate_into_tangent_plane(state.spring, normal);
@@ -307,7 +315,9 @@ PDAMP_FLATTEN void DemWorld::wall_forces(Real dt) {
             m_particles.torque[k] += arm.cross(c.tangential_force);
             wrench.force -= c.force;
             wrench.moment += (point - motion.position).cross(-c.force);
-            work += c.force.dot(wall_velocity) * dt;
+            if (moving) {
+                work += c.force.dot(wall_velocity) * dt;
+            }
             history[hit.feature] = c.history;
             new_mask = static_cast<std::uint8_t>(new_mask | (1U << hit.feature));
             energy += c.energy;

@@ -6,7 +6,7 @@ add_executable(pdamp
     modes.cpp
     run.cpp
     sweep.cpp)
-target_link_libraries(pdamp PRIVATE pdamp::core pdamp::config pdamp::dem pdamp::sim pdamp::io pdamp::analysis
+target_link_libraries(pdamp PRIVATE pdamp::core pdamp::config pdamp::dem pdamp::modal pdamp::sim pdamp::io pdamp::analysis
                                     CLI11::CLI11 fmt::fmt)
 set_target_properties(pdamp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 pdamp_target_options(pdamp)

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "pdamp/config/load.hpp"
+#include "pdamp/modal/offline_stage.hpp"
 #include "pdamp/sim/case_estimates.hpp"
 #include "pdamp/sim/time_step_choice.hpp"
 
@@ -44,6 +45,20 @@ void print_derived(const CaseConfig& config) {
             "m1\n");
     }
 
+    // The FEM values, when `pdamp modes` or `pdamp run` has cached this case's basis.
+    const std::uint64_t hash = fnv1a64(basis_hash_key(config, OfflineOptions{}));
+    const BasisReadResult cached = read_basis_file(basis_cache_path(hash), hash);
+    if (cached.basis) {
+        const ModalBasis& basis = *cached.basis;
+        m1_estimate = basis.m1_kg;
+        fmt::print("FEM (cached basis {}): f1 {:.2f} Hz, k1 {:.5g} N/m, m1 {:.4f} kg\n",
+                   basis_cache_path(hash).filename().string(), basis.frequencies_hz(0),
+                   basis.k1_n_per_m, basis.m1_kg);
+    } else {
+        fmt::print("FEM values: not computed yet (pdamp modes {} computes and caches them)\n",
+                   config.source_file.string());
+    }
+
     if (!config.particles.empty()) {
         const Real m_p = particle_mass(config.particles, config.materials);
         fmt::print("particle mass              {:.4g} kg each ({} {:.2f} mm)\n", m_p,
@@ -51,16 +66,17 @@ void print_derived(const CaseConfig& config) {
         if (config.particles.count) {
             fmt::print("particles                  {} given", *config.particles.count);
             if (m1_estimate > 0.0) {
-                fmt::print(", lambda ~ {:.1f} % at the estimated m1",
-                           100.0 * *config.particles.count * m_p / m1_estimate);
+                fmt::print(", lambda ~ {:.1f} % at m1 = {:.4f} kg",
+                           100.0 * *config.particles.count * m_p / m1_estimate, m1_estimate);
             }
             fmt::print("\n");
         } else if (m1_estimate > 0.0) {
             const int count = particle_count_for(config.particles, config.materials, m1_estimate);
             fmt::print(
-                "particles for lambda       ~{} ({:.4f} kg) for lambda = {:.1f} % at the "
-                "estimated m1\n",
-                count, count * m_p, 100.0 * *config.particles.mass_ratio);
+                "particles for lambda       {} ({:.4f} kg) for lambda = {:.1f} % at m1 = "
+                "{:.4f} kg{}\n",
+                count, count * m_p, 100.0 * *config.particles.mass_ratio, m1_estimate,
+                cached.basis ? "" : " (thin-plate estimate)");
         }
     } else {
         fmt::print("particles                  none\n");

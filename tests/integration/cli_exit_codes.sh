@@ -38,6 +38,29 @@ expect 2 "" -- "$pdamp" no-such-command
 expect 2 "" -- "$pdamp" check
 expect 0 "" -- "$pdamp" --help
 
+# The online stage end to end on a coarse plate, with its basis cached in the work folder.
+export PDAMP_CACHE_DIR="$work/cache"
+coarse=(--set mesh.nx=10 --set mesh.ny=10 --set mesh.nz=1 --set modes.count=12 --set time.duration=0.004)
+expect 0 "wrote $work/run" -- "$pdamp" run "$configs/default.toml" "${coarse[@]}" --out "$work/run"
+for file in summary.json timeseries.csv damping_per_cycle.csv; do
+    [ -s "$work/run/$file" ] || { echo "FAIL: pdamp run wrote no $file"; failures=$((failures + 1)); }
+done
+head -1 "$work/run/timeseries.csv" | grep -q '^t_s,w_center_m,v_center_m_s,' ||
+    { echo "FAIL: timeseries.csv header"; failures=$((failures + 1)); }
+for key in model particle_count mass_ratio m1_kg f1_hz rayleigh_alpha rayleigh_beta dt_s steps \
+    peak_displacement_m equivalent_damping_ratio log_decrement settling_time_s rms_displacement_m \
+    dominant_frequency_hz energy input_j kinetic_j potential_j strain_j dissipated_contact_j \
+    dissipated_friction_j dissipated_rayleigh_j balance_relative_error wall_time_s phase_times_s \
+    particle_steps_per_s config; do
+    grep -q "\"$key\":" "$work/run/summary.json" ||
+        { echo "FAIL: summary.json has no $key"; failures=$((failures + 1)); }
+done
+expect 0 "" -- "$pdamp" run "$configs/default.toml" "${coarse[@]}" --out "$work/run2" --quiet
+cmp -s "$work/run/timeseries.csv" "$work/run2/timeseries.csv" ||
+    { echo "FAIL: the same config and seed gave another timeseries.csv"; failures=$((failures + 1)); }
+expect 2 "full FEM plate model is not built yet" -- "$pdamp" run "$configs/default.toml" --model full
+expect 2 "" -- "$pdamp" run "$configs/default.toml" --model wobbly
+
 if [ "$failures" -eq 0 ]; then
     echo "cli_exit_codes: all passed"
 fi

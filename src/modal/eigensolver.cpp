@@ -126,21 +126,24 @@ EigenResult solve_lowest_modes(const ShiftInvertOperator& op, const SpMat& k, co
     a_int info = 1;  // resid holds the start vector
     const auto at = [&](a_int pointer) { return workd.data() + pointer - 1; };
     Clock::duration in_operator{};
-    while (true) {
-        arpack::saupd(ido, arpack::bmat::generalized, dofs, arpack::which::largest_magnitude, nev,
-                      options.arpack_tolerance, resid.data(), ncv, v.data(), dofs, iparam, ipntr,
-                      workd.data(), workl.data(), lworkl, info);
-        const auto applied = Clock::now();
-        if (ido == -1) {
-            op.perform_op(at(ipntr[0]), at(ipntr[1]));
-        } else if (ido == 1) {
-            op.solve(at(ipntr[2]), at(ipntr[1]));  // M x is already at ipntr[2]
-        } else if (ido == 2) {
-            op.apply_mass(at(ipntr[0]), at(ipntr[1]));
-        } else {
-            break;
+    {
+        const BlasThreadLimit one_thread(1);  // one-vector solves: see BlasThreadLimit
+        while (true) {
+            arpack::saupd(ido, arpack::bmat::generalized, dofs, arpack::which::largest_magnitude,
+                          nev, options.arpack_tolerance, resid.data(), ncv, v.data(), dofs, iparam,
+                          ipntr, workd.data(), workl.data(), lworkl, info);
+            const auto applied = Clock::now();
+            if (ido == -1) {
+                op.perform_op(at(ipntr[0]), at(ipntr[1]));
+            } else if (ido == 1) {
+                op.solve(at(ipntr[2]), at(ipntr[1]));  // M x is already at ipntr[2]
+            } else if (ido == 2) {
+                op.apply_mass(at(ipntr[0]), at(ipntr[1]));
+            } else {
+                break;
+            }
+            in_operator += Clock::now() - applied;
         }
-        in_operator += Clock::now() - applied;
     }
     result.operator_s = std::chrono::duration<Real>(in_operator).count();
     result.iterations = iparam[2];

@@ -269,6 +269,42 @@ void SparseCholesky::solve(const Real* b, Real* x) const {
     m_impl->solve(b, x, 1);
 }
 
+namespace {
+
+using GetThreads = int (*)();
+using SetThreads = void (*)(int);
+
+GetThreads openblas_get_threads() {
+    return reinterpret_cast<GetThreads>(::dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+}
+
+SetThreads openblas_set_threads() {
+    return reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+}
+
+}  // namespace
+
+BlasThreadLimit::BlasThreadLimit(int threads) {
+    const GetThreads get = openblas_get_threads();
+    const SetThreads set = openblas_set_threads();
+    if (get != nullptr && set != nullptr) {
+        m_previous = get();
+        if (threads < m_previous) {
+            set(threads);
+        } else {
+            m_previous = 0;
+        }
+    }
+}
+
+BlasThreadLimit::~BlasThreadLimit() {
+    if (m_previous > 0) {
+        if (const SetThreads set = openblas_set_threads(); set != nullptr) {
+            set(m_previous);
+        }
+    }
+}
+
 std::string loaded_blas() {
     std::set<std::string> libraries;
     std::ifstream maps("/proc/self/maps");

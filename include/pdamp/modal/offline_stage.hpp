@@ -50,7 +50,14 @@ struct OfflineOptions {
     Real edge_grading = default_edge_grading;
     Real centre_grading = default_centre_grading;
     bool full_modes_in_basis = false;  ///< store Phi on all free DOFs in the basis file
-    EigenOptions eigen;                ///< count and shift are taken from the config
+    /// Count and shift are taken from the config. METIS ordering: on a plate nested
+    /// dissection fills less than AMD (67k DOFs: nnz(L) 23.8M against 27.9M, 1.6e10 flops
+    /// against 2.4e10), and naming it skips CHOLMOD's automatic AMD trial.
+    EigenOptions eigen = [] {
+        EigenOptions e;
+        e.ordering = CholeskyOrdering::metis;
+        return e;
+    }();
     /// Called with a line of progress ("assembling K and M (…)"); may be empty.
     std::function<void(const std::string&)> progress;
 };

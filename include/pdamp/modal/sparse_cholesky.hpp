@@ -82,4 +82,20 @@ class SparseCholesky {
 /// when it is OpenBLAS, e.g. "OpenBLAS 0.3.21 ... (/usr/lib/.../openblas-pthread/libblas.so.3)".
 [[nodiscard]] std::string loaded_blas();
 
+/// Limits the BLAS to `threads` threads while it lives, and restores the previous count after
+/// (OpenBLAS only, found at run time; a no-op for another BLAS). For phases of one-vector
+/// triangular solves: their BLAS-2 calls on small supernodes lose more to thread
+/// synchronisation than they gain (measured: 40 ms a solve on one thread, 70 ms on two, for a
+/// 67k-DOF plate), while the factorisation gains from the threads.
+class BlasThreadLimit {
+  public:
+    explicit BlasThreadLimit(int threads);
+    ~BlasThreadLimit();
+    BlasThreadLimit(const BlasThreadLimit&) = delete;
+    BlasThreadLimit& operator=(const BlasThreadLimit&) = delete;
+
+  private:
+    int m_previous = 0;
+};
+
 }  // namespace pdamp

@@ -1,3 +1,4 @@
+#include <dlfcn.h>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -105,6 +106,32 @@ TEST(SparseCholesky, ReportsTheLoadedBlas) {
     chol.compute(test::tridiagonal(10, 4.0, -1.0));
     const std::string blas = loaded_blas();
     EXPECT_NE(blas.find("blas"), std::string::npos) << blas;
+}
+
+}  // namespace
+}  // namespace pdamp
+
+namespace pdamp {
+namespace {
+
+TEST(BlasThreadLimit, LimitsAndRestoresOpenBlasThreads) {
+    using GetThreads = int (*)();
+    const auto get =
+        reinterpret_cast<GetThreads>(::dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+    if (get == nullptr) {
+        GTEST_SKIP() << "the BLAS is not OpenBLAS";
+    }
+    const int before = get();
+    {
+        const BlasThreadLimit limit(1);
+        EXPECT_EQ(get(), 1);
+        SparseCholesky chol;
+        const SpMat a = test::tridiagonal(30, 4.0, -1.0);
+        chol.compute(a);
+        const VecX b = VecX::Ones(30);
+        EXPECT_LT((a * chol.solve(b) - b).norm(), 1e-12);
+    }
+    EXPECT_EQ(get(), before);
 }
 
 }  // namespace

@@ -213,6 +213,10 @@ MeshConfig read_mesh(TableReader& reader, const fs::path& case_file) {
         mesh.nx = reader.integer("nx", 1, 2000, 24);
         mesh.ny = reader.integer("ny", 1, 2000, 24);
         mesh.nz = reader.integer("nz", 1, 100, 2);
+        const Bounds grading{0.0, false, 1.0, true};
+        mesh.edge_grading = reader.quantity("edge_grading", Dimension::dimensionless, grading, 0.7);
+        mesh.centre_grading =
+            reader.quantity("centre_grading", Dimension::dimensionless, grading, 0.0);
     }
     return mesh;
 }

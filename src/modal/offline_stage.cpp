@@ -40,7 +40,7 @@ void say(const OfflineOptions& options, const std::string& line) {
     }
 }
 
-Tet10Mesh make_mesh(const CaseConfig& config, const OfflineOptions& options) {
+Tet10Mesh make_mesh(const CaseConfig& config) {
     if (config.mesh.source == MeshSource::gmsh) {
         return read_gmsh_mesh(config.mesh.file);
     }
@@ -51,8 +51,8 @@ Tet10Mesh make_mesh(const CaseConfig& config, const OfflineOptions& options) {
     spec.nx = config.mesh.nx;
     spec.ny = config.mesh.ny;
     spec.nz = config.mesh.nz;
-    spec.edge_grading = options.edge_grading;
-    spec.centre_grading = options.centre_grading;
+    spec.edge_grading = config.mesh.edge_grading;
+    spec.centre_grading = config.mesh.centre_grading;
     return make_plate_mesh(spec);
 }
 
@@ -106,8 +106,8 @@ std::string basis_hash_key(const CaseConfig& config, const OfflineOptions& optio
     } else {
         key << "mesh.source=structured\nmesh.nx=" << config.mesh.nx
             << "\nmesh.ny=" << config.mesh.ny << "\nmesh.nz=" << config.mesh.nz
-            << "\nmesh.edge_grading=" << hex_real(options.edge_grading)
-            << "\nmesh.centre_grading=" << hex_real(options.centre_grading) << "\n";
+            << "\nmesh.edge_grading=" << hex_real(config.mesh.edge_grading)
+            << "\nmesh.centre_grading=" << hex_real(config.mesh.centre_grading) << "\n";
     }
     if (config.container) {
         const ContainerConfig& c = *config.container;
@@ -142,7 +142,7 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
     result.basis.content_hash = fnv1a64(result.basis.hash_key);
 
     auto start = Clock::now();
-    result.mesh = make_mesh(config, options);
+    result.mesh = make_mesh(config);
     result.material = plate_material(config);
     result.dofs = DofMap(result.mesh.node_count(), result.mesh.node_set("clamped"));
     result.timings.mesh_s = seconds_since(start);

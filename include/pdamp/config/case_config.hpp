@@ -34,6 +34,10 @@ struct MeshConfig {
     MeshSource source = MeshSource::structured;
     std::filesystem::path file;  ///< gmsh: MSH 4.1 file (relative paths: to the case file)
     int nx = 0, ny = 0, nz = 0;  ///< structured: boxes along x, y, z, each split into TET10
+    /// structured: in-plane refinement towards the clamped edges and towards the centre, each
+    /// in [0, 1) (mesh/structured_plate.hpp); 0 and 0 give a uniform mesh.
+    Real edge_grading = 0.0;
+    Real centre_grading = 0.0;
 };
 
 struct ModesConfig {

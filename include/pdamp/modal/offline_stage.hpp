@@ -32,23 +32,13 @@
 
 namespace pdamp {
 
-/// Grading of the structured mesh towards the clamped edges and the centre
-/// (structured_plate.hpp), used until the config has keys for them. 0.7 by the convergence
-/// study of f1 (400 x 400 x 5 mm plate; error against thin-plate theory): at 24 x 24 x 2 boxes
-/// grading 0 / 0.5 / 0.7 / 0.85 give +1.29 / +0.98 / +0.88 / +0.82 %, while k1 (a patch under
-/// a coarse centre) stiffens +2.0 / +2.4 / +2.8 / +3.2 %; 0.7 keeps both within the issue's
-/// bounds on that mesh. Finer meshes take more edge grading (44 x 44 x 1 at 0.9: f1 +0.19 %,
-/// k1 +0.39 %).
-inline constexpr Real default_edge_grading = 0.7;
-inline constexpr Real default_centre_grading = 0.0;
-
 /// Version of the algorithms a basis depends on (mesh split, elements, patches, solver);
 /// part of the content hash, raised when they change so old cache files are recomputed.
 inline constexpr int basis_algorithm_version = 1;
 
+/// The mesh's grading comes from the config (mesh.edge_grading, mesh.centre_grading; the
+/// convergence study behind the default mesh is in configs/plate_bare.toml).
 struct OfflineOptions {
-    Real edge_grading = default_edge_grading;
-    Real centre_grading = default_centre_grading;
     bool full_modes_in_basis = false;  ///< store Phi on all free DOFs in the basis file
     /// Count and shift are taken from the config. METIS ordering: on a plate nested
     /// dissection fills less than AMD (67k DOFs: nnz(L) 23.8M against 27.9M, 1.6e10 flops

@@ -75,9 +75,7 @@ TEST(OfflineStage, HashKeyNamesEveryInputAndChangesWithThem) {
     }
     // What the basis does not depend on leaves the hash alone.
     EXPECT_EQ(basis_hash_key(small_plate({"particles.mass_ratio=20 %"}), options), key);
-    OfflineOptions graded;
-    graded.edge_grading = 0.3;
-    EXPECT_NE(basis_hash_key(base, graded), key);
+    EXPECT_NE(basis_hash_key(small_plate({"mesh.edge_grading=0.3"}), options), key);
 }
 
 TEST(OfflineStage, BasisCacheIsReusedAndRecomputedWhenStale) {

@@ -1,3 +1,5 @@
+#include <fstream>
+
 #include <fmt/core.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -60,7 +62,12 @@ TEST(TimeStepChoice, TooLargeAStepIsRefusedWithTheLimit) {
         (void)choose_time_step(edited);
         FAIL();
     } catch (const InputError& error) {
-        EXPECT_THAT(error.what(), HasSubstr("fig8b.toml:61:"));
+        std::ifstream file(config_dir / "fig8b.toml");
+        int line = 1;
+        for (std::string text; std::getline(file, text) && text.rfind("dt = ", 0) != 0;) {
+            ++line;
+        }
+        EXPECT_THAT(error.what(), HasSubstr("fig8b.toml:" + std::to_string(line) + ":"));
     }
 }
 

@@ -60,7 +60,7 @@ void print_derived(const CaseConfig& config) {
     }
 
     if (!config.particles.empty()) {
-        const Real m_p = particle_mass(config.particles, config.materials);
+        const Real m_p = particle_load(config.particles, config.materials, 1.0).particle_mass_kg;
         fmt::print("particle mass              {:.4g} kg each ({} {:.2f} mm)\n", m_p,
                    config.particles.material, config.particles.diameter * 1e3);
         if (config.particles.count) {
@@ -71,7 +71,7 @@ void print_derived(const CaseConfig& config) {
             }
             fmt::print("\n");
         } else if (m1_estimate > 0.0) {
-            const int count = particle_count_for(config.particles, config.materials, m1_estimate);
+            const int count = particle_load(config.particles, config.materials, m1_estimate).count;
             fmt::print(
                 "particles for lambda       {} ({:.4f} kg) for lambda = {:.1f} % at m1 = "
                 "{:.4f} kg{}\n",

@@ -12,6 +12,7 @@
 
 #include "pdamp/core/constants.hpp"
 #include "pdamp/core/error.hpp"
+#include "pdamp/core/timing.hpp"
 #include "pdamp/modal/shift_invert_operator.hpp"
 
 namespace pdamp {
@@ -19,10 +20,6 @@ namespace pdamp {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-Real seconds_since(Clock::time_point start) {
-    return std::chrono::duration<Real>(Clock::now() - start).count();
-}
 
 // dsaupd's info codes (arpack-ng SRC/dsaupd.f), with what to change.
 std::string saupd_message(int info) {

@@ -10,6 +10,7 @@
 
 #include "pdamp/core/constants.hpp"
 #include "pdamp/core/error.hpp"
+#include "pdamp/core/timing.hpp"
 #include "pdamp/fem/assembly.hpp"
 #include "pdamp/fem/interface_operators.hpp"
 #include "pdamp/mesh/gmsh_reader.hpp"
@@ -23,10 +24,6 @@ namespace pdamp {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-Real seconds_since(Clock::time_point start) {
-    return std::chrono::duration<Real>(Clock::now() - start).count();
-}
 
 std::string hex_real(Real value) {
     char text[64];

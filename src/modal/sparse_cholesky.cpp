@@ -11,16 +11,13 @@
 #include <cholmod.h>
 
 #include "pdamp/core/error.hpp"
+#include "pdamp/core/timing.hpp"
 
 namespace pdamp {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-Real seconds_since(Clock::time_point start) {
-    return std::chrono::duration<Real>(Clock::now() - start).count();
-}
 
 std::string ordering_name(int ordering) {
     switch (ordering) {

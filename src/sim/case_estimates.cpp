@@ -29,25 +29,8 @@ Real plate_mass(const PlateConfig& plate, const Material& material) {
     return material.density * plate.length * plate.width * plate.thickness;
 }
 
-Real particle_mass(const ParticlesConfig& particles, const MaterialTable& materials) {
-    const Real d = particles.diameter;
-    return materials.material(particles.material).density * pi * d * d * d / 6.0;
-}
-
 Real impact_speed(const ImpactorConfig& impactor) {
     return std::sqrt(2.0 * standard_gravity * impactor.drop_height);
-}
-
-int particle_count_for(const ParticlesConfig& particles, const MaterialTable& materials,
-                       Real m1_kg) {
-    if (particles.count) {
-        return *particles.count;
-    }
-    if (particles.empty()) {
-        return 0;
-    }
-    return static_cast<int>(
-        std::lround(*particles.mass_ratio * m1_kg / particle_mass(particles, materials)));
 }
 
 }  // namespace pdamp

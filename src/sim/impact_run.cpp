@@ -6,6 +6,7 @@
 
 #include "pdamp/core/constants.hpp"
 #include "pdamp/core/error.hpp"
+#include "pdamp/core/timing.hpp"
 #include "pdamp/dem/container.hpp"
 #include "pdamp/dem/settle.hpp"
 #include "pdamp/dem/world.hpp"
@@ -19,10 +20,6 @@ namespace pdamp {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-Real seconds_since(Clock::time_point start) {
-    return std::chrono::duration<Real>(Clock::now() - start).count();
-}
 
 /// Where the coupling points sit on the undeformed plate. The container hangs under the plate
 /// centre, its lid bonded to the bottom face: the cavity centre lies a wall and half the

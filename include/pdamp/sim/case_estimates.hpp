@@ -1,7 +1,7 @@
 #pragma once
-// Quantities that follow from a case before anything is solved: masses, the impact speed, and
-// the thin-plate estimates of the clamped square plate that `pdamp check` prints and the FEM
-// results are judged against.
+// Quantities that follow from a case before anything is solved: the plate's mass, the impact
+// speed, and the thin-plate estimates of the clamped square plate that `pdamp check` prints and the
+// FEM results are judged against.
 
 #include <optional>
 
@@ -31,15 +31,7 @@ struct ThinPlateEstimate {
 
 [[nodiscard]] Real plate_mass(const PlateConfig& plate, const Material& material);
 
-/// Mass of one particle, rho pi d^3 / 6, kg.
-[[nodiscard]] Real particle_mass(const ParticlesConfig& particles, const MaterialTable& materials);
-
 /// Speed of the ball at the plate after its free fall from drop_height, sqrt(2 g H), m/s.
 [[nodiscard]] Real impact_speed(const ImpactorConfig& impactor);
-
-/// Particles of the configured mass ratio lambda for a first-mode equivalent mass m1:
-/// N = round(lambda m1 / m_p); the given count when the case gives one.
-[[nodiscard]] int particle_count_for(const ParticlesConfig& particles,
-                                     const MaterialTable& materials, Real m1_kg);
 
 }  // namespace pdamp

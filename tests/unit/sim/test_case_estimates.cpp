@@ -46,18 +46,5 @@ TEST(CaseEstimates, ImpactSpeedOfTheStudysDrop) {
     EXPECT_NEAR(impact_speed(config.impactor), 4.407, 1e-3);
 }
 
-TEST(CaseEstimates, ParticleCountFromTheMassRatio) {
-    const CaseConfig config = load_case(config_dir / "fig8b.toml");
-    const Real m_p = particle_mass(config.particles, config.materials);
-    EXPECT_NEAR(m_p, 7850.0 * pi / 6.0 * 64e-9, 1e-15);
-    // lambda = 18.8 % of 0.2 kg over 0.26307 g each: 142.9 -> 143 particles.
-    EXPECT_EQ(particle_count_for(config.particles, config.materials, 0.2), 143);
-    // A given count is kept whatever m1 is.
-    CaseConfig counted = config;
-    counted.particles.mass_ratio.reset();
-    counted.particles.count = 7;
-    EXPECT_EQ(particle_count_for(counted.particles, counted.materials, 0.2), 7);
-}
-
 }  // namespace
 }  // namespace pdamp

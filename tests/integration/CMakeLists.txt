@@ -12,3 +12,15 @@ add_test(NAME cli_exit_codes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:pdamp>
                  ${PROJECT_SOURCE_DIR}/configs)
 set_tests_properties(cli_exit_codes PROPERTIES LABELS fast)
+
+# The code is formatted with the root .clang-format (STYLE: warnings and format in CI).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+    file(GLOB_RECURSE formatted_sources CONFIGURE_DEPENDS
+         ${PROJECT_SOURCE_DIR}/include/*.hpp ${PROJECT_SOURCE_DIR}/src/*.cpp
+         ${PROJECT_SOURCE_DIR}/src/*.hpp ${PROJECT_SOURCE_DIR}/apps/*.cpp
+         ${PROJECT_SOURCE_DIR}/apps/*.hpp ${PROJECT_SOURCE_DIR}/tests/*.cpp
+         ${PROJECT_SOURCE_DIR}/tests/*.hpp)
+    add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run -Werror ${formatted_sources})
+    set_tests_properties(clang_format PROPERTIES LABELS fast)
+endif()

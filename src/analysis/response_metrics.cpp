@@ -42,8 +42,11 @@ ResponseMetrics analyse_response(std::span<const Real> t, std::span<const Real> 
     metrics.first_peak_time_s = first.time_s;
 
     metrics.window_begin_s = first.time_s;
-    metrics.window_end_s = t.back();
+    metrics.window_end_s = std::min(t.back(), options.window_end_limit_s);
     for (const Peak& peak : metrics.envelope) {
+        if (peak.time_s > metrics.window_end_s) {
+            break;
+        }
         if (peak.amplitude() < options.window_end_fraction * first.amplitude()) {
             metrics.window_end_s = peak.time_s;
             break;

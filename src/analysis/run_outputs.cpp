@@ -21,8 +21,12 @@ nlohmann::json finite_or_null(Real value) {
 
 RunMetrics run_metrics(const RunResult& result) {
     RunMetrics out;
+    ResponseMetricsOptions options;
+    if (result.impact_times_s.size() > 1) {
+        options.window_end_limit_s = result.impact_times_s[1];
+    }
     try {
-        out.metrics = analyse_response(result.series.t_s, result.series.w_center_m);
+        out.metrics = analyse_response(result.series.t_s, result.series.w_center_m, options);
     } catch (const RunError& error) {
         out.unavailable = error.what();
     }
@@ -50,6 +54,7 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
     j["impact_speed_m_s"] = result.impact_speed_m_s;
     j["rebound_speed_m_s"] = result.rebound_speed_m_s ? nlohmann::json(*result.rebound_speed_m_s)
                                                       : nlohmann::json(nullptr);
+    j["impact_times_s"] = result.impact_times_s;
     j["settle_time_s"] = result.settle_time_s;
     j["settled"] = result.settled;
     j["preload_force_n"] = {result.preload.force.x(), result.preload.force.y(),
@@ -69,7 +74,9 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
         j["rms_displacement_m"] = m.rms_displacement_m;
         j["dominant_frequency_hz"] = m.dominant_frequency_hz;
         j["fit_window_s"] = {m.window_begin_s, m.window_end_s};
-        j["fit_window"] = "from the first peak to where the envelope falls below 5 % of it";
+        j["fit_window"] =
+            "from the first peak to where the envelope falls below 5 % of it, or to the ball's "
+            "next impact";
     } else {
         for (const std::string& key : metric_keys) {
             j[key] = nullptr;

@@ -295,6 +295,9 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
             result.steps = s;
 
             const bool touching = world.plate_force().squaredNorm() > 0.0;
+            if (touching && !in_contact) {
+                result.impact_times_s.push_back(static_cast<Real>(s) * dt);
+            }
             if (in_contact && !touching && !result.rebound_speed_m_s) {
                 result.rebound_speed_m_s = world.impactor()->velocity.z();
             }

@@ -7,6 +7,7 @@
 //     ResponseMetrics m = analyse_response(t, w_center);
 //     m.equivalent_damping_ratio, m.window_begin_s, m.window_end_s, ...
 
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct ResponseMetricsOptions {
     /// this fraction of it (below that, the response is too small for a particle bed to move
     /// and the fit would average two regimes), or at the end of the record.
     Real window_end_fraction = 0.05;
+    /// The window ends here at the latest: the free decay ends where the ball strikes again.
+    Real window_end_limit_s = std::numeric_limits<Real>::infinity();
     /// Settling: |w| below this fraction of the first peak from then on.
     Real settling_fraction = 0.10;
     /// Spectral content below this is ignored when choosing the dominant frequency.

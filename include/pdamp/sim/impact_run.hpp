@@ -72,6 +72,9 @@ struct RunResult {
     /// The ball's vertical speed when it first left the plate (up positive); nullopt if it
     /// never did within the run.
     std::optional<Real> rebound_speed_m_s;
+    /// When each contact of the ball with the plate began, from t = 0 (the first is the
+    /// impact; later ones are the ball falling back after its rebound).
+    std::vector<Real> impact_times_s;
     Real settle_time_s = 0.0;
     bool settled = true;
     Wrench preload;  ///< the bed's mean wrench on the container

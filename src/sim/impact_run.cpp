@@ -10,10 +10,12 @@
 #include "pdamp/dem/container.hpp"
 #include "pdamp/dem/settle.hpp"
 #include "pdamp/dem/world.hpp"
+#include "pdamp/modal/modal_basis.hpp"
 #include "pdamp/modal/offline_stage.hpp"
 #include "pdamp/plate/modal_plate.hpp"
 #include "pdamp/plate/rigid_plate.hpp"
 #include "pdamp/sim/case_estimates.hpp"
+#include "pdamp/sim/settled_bed.hpp"
 #include "pdamp/sim/time_step_choice.hpp"
 
 namespace pdamp {
@@ -100,6 +102,33 @@ void check_state(const DemWorld& world, const PlateModel& plate, Index step, Rea
     }
 }
 
+/// Fills the container at rest and settles the bed; the preload is the bed's wrench averaged
+/// over a millisecond at rest, so the contact chatter of a resting bed does not set the plate
+/// ringing.
+SettledBed settle_bed(const CaseConfig& config, const ContainerGeometry& container, int count,
+                      Real dt) {
+    DemWorld world(config.materials, container, config.container->wall_material);
+    world.fill(count, config.particles.diameter / 2.0, config.particles.material,
+               config.particles.seed);
+    const SettleResult settled =
+        settle(world, {.dt = dt, .max_time = std::max(config.time.settle_time, dt)});
+    RigidPlate fixed;
+    const auto averaging_steps = static_cast<Index>(std::ceil(1e-3 / dt));
+    for (Index s = 0; s < averaging_steps; ++s) {
+        fixed.advance({world.container_wrench(), Vec3::Zero()}, dt);
+        world.step(dt);
+    }
+    SettledBed bed;
+    const Particles& p = world.particles();
+    bed.position = p.position;
+    bed.velocity = p.velocity;
+    bed.angular_velocity = p.angular_velocity;
+    bed.mean_wrench = fixed.mean_container_wrench();
+    bed.settle_time_s = settled.time;
+    bed.at_rest = settled.at_rest;
+    return bed;
+}
+
 PlateLoads midpoint_extrapolation(const PlateLoads& current, const PlateLoads& previous) {
     PlateLoads held;
     held.container.force = 1.5 * current.container.force - 0.5 * previous.container.force;
@@ -157,8 +186,8 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     const Real dt = step_choice.dt_s;
     result.dt_s = dt;
 
-    // 1. Fill. Without a container (the bare plate) the DEM holds only the ball; its walls are
-    // a placeholder that nothing touches.
+    // The DEM of the impact phase. Without a container (the bare plate) it holds only the ball;
+    // its walls are then a placeholder that nothing touches.
     phase_start = Clock::now();
     const ModalPlateGeometry geometry = plate_geometry(config);
     const ContainerGeometry container = config.container
@@ -169,41 +198,43 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     RigidMotion rest;
     rest.position = geometry.container_origin;
     world.set_container_motion(rest);
-    if (load.count > 0) {
-        world.fill(load.count, config.particles.diameter / 2.0, config.particles.material,
-                   config.particles.seed);
-    }
-    result.phase_times_s["fill"] = seconds_since(phase_start);
-
-    // 2. Settle in the fixed container. Nothing moves faster than a fall through the cavity,
-    // so the step resolves contacts at that speed (with a margin) rather than the ball's.
-    phase_start = Clock::now();
-    report("settle", 0.0);
     Wrench preload;
     if (load.count > 0) {
+        // 1-3. Fill, settle, and the bed's mean wrench: from the checkpoint when one matches.
+        // Nothing in the fixed container moves faster than a fall through the cavity, so the
+        // settling step resolves contacts at that speed (with a margin) rather than the ball's.
         CaseConfig settling = config;
         settling.impactor.enabled = false;
         settling.time.dt = 0.0;
         settling.time.max_contact_speed =
             std::max(0.5, 2.0 * std::sqrt(2.0 * standard_gravity * config.container->inner_height));
         const Real settle_dt = std::max(dt, choose_time_step(settling).dt_s);
-        const SettleResult settled = settle(
-            world, {.dt = settle_dt, .max_time = std::max(config.time.settle_time, settle_dt)});
-        result.settle_time_s = settled.time;
-        result.settled = settled.at_rest;
-
-        // 3. Preload: the bed's wrench averaged over a millisecond at rest, so the contact
-        // chatter of a resting bed does not set the plate ringing.
-        RigidPlate fixed(rest);
-        const auto averaging_steps = static_cast<Index>(std::ceil(1e-3 / dt));
-        for (Index s = 0; s < averaging_steps; ++s) {
-            fixed.advance({world.container_wrench(), Vec3::Zero()}, dt);
-            world.step(dt);
+        const std::uint64_t bed_hash = fnv1a64(settled_bed_key(config, load.count, settle_dt));
+        const std::filesystem::path bed_path = settled_bed_cache_path(bed_hash);
+        std::optional<SettledBed> bed;
+        if (options.reuse_settled_bed) {
+            bed = read_settled_bed(bed_path, bed_hash);
         }
-        preload = fixed.mean_container_wrench();
+        result.bed_from_cache = bed.has_value();
+        if (!bed) {
+            report("settle", 0.0);
+            bed = settle_bed(config, container, load.count, settle_dt);
+            write_settled_bed(bed_path, bed_hash, *bed);
+        }
+        const Real radius = config.particles.diameter / 2.0;
+        for (std::size_t k = 0; k < bed->position.size(); ++k) {
+            const Index i = world.add_particle(rest.to_world(bed->position[k]), radius,
+                                               config.particles.material);
+            world.particles().velocity[i] = bed->velocity[k];
+            world.particles().angular_velocity[i] = bed->angular_velocity[k];
+        }
+        preload = bed->mean_wrench;
+        result.settle_time_s = bed->settle_time_s;
+        result.settled = bed->at_rest;
     }
-    result.preload = preload;
+    // Fill and settle run together (or not at all, from the checkpoint): one time for both.
     result.phase_times_s["settle"] = seconds_since(phase_start);
+    result.preload = preload;
 
     phase_start = Clock::now();
     std::unique_ptr<PlateModel> plate;

@@ -77,13 +77,14 @@ struct RunResult {
     std::vector<Real> impact_times_s;
     Real settle_time_s = 0.0;
     bool settled = true;
-    Wrench preload;  ///< the bed's mean wrench on the container
+    bool bed_from_cache = false;  ///< the settled bed was read from its checkpoint
+    Wrench preload;               ///< the bed's mean wrench on the container
 
     RunSeries series;
     RunEnergy energy;
 
     Real wall_time_s = 0.0;
-    std::map<std::string, Real> phase_times_s;  ///< basis, fill, settle, preload, impact
+    std::map<std::string, Real> phase_times_s;  ///< basis, settle (with the fill), preload, impact
     Real plate_time_s = 0.0;                    ///< wall time inside the plate model (impact)
     Real particle_steps_per_s = 0.0;            ///< particles x steps / impact wall time
 
@@ -99,6 +100,8 @@ struct RunProgress {
 struct RunOptions {
     /// Overrides plate.model.
     std::optional<PlateModelKind> model;
+    /// Read the settled bed from its checkpoint when one matches (settled_bed.hpp).
+    bool reuse_settled_bed = true;
     /// Modal coordinates kept in the series (the lowest modes).
     int modal_columns = 10;
     std::function<void(const RunProgress&)> progress;

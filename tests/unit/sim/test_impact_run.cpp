@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include "pdamp/core/constants.hpp"
 #include "pdamp/io/timeseries_csv.hpp"
 #include "pdamp/sim/impact_run.hpp"
+#include "pdamp/sim/settled_bed.hpp"
 
 namespace pdamp {
 namespace {
@@ -99,6 +101,70 @@ TEST(ImpactRun, SameSeedSameSeriesBitForBit) {
     EXPECT_EQ(first, second);
     const CaseConfig other_seed = coarse_case("fig8b", {"time.duration=0.005", "particles.seed=2"});
     EXPECT_NE(timeseries_csv(run_impact(other_seed).series), first);
+}
+
+TEST(ImpactRun, SettledBedCheckpointGivesTheSameRun) {
+    const CaseConfig config = coarse_case("fig8b", {"time.duration=0.003", "particles.seed=7"});
+    RunOptions fresh;
+    fresh.reuse_settled_bed = false;
+    const RunResult first = run_impact(config, fresh);
+    ASSERT_FALSE(first.bed_from_cache);
+    const RunResult second = run_impact(config);
+    EXPECT_TRUE(second.bed_from_cache);
+    EXPECT_EQ(timeseries_csv(first.series), timeseries_csv(second.series));
+    EXPECT_EQ(first.preload.force, second.preload.force);
+    // What happens after settling (the drop, the damping) does not change the bed. (The plate
+    // does, through m1 and so the particle count of a mass ratio.)
+    const RunResult later =
+        run_impact(coarse_case("fig8b", {"time.duration=0.003", "particles.seed=7",
+                                         "impactor.drop_height=0.5", "damping.zeta=[0.02, 0.02]"}));
+    EXPECT_TRUE(later.bed_from_cache);
+}
+
+TEST(SettledBed, KeyFollowsWhatTheBedDependsOn) {
+    const CaseConfig base = coarse_case("fig8b", {});
+    const std::string key = settled_bed_key(base, 140, 3e-7);
+    EXPECT_NE(settled_bed_key(base, 141, 3e-7), key);
+    EXPECT_NE(settled_bed_key(base, 140, 4e-7), key);
+    for (const char* change :
+         {"particles.seed=2", "particles.diameter=\"3.9 mm\"", "particles.material=\"copper\"",
+          "container.inner_height=\"9 mm\"", "restitution.steel-steel=0.8",
+          "container.wall_material=\"steel\""}) {
+        EXPECT_NE(settled_bed_key(coarse_case("fig8b", {change}), 140, 3e-7), key) << change;
+    }
+    for (const char* same : {"plate.thickness=\"6 mm\"", "modes.count=12",
+                             "impactor.drop_height=0.5", "damping.zeta=[0.02, 0.02]"}) {
+        EXPECT_EQ(settled_bed_key(coarse_case("fig8b", {same}), 140, 3e-7), key) << same;
+    }
+}
+
+TEST(SettledBed, FileRoundTripsAndRefusesDamage) {
+    SettledBed bed;
+    bed.position = {Vec3(1e-3, -2e-3, 3e-3), Vec3(0.1, 0.2, 0.3)};
+    bed.velocity = {Vec3(1, 2, 3), Vec3(-1, -2, -3)};
+    bed.angular_velocity = {Vec3(4, 5, 6), Vec3(7, 8, 9)};
+    bed.mean_wrench.force = Vec3(0, 0, -0.37);
+    bed.mean_wrench.moment = Vec3(1e-6, 0, 0);
+    bed.settle_time_s = 0.045;
+    bed.at_rest = true;
+    const fs::path file = fs::temp_directory_path() / "pdamp_bed_test.bin";
+    write_settled_bed(file, 42, bed);
+    const auto back = read_settled_bed(file, 42);
+    ASSERT_TRUE(back.has_value());
+    EXPECT_EQ(back->position, bed.position);
+    EXPECT_EQ(back->angular_velocity, bed.angular_velocity);
+    EXPECT_EQ(back->mean_wrench.force, bed.mean_wrench.force);
+    EXPECT_EQ(back->settle_time_s, bed.settle_time_s);
+    EXPECT_TRUE(back->at_rest);
+    EXPECT_FALSE(read_settled_bed(file, 43).has_value()) << "another hash";
+    {
+        std::fstream damage(file, std::ios::in | std::ios::out | std::ios::binary);
+        damage.seekp(40);
+        damage.put('x');
+    }
+    EXPECT_FALSE(read_settled_bed(file, 42).has_value()) << "a damaged file";
+    EXPECT_FALSE(read_settled_bed(file.string() + ".absent", 42).has_value());
+    fs::remove(file);
 }
 
 TEST(ImpactRun, RigidPlateHoldsStill) {

@@ -1,0 +1,57 @@
+#pragma once
+// The settled bed as a checkpoint (issue 5): the particles at rest in the fixed container after
+// the fill and settle phases, and the bed's mean wrench on the container (the preload). Cases
+// that differ only in what comes later (the plate, the mesh, the modes, the damping, the ball)
+// share it.
+//
+// A run always starts its impact phase from a bed in this form, whether it was just settled or
+// read back, so the two give the same results bit for bit; the tangential springs of resting
+// contacts are not kept (they restart from zero, and the bed takes up its friction again
+// within the first steps).
+//
+// File (little-endian): "PDAMPBD1", u64 content hash (FNV-1a 64 of the key text), u64 count,
+// then 9 f64 a particle (position in the container frame, velocity, angular velocity), the
+// 6 f64 of the mean wrench, settle time, at-rest flag, and a trailing FNV-1a 64 of every byte
+// before it. Cached beside the bases (modal/offline_stage.hpp: basis_cache_dir()) as
+// `bed-<16 hex digits>.bin`.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pdamp/config/case_config.hpp"
+#include "pdamp/core/types.hpp"
+#include "pdamp/dem/rigid_motion.hpp"
+
+namespace pdamp {
+
+inline constexpr int settled_bed_format_version = 1;
+
+struct SettledBed {
+    std::vector<Vec3> position;  ///< centres in the container frame, m
+    std::vector<Vec3> velocity;  ///< m/s
+    std::vector<Vec3> angular_velocity;
+    Wrench mean_wrench;  ///< on the container, moment about its origin, container at rest
+    Real settle_time_s = 0.0;
+    bool at_rest = false;
+};
+
+/// Every input the settled bed depends on, one "name=value" line each (exact reals): the
+/// container, the particles and their count, the materials and pairs in contact, gravity, the
+/// settling step and limits.
+[[nodiscard]] std::string settled_bed_key(const CaseConfig& config, int particle_count,
+                                          Real settle_dt);
+
+[[nodiscard]] std::filesystem::path settled_bed_cache_path(std::uint64_t hash);
+
+/// Atomic. RunError on an I/O failure.
+void write_settled_bed(const std::filesystem::path& path, std::uint64_t hash,
+                       const SettledBed& bed);
+
+/// The bed, or nullopt when the file is missing, of another hash, truncated or corrupt.
+[[nodiscard]] std::optional<SettledBed> read_settled_bed(const std::filesystem::path& path,
+                                                         std::uint64_t hash);
+
+}  // namespace pdamp

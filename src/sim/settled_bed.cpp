@@ -1,0 +1,147 @@
+#include "pdamp/sim/settled_bed.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "pdamp/core/atomic_file.hpp"
+#include "pdamp/core/constants.hpp"
+#include "pdamp/modal/modal_basis.hpp"
+#include "pdamp/modal/offline_stage.hpp"
+
+namespace pdamp {
+namespace {
+
+constexpr char magic[8] = {'P', 'D', 'A', 'M', 'P', 'B', 'D', '1'};
+
+std::string exact(Real value) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%a", value);
+    return text;
+}
+
+template <class T>
+void put(std::string& out, const T& value) {
+    char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T));
+    out.append(bytes, sizeof(T));
+}
+
+template <class T>
+bool take(const std::string& in, std::size_t& at, T& value) {
+    if (at + sizeof(T) > in.size()) {
+        return false;
+    }
+    std::memcpy(&value, in.data() + at, sizeof(T));
+    at += sizeof(T);
+    return true;
+}
+
+}  // namespace
+
+std::string settled_bed_key(const CaseConfig& config, int particle_count, Real settle_dt) {
+    std::ostringstream key;
+    key << "format=pdamp-bed-" << settled_bed_format_version << "\n";
+    const ContainerConfig& c = *config.container;
+    key << "container.shape=" << (c.shape == ContainerShape::box ? "box" : "cylinder") << "\n"
+        << "container.inner_length=" << exact(c.inner_length) << "\n"
+        << "container.inner_width=" << exact(c.inner_width) << "\n"
+        << "container.inner_diameter=" << exact(c.inner_diameter) << "\n"
+        << "container.inner_height=" << exact(c.inner_height) << "\n";
+    const ParticlesConfig& p = config.particles;
+    key << "particles.count=" << particle_count << "\nparticles.diameter=" << exact(p.diameter)
+        << "\nparticles.seed=" << p.seed << "\n";
+    for (const std::string& name : {p.material, c.wall_material}) {
+        const Material& m = config.materials.material(name);
+        key << "material." << name << "=" << exact(m.density) << "," << exact(m.youngs_modulus)
+            << "," << exact(m.poisson_ratio) << "\n";
+    }
+    for (const std::string& other : {p.material, c.wall_material}) {
+        const ContactPair pair = config.materials.pair(p.material, other);
+        key << "pair." << MaterialTable::pair_key(p.material, other) << "="
+            << exact(pair.restitution) << "," << exact(pair.friction_static) << ","
+            << exact(pair.friction_kinetic) << "\n";
+    }
+    key << "gravity=" << exact(standard_gravity) << "\nsettle.dt=" << exact(settle_dt)
+        << "\nsettle.max_time=" << exact(config.time.settle_time) << "\n";
+    return key.str();
+}
+
+std::filesystem::path settled_bed_cache_path(std::uint64_t hash) {
+    return basis_cache_dir() / ("bed-" + hash_hex(hash) + ".bin");
+}
+
+void write_settled_bed(const std::filesystem::path& path, std::uint64_t hash,
+                       const SettledBed& bed) {
+    std::string out(magic, sizeof magic);
+    put(out, hash);
+    put(out, static_cast<std::uint64_t>(bed.position.size()));
+    for (std::size_t k = 0; k < bed.position.size(); ++k) {
+        for (const Vec3* v : {&bed.position[k], &bed.velocity[k], &bed.angular_velocity[k]}) {
+            for (int i = 0; i < 3; ++i) {
+                put(out, (*v)(i));
+            }
+        }
+    }
+    for (const Vec3* v : {&bed.mean_wrench.force, &bed.mean_wrench.moment}) {
+        for (int i = 0; i < 3; ++i) {
+            put(out, (*v)(i));
+        }
+    }
+    put(out, bed.settle_time_s);
+    put(out, static_cast<std::uint64_t>(bed.at_rest ? 1 : 0));
+    put(out, fnv1a64(out));
+    write_file_atomically(path, out);
+}
+
+std::optional<SettledBed> read_settled_bed(const std::filesystem::path& path, std::uint64_t hash) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) {
+        return std::nullopt;
+    }
+    const std::string in((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    if (in.size() < sizeof magic + 8 || std::memcmp(in.data(), magic, sizeof magic) != 0) {
+        return std::nullopt;
+    }
+    std::uint64_t checksum = 0;
+    std::size_t tail = in.size() - sizeof checksum;
+    if (!take(in, tail, checksum) ||
+        checksum != fnv1a64(std::string_view(in).substr(0, in.size() - 8))) {
+        return std::nullopt;
+    }
+    std::size_t at = sizeof magic;
+    std::uint64_t stored_hash = 0, count = 0;
+    if (!take(in, at, stored_hash) || stored_hash != hash || !take(in, at, count)) {
+        return std::nullopt;
+    }
+    SettledBed bed;
+    bed.position.resize(count);
+    bed.velocity.resize(count);
+    bed.angular_velocity.resize(count);
+    for (std::size_t k = 0; k < count; ++k) {
+        for (Vec3* v : {&bed.position[k], &bed.velocity[k], &bed.angular_velocity[k]}) {
+            for (int i = 0; i < 3; ++i) {
+                if (!take(in, at, (*v)(i))) {
+                    return std::nullopt;
+                }
+            }
+        }
+    }
+    for (Vec3* v : {&bed.mean_wrench.force, &bed.mean_wrench.moment}) {
+        for (int i = 0; i < 3; ++i) {
+            if (!take(in, at, (*v)(i))) {
+                return std::nullopt;
+            }
+        }
+    }
+    std::uint64_t at_rest = 0;
+    if (!take(in, at, bed.settle_time_s) || !take(in, at, at_rest) || at != in.size() - 8) {
+        return std::nullopt;
+    }
+    bed.at_rest = at_rest != 0;
+    return bed;
+}
+
+}  // namespace pdamp

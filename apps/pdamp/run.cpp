@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "pdamp/analysis/run_outputs.hpp"
 #include "pdamp/config/load.hpp"
+#include "pdamp/io/run_vtk.hpp"
 #include "pdamp/sim/impact_run.hpp"
 
 namespace pdamp::app {
@@ -112,14 +113,33 @@ void add_run_command(CLI::App& app, int& exit_code) {
         if (!options->common.quiet) {
             run_options.progress = progress_printer();
         }
+        // VTK frames need the modes on the plate's top face, which the cached basis does not
+        // keep: the offline stage is run again for them.
+        std::unique_ptr<RunVtkWriter> vtk;
+        const std::filesystem::path out = options->common.results_dir(options->config);
+        if (config.output.vtk_interval > 0.0) {
+            if (!options->common.quiet) {
+                fmt::print(stderr, "vtk: computing the plate's surface modes\n");
+            }
+            std::optional<ContainerGeometry> container;
+            if (config.container) {
+                container = ContainerGeometry::from_config(*config.container);
+            }
+            vtk = std::make_unique<RunVtkWriter>(out / "vtk", plate_surface(compute_modes(config)),
+                                                 container);
+            run_options.frame_interval_s = config.output.vtk_interval;
+            run_options.frame = [&vtk](Real time_s, const DemWorld& world,
+                                       const PlateModel& plate) {
+                vtk->write_frame(time_s, world, plate);
+            };
+        }
         stop_requested.store(false);
         run_options.stop_requested = &stop_requested;
         std::signal(SIGINT, request_stop);
         std::signal(SIGTERM, request_stop);
 
         const RunResult result = run_impact(config, run_options);
-        const RunFiles files =
-            write_run_outputs(options->common.results_dir(options->config), config, result);
+        const RunFiles files = write_run_outputs(out, config, result);
         if (!options->common.quiet) {
             print_summary(result, files);
         }

@@ -305,6 +305,13 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
         std::max<Index>(1, static_cast<Index>(std::llround(config.time.output_interval / dt)));
     const Index progress_every = std::max<Index>(1, total_steps / 100);
     record();
+    const Index frame_every =
+        options.frame && options.frame_interval_s > 0.0
+            ? std::max<Index>(1, static_cast<Index>(std::llround(options.frame_interval_s / dt)))
+            : 0;
+    if (frame_every > 0) {
+        options.frame(0.0, world, *plate);
+    }
     bool in_contact = false;
     Real plate_seconds = 0.0;
     PlateLoads previous_loads{world.container_wrench(), world.plate_force()};
@@ -336,6 +343,9 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
             if (s % output_every == 0) {
                 check_state(world, *plate, s, static_cast<Real>(s) * dt);
                 record();
+            }
+            if (frame_every > 0 && s % frame_every == 0) {
+                options.frame(static_cast<Real>(s) * dt, world, *plate);
             }
             if (s % progress_every == 0) {
                 report("impact", static_cast<Real>(s) / static_cast<Real>(total_steps));

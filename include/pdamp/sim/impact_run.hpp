@@ -30,6 +30,9 @@
 
 namespace pdamp {
 
+class DemWorld;
+class PlateModel;
+
 /// The histories written to timeseries.csv, one entry an output interval.
 struct RunSeries {
     std::vector<Real> t_s;
@@ -105,6 +108,10 @@ struct RunOptions {
     /// Modal coordinates kept in the series (the lowest modes).
     int modal_columns = 10;
     std::function<void(const RunProgress&)> progress;
+    /// Called with the state at t = 0 and then every frame_interval_s of the impact phase
+    /// (the VTK frames of io/run_vtk.hpp); frame_interval_s <= 0: never.
+    std::function<void(Real time_s, const DemWorld&, const PlateModel&)> frame;
+    Real frame_interval_s = 0.0;
     /// Set (by a signal handler, say) to stop the run after the current step, keeping its
     /// results.
     const std::atomic<bool>* stop_requested = nullptr;

@@ -40,6 +40,9 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
     m_coupling.bottomRows<3>() = basis.impact;
     m_sensor_z = basis.sensor.row(2).transpose();
     m_omega2 = basis.eigenvalues;
+    // Multiplying by 1 / w^2 each step, not dividing: a hundred divisions cost more than the
+    // rest of the modal update.
+    m_inv_omega2 = m_omega2.cwiseInverse();
     m_zeta.resize(n);
     m_two_zeta_omega.resize(n);
     for (Index i = 0; i < n; ++i) {
@@ -121,7 +124,7 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
     const VecX& force = m_force;
     Real dissipated = 0.0, work = 0.0;
     for (Index i = 0; i < mode_count(); ++i) {
-        const Real q_static = force(i) / m_omega2(i);
+        const Real q_static = force(i) * m_inv_omega2(i);
         const Real x = m_q(i) - q_static;
         const Real v = m_qdot(i);
         const Real x_next = m_e11(i) * x + m_e12(i) * v;

@@ -48,7 +48,10 @@ std::vector<CycleDamping> damping_per_cycle(std::span<const Peak> peaks) {
     for (std::size_t i = 0; i + 2 < peaks.size(); ++i) {
         const Real first = peaks[i].amplitude();
         const Real second = peaks[i + 2].amplitude();
-        if (first <= 0.0 || second <= 0.0) {
+        // A cycle joins two extremes of one sign; the envelope's time rule may have merged or
+        // skipped a half cycle, and then peaks i and i + 2 are not a cycle apart.
+        if (first <= 0.0 || second <= 0.0 ||
+            std::signbit(peaks[i].value) != std::signbit(peaks[i + 2].value)) {
             continue;
         }
         const Real delta = std::log(first / second);

@@ -68,15 +68,18 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
         j["peak_displacement_m"] = m.peak_displacement_m;
         j["first_peak_m"] = m.first_peak_m;
         j["first_peak_time_s"] = m.first_peak_time_s;
-        j["equivalent_damping_ratio"] = m.equivalent_damping_ratio;
-        j["log_decrement"] = m.log_decrement;
+        j["equivalent_damping_ratio"] = finite_or_null(m.equivalent_damping_ratio);
+        j["log_decrement"] = finite_or_null(m.log_decrement);
+        if (!m.fit_unavailable.empty()) {
+            j["fit_unavailable"] = m.fit_unavailable;
+        }
         j["settling_time_s"] = finite_or_null(m.settling_time_s);
         j["rms_displacement_m"] = m.rms_displacement_m;
         j["dominant_frequency_hz"] = m.dominant_frequency_hz;
         j["fit_window_s"] = {m.window_begin_s, m.window_end_s};
         j["fit_window"] =
             "from the first peak to where the envelope falls below 5 % of it, or to the ball's "
-            "next impact";
+            "next impact; every metric is of the free decay before that impact";
     } else {
         for (const std::string& key : metric_keys) {
             j[key] = nullptr;

@@ -44,7 +44,6 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
     // rest of the modal update.
     m_inv_omega2 = m_omega2.cwiseInverse();
     m_zeta.resize(n);
-    m_two_zeta_omega.resize(n);
     for (Index i = 0; i < n; ++i) {
         if (!(m_omega2(i) > 0.0)) {
             throw RunError("modal plate: mode " + std::to_string(i + 1) +
@@ -52,7 +51,6 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
                            " (the plate is not fully clamped)");
         }
         m_zeta(i) = damping.ratio(std::sqrt(m_omega2(i)));
-        m_two_zeta_omega(i) = 2.0 * m_zeta(i) * std::sqrt(m_omega2(i));
         if (!(m_zeta(i) >= 0.0)) {
             throw InputError("modal plate: Rayleigh damping gives mode " + std::to_string(i + 1) +
                              " a negative damping ratio " + std::to_string(m_zeta(i)));
@@ -129,8 +127,10 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
         const Real v = m_qdot(i);
         const Real x_next = m_e11(i) * x + m_e12(i) * v;
         const Real v_next = m_e21(i) * x + m_e22(i) * v;
-        // Rayleigh dissipation, trapezoidal in time (relative error ~ (w dt)^2 / 12).
-        dissipated += m_two_zeta_omega(i) * 0.5 * (v * v + v_next * v_next) * dt;
+        // Rayleigh dissipation, exact: about the static deflection under the held force the
+        // mode is free, so what it loses over the step is the drop of its energy there.
+        dissipated +=
+            0.5 * (v * v - v_next * v_next) + 0.5 * m_omega2(i) * (x * x - x_next * x_next);
         // The work of a force held over the step is exact: f (q_{n+1} - q_n).
         work += force(i) * (x_next - x);
         m_q(i) = x_next + q_static;

@@ -133,7 +133,13 @@ PlateLoads midpoint_extrapolation(const PlateLoads& current, const PlateLoads& p
     PlateLoads held;
     held.container.force = 1.5 * current.container.force - 0.5 * previous.container.force;
     held.container.moment = 1.5 * current.container.moment - 0.5 * previous.container.moment;
-    held.impact_force = 1.5 * current.impact_force - 0.5 * previous.impact_force;
+    // A contact only pushes: as the ball lands or leaves (one of the two forces zero) the
+    // extrapolation would overshoot or pull, so the force of the step's start is held.
+    const bool ball_on_both =
+        current.impact_force.squaredNorm() > 0.0 && previous.impact_force.squaredNorm() > 0.0;
+    held.impact_force = ball_on_both
+                            ? Vec3(1.5 * current.impact_force - 0.5 * previous.impact_force)
+                            : current.impact_force;
     return held;
 }
 
@@ -219,7 +225,11 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
         if (!bed) {
             report("settle", 0.0);
             bed = settle_bed(config, container, load.count, settle_dt);
-            write_settled_bed(bed_path, bed_hash, *bed);
+            try {
+                write_settled_bed(bed_path, bed_hash, *bed);
+            } catch (const RunError&) {
+                // A cache that cannot be written costs the next run a settling, nothing more.
+            }
         }
         const Real radius = config.particles.diameter / 2.0;
         for (std::size_t k = 0; k < bed->position.size(); ++k) {
@@ -309,14 +319,21 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
         options.frame && options.frame_interval_s > 0.0
             ? std::max<Index>(1, static_cast<Index>(std::llround(options.frame_interval_s / dt)))
             : 0;
-    if (frame_every > 0) {
-        options.frame(0.0, world, *plate);
+    try {
+        if (frame_every > 0) {
+            options.frame(0.0, world, *plate);
+        }
+    } catch (const RunError& error) {
+        result.status = RunStatus::failed;
+        result.error = error.what();
     }
     bool in_contact = false;
+    Real last_separation = 0.0;
+    const Real min_flight = 0.25 / result.f1_hz;
     Real plate_seconds = 0.0;
     PlateLoads previous_loads{world.container_wrench(), world.plate_force()};
     try {
-        for (Index s = 1; s <= total_steps; ++s) {
+        for (Index s = 1; s <= total_steps && result.status == RunStatus::completed; ++s) {
             // The plate holds the DEM's loads over its step. Those of the step's start lag the
             // motion by half a step, a first-order error in the work exchanged; extrapolating to
             // the middle of the step, 1.5 L_n - 0.5 L_{n-1}, makes the coupling second order.
@@ -332,12 +349,19 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
             world.step(dt);
             result.steps = s;
 
+            // Contacts are grouped into impacts: the ball chatters on the plate within one
+            // impact, and strikes anew only after a flight of a quarter period of mode 1.
             const bool touching = world.plate_force().squaredNorm() > 0.0;
-            if (touching && !in_contact) {
-                result.impact_times_s.push_back(static_cast<Real>(s) * dt);
+            const Real now = static_cast<Real>(s) * dt;
+            if (touching && !in_contact &&
+                (result.impact_times_s.empty() || now - last_separation >= min_flight)) {
+                result.impact_times_s.push_back(now);
             }
-            if (in_contact && !touching && !result.rebound_speed_m_s) {
-                result.rebound_speed_m_s = world.impactor()->velocity.z();
+            if (in_contact && !touching) {
+                last_separation = now;
+                if (result.impact_times_s.size() == 1) {
+                    result.rebound_speed_m_s = world.impactor()->velocity.z();
+                }
             }
             in_contact = touching;
             if (s % output_every == 0) {
@@ -385,9 +409,12 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     const Real start = dem_start.mechanical() + plate_start.kinetic + plate_start.strain;
     const Real now = dem.mechanical() + plate_energy.kinetic + plate_energy.strain +
                      dem.dissipated() + energy.dissipated_rayleigh_j;
-    const Real scale =
-        energy.input_j > 0.0 ? energy.input_j : std::max(std::abs(energy.potential_j), 1e-300);
-    energy.balance_relative_error = std::abs(now - start) / scale;
+    // Relative to the ball's energy; without a ball, to all the energy that changed hands.
+    const Real exchanged = energy.kinetic_j + std::abs(energy.potential_j) +
+                           std::abs(energy.strain_j) + energy.dissipated_contact_j +
+                           energy.dissipated_friction_j + energy.dissipated_rayleigh_j;
+    const Real scale = energy.input_j > 0.0 ? energy.input_j : exchanged;
+    energy.balance_relative_error = scale > 0.0 ? std::abs(now - start) / scale : 0.0;
 
     result.wall_time_s = seconds_since(run_start);
     return result;

@@ -9,6 +9,7 @@
 
 #include <limits>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "pdamp/analysis/decay_fit.hpp"
@@ -39,16 +40,19 @@ struct ResponseMetrics {
     Real dominant_frequency_hz = 0.0;  ///< over the whole record
     Real window_begin_s = 0.0;
     Real window_end_s = 0.0;
-    Real equivalent_damping_ratio = 0.0;
-    Real log_decrement = 0.0;
-    Real settling_time_s = 0.0;  ///< infinity when the record ends before settling
+    Real equivalent_damping_ratio = 0.0;  ///< NaN when the decay is too short to fit
+    Real log_decrement = 0.0;             ///< NaN likewise
+    std::string fit_unavailable;          ///< why, when the fit could not be made
+    Real settling_time_s = 0.0;           ///< infinity when the record ends before settling
     Real rms_displacement_m = 0.0;
     std::vector<Peak> envelope;
     std::vector<CycleDamping> cycles;
 };
 
-/// `t` uniformly sampled (the output interval), starting at the impact. RunError when the
-/// record is too short or too quiet to fit (fewer than three envelope peaks).
+/// `t` uniformly sampled (the output interval), starting at the impact. Every metric is of the
+/// free decay, t <= window_end_limit_s. RunError when that holds fewer than 8 samples or no
+/// complete half cycle; a decay too short to fit leaves only the damping ratio and the log
+/// decrement NaN, with the reason in fit_unavailable.
 [[nodiscard]] ResponseMetrics analyse_response(std::span<const Real> t, std::span<const Real> w,
                                                const ResponseMetricsOptions& options = {});
 

@@ -81,7 +81,7 @@ class ModalPlate final : public PlateModel {
     /// One 9 x n block, so each step's kinematics and loads are one product each.
     Eigen::Matrix<Real, 9, Eigen::Dynamic> m_coupling;
     VecX m_sensor_z;  ///< n: the vertical displacement at the sensor per unit q
-    VecX m_omega2, m_inv_omega2, m_zeta, m_two_zeta_omega;
+    VecX m_omega2, m_inv_omega2, m_zeta;
     VecX m_force;  ///< the generalised forces of the current step
     ModalPlateGeometry m_geometry;
 

@@ -105,6 +105,39 @@ TEST(ResponseMetrics, FrictionLikeDecayDampsMoreAtSmallAmplitude) {
     }
 }
 
+TEST(ResponseMetrics, EveryMetricIsOfTheFreeDecayBeforeTheNextImpact) {
+    // The ball strikes again at 0.3 s and sets the plate ringing at the first peak's size.
+    const Sdof sdof{90.0, 0.02};
+    const Signal signal =
+        sample([&](Real t) { return sdof(t) + (t >= 0.3 ? sdof(t - 0.3) : 0.0); }, 0.6, 5e-5);
+    ResponseMetricsOptions options;
+    options.window_end_limit_s = 0.3;
+    const ResponseMetrics m = analyse_response(signal.t, signal.w, options);
+    const Real expected_settling =
+        m.first_peak_time_s + std::log(10.0) / (sdof.zeta * sdof.omega_n());
+    EXPECT_NEAR(m.settling_time_s, expected_settling, 0.5 / sdof.frequency_hz);
+    EXPECT_NEAR(m.equivalent_damping_ratio, sdof.zeta, 0.01 * sdof.zeta);
+    for (const CycleDamping& cycle : m.cycles) {
+        EXPECT_LT(cycle.time_s, 0.3);
+        EXPECT_GT(cycle.damping_ratio, 0.0);
+    }
+    // Without the limit the second strike counts: settling waits for its ring to decay too.
+    EXPECT_NEAR(analyse_response(signal.t, signal.w).settling_time_s, 0.3 + expected_settling,
+                0.5 / sdof.frequency_hz);
+}
+
+TEST(ResponseMetrics, TooShortADecayLeavesOnlyTheDampingUnknown) {
+    const Sdof sdof;
+    const Signal signal = sample(sdof, 0.5, 5e-5);
+    ResponseMetricsOptions options;
+    options.window_end_limit_s = 0.012;  // one cycle: two extremes, no fit
+    const ResponseMetrics m = analyse_response(signal.t, signal.w, options);
+    EXPECT_TRUE(std::isnan(m.equivalent_damping_ratio));
+    EXPECT_FALSE(m.fit_unavailable.empty());
+    EXPECT_GT(m.peak_displacement_m, 0.0);
+    EXPECT_LT(m.first_peak_time_s, 0.004);
+}
+
 TEST(DominantFrequency, PicksTheStrongestComponent) {
     const Signal signal = sample(
         [](Real t) { return std::sin(2.0 * pi * 91.3 * t) + 0.3 * std::sin(2.0 * pi * 250.0 * t); },

@@ -1,6 +1,7 @@
 // The modal plate's propagator against the analytic response of damped oscillators, its
 // energy ledger, its preload and the rigid motion of its coupling points.
 
+#include <array>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -90,15 +91,34 @@ INSTANTIATE_TEST_SUITE_P(UnderCriticalOverDamped, Propagator,
                                             ::testing::Values(1e-6, 1e-4, 3e-3)));
 
 TEST(ModalPlate, EnergyLedgerBalancesUnderAnArbitraryLoad) {
-    ModalPlate plate(toy_basis({90.0, 210.0, 1500.0, 7000.0}), {2.0, 2e-6}, {});
+    const RayleighDamping damping{2.0, 2e-6};
+    ModalPlate plate(toy_basis({90.0, 210.0, 1500.0, 7000.0}), damping, {});
     const Real dt = 1e-6;
+    // An independent estimate of the Rayleigh loss: sum of 2 zeta w q'^2 dt (trapezoidal).
+    Real quadrature = 0.0;
+    const auto loss_rate = [&] {
+        Real rate = 0.0;
+        for (Index i = 0; i < plate.mode_count(); ++i) {
+            const Real v = plate.modal_velocities()(i);
+            rate += 2.0 * plate.damping_ratios()(i) * 2.0 * pi *
+                    std::array{90.0, 210.0, 1500.0, 7000.0}[static_cast<std::size_t>(i)] * v * v;
+        }
+        return rate;
+    };
     for (int step = 0; step < 20000; ++step) {
         const Real t = step * dt;
+        const Real before = loss_rate();
+        const Real dissipated_before = plate.energy().dissipated_rayleigh;
         plate.advance(impact_load(std::sin(2.0 * pi * 300.0 * t) + (t < 2e-4 ? 50.0 : 0.0)), dt);
+        ASSERT_GE(plate.energy().dissipated_rayleigh, dissipated_before) << "step " << step;
+        quadrature += 0.5 * (before + loss_rate()) * dt;
     }
     const PlateEnergy e = plate.energy();
     EXPECT_GT(e.dissipated_rayleigh, 0.0);
-    EXPECT_NEAR(e.input_work, e.kinetic + e.strain + e.dissipated_rayleigh, 1e-5 * e.input_work);
+    // The propagator is exact, and so is its loss: the ledger closes to rounding.
+    EXPECT_NEAR(e.input_work, e.kinetic + e.strain + e.dissipated_rayleigh, 1e-12 * e.input_work);
+    // (w dt)^2 / 12 at 7 kHz and 1 us is 1.6e-4.
+    EXPECT_NEAR(e.dissipated_rayleigh, quadrature, 2e-4 * quadrature);
 }
 
 TEST(ModalPlate, PreloadedPlateStaysAtRestUnderItsPreload) {

@@ -117,18 +117,7 @@ MeanPatch make_mean_patch(const Tet10Mesh& mesh, const DofMap& dofs, std::string
 
 SpMat point_sensor(const Tet10Mesh& mesh, const DofMap& dofs, std::string_view face_set,
                    const Vec2& point) {
-    std::vector<bool> in_set(static_cast<std::size_t>(mesh.node_count()), false);
-    for (const Index n : mesh.node_set(face_set)) {
-        in_set[static_cast<std::size_t>(n)] = true;
-    }
-    for (const Tri6& f : boundary_faces(mesh)) {
-        bool on_face = true;
-        for (const Index n : f) {
-            on_face = on_face && in_set[static_cast<std::size_t>(n)];
-        }
-        if (!on_face) {
-            continue;
-        }
+    for (const Tri6& f : boundary_faces_in(mesh, face_set)) {
         // Barycentric coordinates of the point in the projection of the vertex triangle.
         const Vec2 a = mesh.nodes.col(f[0]).head<2>();
         const Vec2 b = mesh.nodes.col(f[1]).head<2>();

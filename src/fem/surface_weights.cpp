@@ -7,24 +7,13 @@
 namespace pdamp {
 
 VecX face_node_areas(const Tet10Mesh& mesh, std::string_view set_name) {
-    std::vector<bool> in_set(static_cast<std::size_t>(mesh.node_count()), false);
-    for (const Index n : mesh.node_set(set_name)) {
-        in_set[static_cast<std::size_t>(n)] = true;
-    }
     VecX areas = VecX::Zero(mesh.node_count());
     const auto area = [&](Index a, Index b, Index c) {
         return 0.5 * (mesh.nodes.col(b) - mesh.nodes.col(a))
                          .cross(mesh.nodes.col(c) - mesh.nodes.col(a))
                          .norm();
     };
-    for (const Tri6& f : boundary_faces(mesh)) {
-        bool on_face = true;
-        for (const Index n : f) {
-            on_face = on_face && in_set[static_cast<std::size_t>(n)];
-        }
-        if (!on_face) {
-            continue;
-        }
+    for (const Tri6& f : boundary_faces_in(mesh, set_name)) {
         // The four linear sub-triangles of the 6-node triangle (vertices f[0..2], mid-edge
         // nodes f[3] = 0-1, f[4] = 1-2, f[5] = 2-0); each corner takes a third of each.
         const std::array<std::array<Index, 3>, 4> sub{

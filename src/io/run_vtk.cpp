@@ -176,22 +176,10 @@ std::string container_vtp(const ContainerGeometry& geometry, const RigidMotion& 
 
 PlateSurface plate_surface(const OfflineResult& offline) {
     const Tet10Mesh& mesh = offline.mesh;
-    const std::vector<Index>& top = mesh.node_set("top");
-    std::vector<bool> on_top(static_cast<std::size_t>(mesh.node_count()), false);
-    for (const Index node : top) {
-        on_top[static_cast<std::size_t>(node)] = true;
-    }
     PlateSurface surface;
     std::map<Index, Index> local;  // mesh node -> surface node
     std::vector<Index> nodes;
-    for (const Tri6& face : boundary_faces(mesh)) {
-        bool all_top = true;
-        for (const Index node : face) {
-            all_top = all_top && on_top[static_cast<std::size_t>(node)];
-        }
-        if (!all_top) {
-            continue;
-        }
+    for (const Tri6& face : boundary_faces_in(mesh, "top")) {
         Tri6 triangle;
         for (std::size_t a = 0; a < face.size(); ++a) {
             const auto [entry, inserted] =

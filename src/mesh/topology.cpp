@@ -130,4 +130,22 @@ Index count_duplicate_nodes(const Tet10Mesh& mesh, Real tolerance) {
     return duplicates;
 }
 
+std::vector<Tri6> boundary_faces_in(const Tet10Mesh& mesh, std::string_view set_name) {
+    std::vector<bool> in_set(static_cast<std::size_t>(mesh.node_count()), false);
+    for (const Index n : mesh.node_set(set_name)) {
+        in_set[static_cast<std::size_t>(n)] = true;
+    }
+    std::vector<Tri6> faces;
+    for (const Tri6& f : boundary_faces(mesh)) {
+        bool on_set = true;
+        for (const Index n : f) {
+            on_set = on_set && in_set[static_cast<std::size_t>(n)];
+        }
+        if (on_set) {
+            faces.push_back(f);
+        }
+    }
+    return faces;
+}
+
 }  // namespace pdamp

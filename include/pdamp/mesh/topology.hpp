@@ -7,6 +7,7 @@
 // points out of the element, are tet10_faces below.
 
 #include <array>
+#include <string_view>
 #include <vector>
 
 #include "pdamp/mesh/tet10_mesh.hpp"
@@ -37,6 +38,10 @@ struct FaceCensus {
 
 /// The faces of exactly one element, with outward normals.
 [[nodiscard]] std::vector<Tri6> boundary_faces(const Tet10Mesh& mesh);
+
+/// The boundary faces all six of whose nodes are in the named node set (the faces of "top",
+/// say). RunError when the set is missing.
+[[nodiscard]] std::vector<Tri6> boundary_faces_in(const Tet10Mesh& mesh, std::string_view set_name);
 
 /// Volume of the straight-sided tetrahedron of the element's vertices (signed: positive for
 /// the ordering of tet10_mesh.hpp).

@@ -58,6 +58,10 @@ done
 expect 0 "" -- "$pdamp" run "$configs/default.toml" "${coarse[@]}" --out "$work/run2" --quiet
 cmp -s "$work/run/timeseries.csv" "$work/run2/timeseries.csv" ||
     { echo "FAIL: the same config and seed gave another timeseries.csv"; failures=$((failures + 1)); }
+expect 0 "NRMSE of w" -- "$pdamp" compare "$work/run" "$work/run2"
+grep -q '"nrmse": 0.0' "$work/run/compare.json" ||
+    { echo "FAIL: two identical runs compared as different"; failures=$((failures + 1)); }
+expect 2 "cannot open '$work/absent/timeseries.csv'" -- "$pdamp" compare "$work/run" "$work/absent"
 expect 2 "full FEM plate model is not built yet" -- "$pdamp" run "$configs/default.toml" --model full
 expect 2 "" -- "$pdamp" run "$configs/default.toml" --model wobbly
 

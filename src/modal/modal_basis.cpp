@@ -135,8 +135,10 @@ void write_basis_file(const std::filesystem::path& path, const ModalBasis& basis
     blocks.emplace_back("frequencies_hz", &frequencies);
     blocks.emplace_back("modal_mass_center_kg", &modal_mass);
     blocks.emplace_back("scalars", &scalars);
+    const MatX container_reference = basis.container_reference;
     if (basis.container.size() > 0) {
         blocks.emplace_back("container", &basis.container);
+        blocks.emplace_back("container_reference", &container_reference);
     }
     blocks.emplace_back("impact", &basis.impact);
     blocks.emplace_back("sensor", &basis.sensor);
@@ -242,6 +244,10 @@ BasisReadResult read_basis_file(const std::filesystem::path& path,
     basis.sensor = std::move(blocks["sensor"]);
     if (auto it = blocks.find("container"); it != blocks.end()) {
         basis.container = std::move(it->second);
+    }
+    if (auto it = blocks.find("container_reference");
+        it != blocks.end() && it->second.size() == 3) {
+        basis.container_reference = it->second.reshaped();
     }
     if (auto it = blocks.find("full"); it != blocks.end()) {
         basis.full = std::move(it->second);

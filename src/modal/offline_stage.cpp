@@ -217,6 +217,7 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
     basis.m1_kg = basis.k1_n_per_m / (w1 * w1);
     if (io.container) {
         basis.container = io.container->operator_matrix * result.eigen.modes;
+        basis.container_reference = io.container->reference_point;
     }
     basis.impact = io.impact.operator_matrix * result.eigen.modes;
     basis.sensor = io.sensor * result.eigen.modes;

@@ -25,13 +25,14 @@ using Clock = std::chrono::steady_clock;
 
 /// Where the coupling points sit on the undeformed plate. The container hangs under the plate
 /// centre, its lid bonded to the bottom face: the cavity centre lies a wall and half the
-/// cavity below it. The basis gives the container patch's motion at the footprint's centroid,
-/// the centre of the bottom face for a footprint centred on the plate.
-ModalPlateGeometry plate_geometry(const CaseConfig& config) {
+/// cavity below the face's centre. The basis gives the container patch's motion at the
+/// patch's weighted centroid (the face centre on a symmetric mesh).
+ModalPlateGeometry plate_geometry(const CaseConfig& config, const ModalBasis& basis) {
     const Real half_thickness = config.plate.thickness / 2.0;
     ModalPlateGeometry geometry;
-    geometry.container_patch_point = Vec3(0.0, 0.0, -half_thickness);
-    geometry.container_origin = geometry.container_patch_point;
+    geometry.container_patch_point =
+        basis.container.size() > 0 ? basis.container_reference : Vec3(0.0, 0.0, -half_thickness);
+    geometry.container_origin = Vec3(0.0, 0.0, -half_thickness);
     if (config.container) {
         geometry.container_origin.z() -=
             config.container->wall_thickness + config.container->inner_height / 2.0;
@@ -195,7 +196,7 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     // The DEM of the impact phase. Without a container (the bare plate) it holds only the ball;
     // its walls are then a placeholder that nothing touches.
     phase_start = Clock::now();
-    const ModalPlateGeometry geometry = plate_geometry(config);
+    const ModalPlateGeometry geometry = plate_geometry(config, basis);
     const ContainerGeometry container = config.container
                                             ? ContainerGeometry::from_config(*config.container)
                                             : ContainerGeometry::box(1.0, 1.0, 1.0);

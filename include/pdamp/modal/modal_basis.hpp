@@ -21,8 +21,9 @@
 //     u64 FNV-1a 64 of every byte before it (detects truncation and corruption)
 // Blocks: "eigenvalues", "frequencies_hz", "modal_mass_center_kg" (n x 1), "scalars" (1 x 8:
 // k1, m1, plate mass, container mass, shift, nodes, free DOFs, elements), "container" (6 x n,
-// absent without a container), "impact" (3 x n), "sensor" (3 x n), "full" (free DOFs x n,
-// optional). Unknown blocks are skipped, so later versions may add blocks.
+// absent without a container), "container_reference" (3 x 1, with "container"), "impact"
+// (3 x n), "sensor" (3 x n), "full" (free DOFs x n, optional). Unknown blocks are skipped, so later
+// versions may add blocks.
 
 #include <cstdint>
 #include <filesystem>
@@ -52,9 +53,12 @@ struct ModalBasis {
     Index nodes = 0, dofs = 0, elements = 0;
 
     MatX container;  ///< 6 x modes: (t, theta) of the container patch per unit modal coordinate
-    MatX impact;     ///< 3 x modes: mean displacement of the impact patch
-    MatX sensor;     ///< 3 x modes: displacement at the sensor point
-    MatX full;       ///< free DOFs x modes, or empty
+    /// The point the container block's (t, theta) refer to: the patch's weighted centroid on
+    /// the bottom face, m (block "container_reference", 3 x 1; absent without a container).
+    Vec3 container_reference = Vec3::Zero();
+    MatX impact;  ///< 3 x modes: mean displacement of the impact patch
+    MatX sensor;  ///< 3 x modes: displacement at the sensor point
+    MatX full;    ///< free DOFs x modes, or empty
 
     [[nodiscard]] Index mode_count() const { return eigenvalues.size(); }
 };

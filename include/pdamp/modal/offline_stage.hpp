@@ -34,7 +34,7 @@ namespace pdamp {
 
 /// Version of the algorithms a basis depends on (mesh split, elements, patches, solver);
 /// part of the content hash, raised when they change so old cache files are recomputed.
-inline constexpr int basis_algorithm_version = 1;
+inline constexpr int basis_algorithm_version = 2;
 
 /// The mesh's grading comes from the config (mesh.edge_grading, mesh.centre_grading; the
 /// convergence study behind the default mesh is in configs/plate_bare.toml).

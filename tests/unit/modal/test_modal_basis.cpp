@@ -41,6 +41,7 @@ class BasisFile : public ::testing::Test {
         basis.dofs = 33000;
         basis.elements = 6912;
         basis.container = MatX::Random(6, 4);
+        basis.container_reference = Vec3(1e-4, -2e-4, -0.0025);
         basis.impact = MatX::Random(3, 4);
         basis.sensor = MatX::Random(3, 4);
         if (with_full) {
@@ -83,6 +84,7 @@ TEST_F(BasisFile, RoundTripIsExact) {
         EXPECT_EQ(back.dofs, basis.dofs);
         EXPECT_EQ(back.elements, basis.elements);
         EXPECT_EQ(back.container, basis.container);
+        EXPECT_EQ(back.container_reference, basis.container_reference);
         EXPECT_EQ(back.impact, basis.impact);
         EXPECT_EQ(back.sensor, basis.sensor);
         EXPECT_EQ(back.full, basis.full);

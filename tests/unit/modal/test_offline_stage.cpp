@@ -31,6 +31,8 @@ TEST(OfflineStage, ContainerLowersF1AndStiffensThePatch) {
     const OfflineResult b = compute_modes(without);
     EXPECT_LT(a.basis.frequencies_hz(0), b.basis.frequencies_hz(0));
     EXPECT_EQ(a.basis.container.rows(), 6);
+    // On the plate's mirrored mesh the patch's centroid is the bottom face's centre.
+    EXPECT_NEAR((a.basis.container_reference - Vec3(0, 0, -0.002)).norm(), 0.0, 1e-12);
     EXPECT_DOUBLE_EQ(a.basis.container_mass_kg, 0.02);
     // k1 is static: the container's mass does not change it.
     EXPECT_NEAR(a.basis.k1_n_per_m / b.basis.k1_n_per_m, 1.0, 1e-9);

@@ -1,5 +1,6 @@
 #include "pdamp/modal/modal_basis.hpp"
 
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -99,6 +100,12 @@ std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t hash) {
         hash *= 1099511628211ULL;
     }
     return hash;
+}
+
+std::string hex_real(Real value) {
+    char text[64];
+    std::snprintf(text, sizeof(text), "%a", value);
+    return text;
 }
 
 std::string hash_hex(std::uint64_t hash) {

@@ -25,12 +25,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string hex_real(Real value) {
-    char text[64];
-    std::snprintf(text, sizeof(text), "%a", value);
-    return text;
-}
-
 void say(const OfflineOptions& options, const std::string& line) {
     if (options.progress) {
         options.progress(line);

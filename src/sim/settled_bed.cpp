@@ -16,12 +16,6 @@ namespace {
 
 constexpr char magic[8] = {'P', 'D', 'A', 'M', 'P', 'B', 'D', '1'};
 
-std::string exact(Real value) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%a", value);
-    return text;
-}
-
 template <class T>
 void put(std::string& out, const T& value) {
     char bytes[sizeof(T)];
@@ -46,26 +40,26 @@ std::string settled_bed_key(const CaseConfig& config, int particle_count, Real s
     key << "format=pdamp-bed-" << settled_bed_format_version << "\n";
     const ContainerConfig& c = *config.container;
     key << "container.shape=" << (c.shape == ContainerShape::box ? "box" : "cylinder") << "\n"
-        << "container.inner_length=" << exact(c.inner_length) << "\n"
-        << "container.inner_width=" << exact(c.inner_width) << "\n"
-        << "container.inner_diameter=" << exact(c.inner_diameter) << "\n"
-        << "container.inner_height=" << exact(c.inner_height) << "\n";
+        << "container.inner_length=" << hex_real(c.inner_length) << "\n"
+        << "container.inner_width=" << hex_real(c.inner_width) << "\n"
+        << "container.inner_diameter=" << hex_real(c.inner_diameter) << "\n"
+        << "container.inner_height=" << hex_real(c.inner_height) << "\n";
     const ParticlesConfig& p = config.particles;
-    key << "particles.count=" << particle_count << "\nparticles.diameter=" << exact(p.diameter)
+    key << "particles.count=" << particle_count << "\nparticles.diameter=" << hex_real(p.diameter)
         << "\nparticles.seed=" << p.seed << "\n";
     for (const std::string& name : {p.material, c.wall_material}) {
         const Material& m = config.materials.material(name);
-        key << "material." << name << "=" << exact(m.density) << "," << exact(m.youngs_modulus)
-            << "," << exact(m.poisson_ratio) << "\n";
+        key << "material." << name << "=" << hex_real(m.density) << ","
+            << hex_real(m.youngs_modulus) << "," << hex_real(m.poisson_ratio) << "\n";
     }
     for (const std::string& other : {p.material, c.wall_material}) {
         const ContactPair pair = config.materials.pair(p.material, other);
         key << "pair." << MaterialTable::pair_key(p.material, other) << "="
-            << exact(pair.restitution) << "," << exact(pair.friction_static) << ","
-            << exact(pair.friction_kinetic) << "\n";
+            << hex_real(pair.restitution) << "," << hex_real(pair.friction_static) << ","
+            << hex_real(pair.friction_kinetic) << "\n";
     }
-    key << "gravity=" << exact(standard_gravity) << "\nsettle.dt=" << exact(settle_dt)
-        << "\nsettle.max_time=" << exact(config.time.settle_time) << "\n";
+    key << "gravity=" << hex_real(standard_gravity) << "\nsettle.dt=" << hex_real(settle_dt)
+        << "\nsettle.max_time=" << hex_real(config.time.settle_time) << "\n";
     return key.str();
 }
 

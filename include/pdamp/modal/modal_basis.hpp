@@ -70,6 +70,9 @@ struct ModalBasis {
 /// "0123456789abcdef": the hash as 16 hex digits.
 [[nodiscard]] std::string hash_hex(std::uint64_t hash);
 
+/// A real in hexadecimal floating point ("%a"): exact, for the "name=value" lines of a hash key.
+[[nodiscard]] std::string hex_real(Real value);
+
 /// Writes the file atomically (pdamp::write_file_atomically). RunError on an I/O failure.
 void write_basis_file(const std::filesystem::path& path, const ModalBasis& basis);
 

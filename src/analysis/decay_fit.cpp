@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "pdamp/analysis/signal_metrics.hpp"
 #include "pdamp/core/constants.hpp"
 #include "pdamp/core/error.hpp"
 
@@ -41,6 +42,22 @@ DecayFit fit_decay(std::span<const Peak> peaks, Real begin_s, Real end_s,
     fit.equivalent_damping_ratio = -s / std::sqrt(omega_d * omega_d + s * s);
     fit.log_decrement = -s * 2.0 * pi / omega_d;
     return fit;
+}
+
+std::vector<Peak> cycle_amplitudes(std::span<const Real> t, std::span<const Real> w,
+                                   std::span<const Real> centres_s, Real period_s) {
+    std::vector<Peak> amplitudes;
+    if (t.empty()) {
+        return amplitudes;
+    }
+    for (const Real centre : centres_s) {
+        const Real begin = centre - 0.5 * period_s, end = centre + 0.5 * period_s;
+        if (begin < t.front() || end > t.back()) {
+            continue;
+        }
+        amplitudes.push_back({centre, std::sqrt(2.0) * rms(t, w, begin, end)});
+    }
+    return amplitudes;
 }
 
 std::vector<CycleDamping> damping_per_cycle(std::span<const Peak> peaks) {

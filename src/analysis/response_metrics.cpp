@@ -62,7 +62,15 @@ ResponseMetrics analyse_response(std::span<const Real> t, std::span<const Real> 
     // A decay too short to fit (the ball back within a cycle or two) leaves the damping
     // unknown, not the rest.
     try {
-        const DecayFit fit = fit_decay(metrics.envelope, metrics.window_begin_s,
+        std::vector<Real> centres;
+        for (const Peak& peak : metrics.envelope) {
+            if (peak.time_s >= metrics.window_begin_s && peak.time_s <= metrics.window_end_s) {
+                centres.push_back(peak.time_s);
+            }
+        }
+        metrics.cycle_amplitudes =
+            cycle_amplitudes(t, w, centres, 1.0 / metrics.dominant_frequency_hz);
+        const DecayFit fit = fit_decay(metrics.cycle_amplitudes, metrics.window_begin_s,
                                        metrics.window_end_s, metrics.dominant_frequency_hz);
         metrics.equivalent_damping_ratio = fit.equivalent_damping_ratio;
         metrics.log_decrement = fit.log_decrement;

@@ -79,7 +79,9 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
         j["fit_window_s"] = {m.window_begin_s, m.window_end_s};
         j["fit_window"] =
             "from the first peak to where the envelope falls below 5 % of it, or to the ball's "
-            "next impact; every metric is of the free decay before that impact";
+            "next impact; every metric is of the free decay before that impact; the damping "
+            "ratio is fitted to the cycle amplitude sqrt(2) rms(w) over one dominant period "
+            "about each envelope peak of that window";
     } else {
         for (const std::string& key : metric_keys) {
             j[key] = nullptr;

@@ -5,6 +5,16 @@
 // zeta = -s / sqrt(w_d^2 + s^2) and the logarithmic decrement delta = -s 2 pi / w_d. A
 // particle damper is not linear: the per-cycle ratios (damping_per_cycle) show how the damping
 // changes with the amplitude.
+//
+// What is fitted. The centre of a struck plate carries, besides its first mode, every higher
+// symmetric mode the impact excites; their sum beats, so a peak of |w| is a1 +- a_k rather than
+// a1, and the higher modes (more damped under Rayleigh damping above the second reference mode)
+// make the early peaks too large: on the default fig8a_empty case a fit of the raw peaks gives
+// zeta = 0.0158 for a first mode damped at 0.015 (+5.5 %). The cycle amplitude
+// sqrt(2) rms(w) over one dominant period instead sees the other modes only in quadrature,
+// sqrt(a1^2 + a_k^2) (they are orthogonal over the cycle), a second-order bias of
+// (a_k / a1)^2 / 2, and it gives 0.01510 (+0.7 %) there. For a single decaying sinusoid it
+// is the amplitude at the window's centre times a constant, so its log-slope is exact.
 
 #include <span>
 #include <vector>
@@ -27,6 +37,12 @@ struct DecayFit {
 /// damped_frequency_hz. RunError when fewer than three peaks fall in the window.
 [[nodiscard]] DecayFit fit_decay(std::span<const Peak> peaks, Real begin_s, Real end_s,
                                  Real damped_frequency_hz);
+
+/// The amplitude of one cycle about each of `centres_s`: sqrt(2) times the RMS of w over
+/// [c - period_s / 2, c + period_s / 2] (signal_metrics.hpp, rms), as a Peak at c with a
+/// positive value. Centres whose cycle is not wholly inside the record are skipped.
+[[nodiscard]] std::vector<Peak> cycle_amplitudes(std::span<const Real> t, std::span<const Real> w,
+                                                 std::span<const Real> centres_s, Real period_s);
 
 /// The damping ratio over one cycle, from two successive peaks of the same sign.
 struct CycleDamping {

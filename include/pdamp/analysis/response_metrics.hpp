@@ -46,6 +46,9 @@ struct ResponseMetrics {
     Real settling_time_s = 0.0;           ///< infinity when the record ends before settling
     Real rms_displacement_m = 0.0;
     std::vector<Peak> envelope;
+    /// What the damping fit uses: the cycle amplitude about each envelope peak in the window
+    /// (decay_fit.hpp, cycle_amplitudes, and why not the peaks themselves).
+    std::vector<Peak> cycle_amplitudes;
     std::vector<CycleDamping> cycles;
 };
 

@@ -85,6 +85,36 @@ TEST(ResponseMetrics, WindowEndsWhereTheEnvelopeFallsToTheStatedFraction) {
     EXPECT_EQ(m.window_begin_s, m.first_peak_time_s);
 }
 
+TEST(ResponseMetrics, AMoreDampedHigherModeDoesNotBiasTheFittedRatio) {
+    // The struck plate's centre: the first mode (77 Hz, zeta 1.5 %) plus a symmetric mode at
+    // 3.66 f1 with 30 % of its amplitude and more damping (Rayleigh above the second
+    // reference mode). Peaks of |w| are a1 + a_k early and a1 later, so a fit of the peaks
+    // themselves reads the faster decay of a_k as damping of the first mode; the cycle
+    // amplitudes see a_k only in quadrature.
+    const Sdof first{77.0, 0.015};
+    const Sdof higher{3.66 * 77.0, 0.02};
+    const Signal signal =
+        sample([&](Real t) { return first(t) + 0.3 * higher(t + 1.3e-3); }, 0.3, 5e-5);
+    const ResponseMetrics m = analyse_response(signal.t, signal.w);
+    EXPECT_NEAR(m.equivalent_damping_ratio, first.zeta, 0.015 * first.zeta);
+
+    const DecayFit of_peaks =
+        fit_decay(m.envelope, m.window_begin_s, m.window_end_s, m.dominant_frequency_hz);
+    EXPECT_GT(of_peaks.equivalent_damping_ratio - first.zeta, 0.03 * first.zeta);
+}
+
+TEST(DecayFit, CycleAmplitudeOfASineIsItsAmplitude) {
+    const Real f = 50.0;
+    const Signal signal =
+        sample([&](Real t) { return 2e-3 * std::sin(2.0 * pi * f * t); }, 0.2, 1e-5);
+    const std::vector<Real> centres = {0.005, 0.05, 0.1, 0.195};
+    const std::vector<Peak> amplitudes = cycle_amplitudes(signal.t, signal.w, centres, 1.0 / f);
+    ASSERT_EQ(amplitudes.size(), 2u);  // the first and last cycles are not wholly recorded
+    for (const Peak& a : amplitudes) {
+        EXPECT_NEAR(a.value, 2e-3, 1e-3 * 2e-3);  // trapezoidal rule at the window ends
+    }
+}
+
 TEST(ResponseMetrics, UnsettledRecordHasInfiniteSettlingTime) {
     const Signal signal = sample(Sdof{90.0, 0.001}, 0.2, 5e-5);
     EXPECT_TRUE(std::isinf(analyse_response(signal.t, signal.w).settling_time_s));

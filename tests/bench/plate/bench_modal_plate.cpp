@@ -1,0 +1,57 @@
+// The modal plate's cost per coupled step (advance + kinematics), against the mode count: it
+// must stay negligible next to the DEM's step (issue 5: under 5 % of the impact phase). A
+// synthetic basis: frequencies spread like a plate's (w_i ~ i), coupling entries of a mode
+// shape's size; the cost does not depend on their values.
+
+#include <cmath>
+
+#include <benchmark/benchmark.h>
+
+#include "pdamp/core/constants.hpp"
+#include "pdamp/plate/modal_plate.hpp"
+
+namespace pdamp {
+namespace {
+
+ModalBasis synthetic_basis(Index modes) {
+    ModalBasis basis;
+    basis.eigenvalues.resize(modes);
+    for (Index i = 0; i < modes; ++i) {
+        const Real omega = 2.0 * pi * 77.0 * static_cast<Real>(i + 1);
+        basis.eigenvalues(i) = omega * omega;
+    }
+    basis.frequencies_hz = basis.eigenvalues.cwiseSqrt() / (2.0 * pi);
+    basis.modal_mass_center_kg = VecX::Ones(modes);
+    basis.container = MatX::NullaryExpr(
+        6, modes, [](Index r, Index c) { return 0.1 * std::sin(static_cast<Real>(r + 7 * c)); });
+    basis.impact = MatX::NullaryExpr(
+        3, modes, [](Index r, Index c) { return 0.1 * std::cos(static_cast<Real>(r + 3 * c)); });
+    basis.sensor = basis.impact;
+    return basis;
+}
+
+void BM_ModalPlateStep(benchmark::State& state) {
+    const Index modes = state.range(0);
+    const ModalBasis basis = synthetic_basis(modes);
+    ModalPlate plate(
+        basis, RayleighDamping::from_ratios(2.0 * pi * 77.0, 0.015, 2.0 * pi * 300.0, 0.015), {});
+    PlateLoads loads;
+    loads.container.force = Vec3(0.0, 0.0, -0.5);
+    loads.impact_force = Vec3(0.0, 0.0, -10.0);
+    const Real dt = 2.3e-7;  // the default case's DEM step
+    for (auto _ : state) {
+        plate.advance(loads, dt);
+        PlateKinematics kinematics = plate.kinematics();
+        benchmark::DoNotOptimize(kinematics);
+    }
+    state.counters["ns_per_mode"] =
+        benchmark::Counter(static_cast<double>(state.iterations() * modes),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+}  // namespace
+}  // namespace pdamp
+
+BENCHMARK(pdamp::BM_ModalPlateStep)->Arg(10)->Arg(30)->Arg(100)->Arg(300);
+
+BENCHMARK_MAIN();

@@ -59,6 +59,10 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
     m_q = VecX::Zero(n);
     m_qdot = VecX::Zero(n);
     m_force = VecX::Zero(n);
+    m_dissipated_per_mode = VecX::Zero(n);
+    m_work_per_mode = VecX::Zero(n);
+    m_x = VecX::Zero(n);
+    m_x_next = VecX::Zero(n);
     update_kinematics();
 }
 
@@ -119,25 +123,22 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
         prepare_propagator(dt);
     }
     m_force.noalias() = m_coupling.transpose() * coupling_load(loads);
-    const VecX& force = m_force;
-    Real dissipated = 0.0, work = 0.0;
-    for (Index i = 0; i < mode_count(); ++i) {
-        const Real q_static = force(i) * m_inv_omega2(i);
-        const Real x = m_q(i) - q_static;
-        const Real v = m_qdot(i);
-        const Real x_next = m_e11(i) * x + m_e12(i) * v;
-        const Real v_next = m_e21(i) * x + m_e22(i) * v;
-        // Rayleigh dissipation, exact: about the static deflection under the held force the
-        // mode is free, so what it loses over the step is the drop of its energy there.
-        dissipated +=
-            0.5 * (v * v - v_next * v_next) + 0.5 * m_omega2(i) * (x * x - x_next * x_next);
-        // The work of a force held over the step is exact: f (q_{n+1} - q_n).
-        work += force(i) * (x_next - x);
-        m_q(i) = x_next + q_static;
-        m_qdot(i) = v_next;
-    }
-    m_energy.dissipated_rayleigh += dissipated;
-    m_energy.input_work += work;
+    const auto f = m_force.array();
+    const auto q_static = f * m_inv_omega2.array();
+    m_x = m_q - q_static.matrix();
+    const auto x = m_x.array();
+    const auto v = m_qdot.array();
+    m_x_next = (m_e11.array() * x + m_e12.array() * v).matrix();
+    const auto x_next = m_x_next.array();
+    // Rayleigh dissipation, exact: about the static deflection under the held force the mode
+    // is free, so what it loses over the step is the drop of its energy there. The work of a
+    // force held over the step is exact too: f (q_{n+1} - q_n). Both read v before it moves.
+    const auto v_next = m_e21.array() * x + m_e22.array() * v;
+    m_dissipated_per_mode.array() += 0.5 * (v.square() - v_next.square()) +
+                                     0.5 * m_omega2.array() * (x.square() - x_next.square());
+    m_work_per_mode.array() += f * (x_next - x);
+    m_qdot = v_next.matrix();
+    m_q = (x_next + q_static).matrix();
     m_time += dt;
     update_kinematics();
 }
@@ -151,7 +152,8 @@ void ModalPlate::set_static_state(const PlateLoads& loads) {
         m_qdot.setZero();
         update_kinematics();
     }
-    m_energy = {};
+    m_dissipated_per_mode.setZero();
+    m_work_per_mode.setZero();
 }
 
 void ModalPlate::update_kinematics() {
@@ -174,7 +176,9 @@ void ModalPlate::update_kinematics() {
 }
 
 PlateEnergy ModalPlate::energy() const {
-    PlateEnergy energy = m_energy;
+    PlateEnergy energy;
+    energy.dissipated_rayleigh = m_dissipated_per_mode.sum();
+    energy.input_work = m_work_per_mode.sum();
     energy.kinetic = 0.5 * m_qdot.squaredNorm();
     energy.strain = 0.5 * m_q.dot(m_omega2.cwiseProduct(m_q));
     return energy;

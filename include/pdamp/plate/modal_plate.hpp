@@ -78,8 +78,11 @@ class ModalPlate final : public PlateModel {
     void update_kinematics();
 
     /// Rows 0-5: the container patch's (t, theta); rows 6-8: the impact patch, per unit q_i.
-    /// One 9 x n block, so each step's kinematics and loads are one product each.
-    Eigen::Matrix<Real, 9, Eigen::Dynamic> m_coupling;
+    /// One 9 x n block, so each step's kinematics and loads are one product each. Row-major:
+    /// the loads' product (T Phi)^T L is then nine stride-1 updates over the modes and the
+    /// kinematics (T Phi) q nine stride-1 dot products, both SIMD across modes (a column-major
+    /// block makes them n short 9-vectors instead, 2.5 times slower at 100 modes).
+    Eigen::Matrix<Real, 9, Eigen::Dynamic, Eigen::RowMajor> m_coupling;
     VecX m_sensor_z;  ///< n: the vertical displacement at the sensor per unit q
     VecX m_omega2, m_inv_omega2, m_zeta;
     VecX m_force;  ///< the generalised forces of the current step
@@ -90,10 +93,13 @@ class ModalPlate final : public PlateModel {
     VecX m_e11, m_e12, m_e21, m_e22;
 
     VecX m_q, m_qdot;
+    // Per mode, so the step's update has no reduction across modes and vectorises; summed
+    // when energy() is asked for.
+    VecX m_dissipated_per_mode, m_work_per_mode;
+    VecX m_x, m_x_next;  ///< the step's q - f / w^2 before and after (scratch)
     Real m_time = 0.0;
     PlateKinematics m_kinematics;
     Vec3 m_patch_displacement = Vec3::Zero();  ///< t, the container patch's translation
-    PlateEnergy m_energy;  ///< the accumulated terms; kinetic and strain come from the state
 };
 
 }  // namespace pdamp

@@ -6,3 +6,8 @@ pdamp_add_module(dem
 # The DEM contact loops: sqrt without errno lets the compiler share the law's repeated
 # sqrt(d) and drop the ones whose results the loop does not use (no pdamp code reads errno).
 set_source_files_properties(world.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# The batched contact law (contact_forces): without trapping math GCC turns its selects into
+# blends and runs the loop in SIMD lanes; neither option changes a result (IEEE values, no
+# contraction into FMA: the batch equals contact_force() bit for bit).
+set_source_files_properties(contact_law.cpp PROPERTIES COMPILE_OPTIONS
+                            "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")

@@ -32,6 +32,31 @@ inline bool clear_of_walls(const ContainerGeometry& g, const Vec3& c, Real r) {
     return c.x() * c.x() + c.y() * c.y() < reach * reach;
 }
 
+// The scatter of contact results, component by component: a particle's force is updated by
+// several contacts in a row, and a 16-byte load of a Vec3 that two 8-byte stores just wrote
+// cannot take the stored values from the store buffer (it waits for them to reach the cache);
+// scalar loads and stores forward. Same operations, in Eigen's order, as a += b, a -= b and
+// a += / -= u.cross(w).
+inline void add_to(Real* a, Real x, Real y, Real z) {
+    a[0] += x;
+    a[1] += y;
+    a[2] += z;
+}
+inline void subtract_from(Real* a, Real x, Real y, Real z) {
+    a[0] -= x;
+    a[1] -= y;
+    a[2] -= z;
+}
+struct Cross {
+    Real x, y, z;
+};
+inline Real dot(Real x, Real y, Real z, const Vec3& b) {
+    return (x * b.x() + y * b.y()) + z * b.z();
+}
+inline Cross cross(Real ux, Real uy, Real uz, Real wx, Real wy, Real wz) {
+    return {uy * wz - uz * wy, uz * wx - ux * wz, ux * wy - uy * wx};
+}
+
 /// What a contact's springs hold after its last step.
 inline Real elastic_energy_of(const ContactParameters& p, const ContactHistory& h) {
     return h.overlap > 0.0 ? elastic_energy(p, h.overlap, h.spring) : 0.0;
@@ -219,6 +244,43 @@ PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
             history[k] = ContactHistory{};
         }
     }
+    // Pass 2: the contacts gathered into batches of one parameter set, the law run over each
+    // batch in SIMD lanes (contact_forces), the results scattered in contact order (the sums
+    // over contacts keep their order: bit-identical to one contact at a time).
+    ContactBatch& batch = m_batch;
+    batch.size = 0;
+    std::size_t* slot = m_batch_slot.data();
+    const ContactParameters* batch_params = nullptr;
+    auto flush = [&]() {
+        contact_forces(*batch_params, batch, dt);
+        for (std::size_t b = 0; b < batch.size; ++b) {
+            const std::size_t k = slot[b];
+            const std::int32_t i = pair[k].i;
+            const std::int32_t j = pair[k].j;
+            const Real nx = batch.normal_x[b];
+            const Real ny = batch.normal_y[b];
+            const Real nz = batch.normal_z[b];
+            const Real fx = batch.force_x[b];
+            const Real fy = batch.force_y[b];
+            const Real fz = batch.force_z[b];
+            const Real tx = batch.tangential_x[b];
+            const Real ty = batch.tangential_y[b];
+            const Real tz = batch.tangential_z[b];
+            const Real ri = -r[i];  // arm_i = -r_i n, arm_j = r_j n
+            const Real rj = r[j];
+            add_to(f[i].data(), fx, fy, fz);
+            subtract_from(f[j].data(), fx, fy, fz);
+            const Cross ti = cross(ri * nx, ri * ny, ri * nz, tx, ty, tz);
+            const Cross tj = cross(rj * nx, rj * ny, rj * nz, tx, ty, tz);
+            add_to(t[i].data(), ti.x, ti.y, ti.z);
+            subtract_from(t[j].data(), tj.x, tj.y, tj.z);
+            history[k] = batch.history(b);
+            active[k] = 1;
+            energy += batch.energy(b);
+        }
+        contacts += static_cast<Index>(batch.size);
+        batch.size = 0;
+    };
     for (std::size_t t_index = 0; t_index < touching_count; ++t_index) {
         const auto k = static_cast<std::size_t>(touching[t_index]);
         const std::int32_t i = pair[k].i;
@@ -228,27 +290,28 @@ PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
         const Real dist2 = dx.squaredNorm();
         const Real dist = std::sqrt(dist2);
         const Vec3 n = dx * (1.0 / dist);  // one division, not three
-        const ContactParameters& p = m_pair_params[static_cast<std::size_t>(species[i]) * s +
-                                                   static_cast<std::size_t>(species[j])];
-        ContactHistory h = history[k];
-        if (active[k]) {
-            h.spring = rotate_into_tangent_plane(h.spring, n);
-        } else {
-            h = ContactHistory{};
+        const ContactParameters* p = &m_pair_params[static_cast<std::size_t>(species[i]) * s +
+                                                    static_cast<std::size_t>(species[j])];
+        if (p != batch_params) {
+            if (batch.size > 0) {
+                flush();
+            }
+            batch_params = p;
         }
+        // A new contact starts from no spring (which the batch's rotation keeps zero).
+        const ContactHistory h = active[k] ? history[k] : ContactHistory{};
         const Vec3 arm_i = -r[i] * n;
         const Vec3 arm_j = r[j] * n;
         const Vec3 vrel = (v[i] + w[i].cross(arm_i)) - (v[j] + w[j].cross(arm_j));
         const Vec3 urel = (pv[i] + pw[i].cross(arm_i)) - (pv[j] + pw[j].cross(arm_j));
-        const ContactForce c = contact_force(p, {reach - dist, n, vrel, urel - vrel}, h, dt);
-        f[i] += c.force;
-        f[j] -= c.force;
-        t[i] += arm_i.cross(c.tangential_force);
-        t[j] -= arm_j.cross(c.tangential_force);
-        history[k] = c.history;
-        active[k] = 1;
-        energy += c.energy;
-        ++contacts;
+        slot[batch.size] = k;
+        batch.push({reach - dist, n, vrel, urel - vrel}, h);
+        if (batch.full()) {
+            flush();
+        }
+    }
+    if (batch.size > 0) {
+        flush();
     }
     m_flows.normal_damping += energy.normal_damping;
     m_flows.tangential_damping += energy.tangential_damping;
@@ -268,12 +331,55 @@ PDAMP_FLATTEN void DemWorld::wall_forces(Real dt) {
     const RigidMotion& before = m_previous_container_motion;
     const bool moving = !(motion.velocity.isZero(0.0) && motion.angular_velocity.isZero(0.0) &&
                           before.velocity.isZero(0.0) && before.angular_velocity.isZero(0.0));
-    Wrench wrench;
+    // The wrench's sums in scalars (kept in registers, not in memory).
+    Real wrench_fx = 0.0, wrench_fy = 0.0, wrench_fz = 0.0;
+    Real wrench_mx = 0.0, wrench_my = 0.0, wrench_mz = 0.0;
     ContactEnergy energy;
     Real separation = 0.0;
     Real work = 0.0;
     Index contacts = 0;
     Real worst = 0.0;
+    // As pair_forces(): the wall contacts gathered into batches of one parameter set, the law
+    // over each batch, the results scattered in contact order.
+    ContactBatch& batch = m_batch;
+    batch.size = 0;
+    WallSlot* slot = m_wall_slot.data();
+    const ContactParameters* batch_params = nullptr;
+    auto flush = [&]() {
+        contact_forces(*batch_params, batch, dt);
+        for (std::size_t b = 0; b < batch.size; ++b) {
+            const WallSlot& w = slot[b];
+            const Index k = w.particle;
+            const Real nx = batch.normal_x[b];
+            const Real ny = batch.normal_y[b];
+            const Real nz = batch.normal_z[b];
+            const Real fx = batch.force_x[b];
+            const Real fy = batch.force_y[b];
+            const Real fz = batch.force_z[b];
+            const Real arm = -m_particles.radius[k];  // arm = -r n
+            add_to(m_particles.force[k].data(), fx, fy, fz);
+            const Cross torque = cross(arm * nx, arm * ny, arm * nz, batch.tangential_x[b],
+                                       batch.tangential_y[b], batch.tangential_z[b]);
+            add_to(m_particles.torque[k].data(), torque.x, torque.y, torque.z);
+            wrench_fx -= fx;
+            wrench_fy -= fy;
+            wrench_fz -= fz;
+            const Cross moment =
+                cross(w.point.x() - motion.position.x(), w.point.y() - motion.position.y(),
+                      w.point.z() - motion.position.z(), -fx, -fy, -fz);
+            wrench_mx += moment.x;
+            wrench_my += moment.y;
+            wrench_mz += moment.z;
+            if (moving) {
+                work += dot(fx, fy, fz, w.wall_velocity) * dt;
+            }
+            m_wall_history[static_cast<std::size_t>(k * features + w.feature)] = batch.history(b);
+            energy += batch.energy(b);
+            worst = std::max(worst, batch.overlap[b] / m_particles.radius[k]);
+        }
+        contacts += static_cast<Index>(batch.size);
+        batch.size = 0;
+    };
     for (Index k = 0; k < n; ++k) {
         const Real r = m_particles.radius[k];
         const Vec3 x = m_particles.position[k];
@@ -285,7 +391,13 @@ PDAMP_FLATTEN void DemWorld::wall_forces(Real dt) {
         const WallHits hits = wall_contacts(m_container, xb, r);
         std::uint8_t new_mask = 0;
         ContactHistory* history = &m_wall_history[static_cast<std::size_t>(k * features)];
-        const ContactParameters& p = m_wall_params[static_cast<std::size_t>(m_species_of[k])];
+        const ContactParameters* p = &m_wall_params[static_cast<std::size_t>(m_species_of[k])];
+        if (hits.count > 0 && p != batch_params) {
+            if (batch.size > 0) {
+                flush();
+            }
+            batch_params = p;
+        }
         for (int h = 0; h < hits.count; ++h) {
             const WallHit& hit = hits.hit[static_cast<std::size_t>(h)];
             const Vec3 normal = rot * hit.normal;
@@ -298,42 +410,36 @@ PDAMP_FLATTEN void DemWorld::wall_forces(Real dt) {
                 wall_velocity = motion.velocity_at(point);
                 wall_drift = 0.5 * (wall_velocity + m_previous_container_motion.velocity_at(point));
             }
-            ContactHistory state = history[hit.feature];
-            if ((old_mask >> hit.feature) & 1U) {
-                state.spring = rotate_into_tangent_plane(state.spring, normal);
-            } else {
-                state = ContactHistory{};
-            }
+            // A new contact starts from no spring (which the batch's rotation keeps zero).
+            const ContactHistory state =
+                ((old_mask >> hit.feature) & 1U) ? history[hit.feature] : ContactHistory{};
             const Vec3 arm = -r * normal;
             const Vec3 vrel =
                 m_particles.velocity[k] + m_particles.angular_velocity[k].cross(arm) - wall_drift;
             const Vec3 urel =
                 m_predicted_velocity[k] + m_predicted_spin[k].cross(arm) - wall_velocity;
-            const ContactForce c =
-                contact_force(p, {hit.overlap, normal, vrel, urel - vrel}, state, dt);
-            m_particles.force[k] += c.force;
-            m_particles.torque[k] += arm.cross(c.tangential_force);
-            wrench.force -= c.force;
-            wrench.moment += (point - motion.position).cross(-c.force);
-            if (moving) {
-                work += c.force.dot(wall_velocity) * dt;
-            }
-            history[hit.feature] = c.history;
+            slot[batch.size] = {k, hit.feature, point, wall_velocity};
+            batch.push({hit.overlap, normal, vrel, urel - vrel}, state);
             new_mask = static_cast<std::uint8_t>(new_mask | (1U << hit.feature));
-            energy += c.energy;
-            worst = std::max(worst, hit.overlap / r);
-            ++contacts;
+            if (batch.full()) {
+                flush();
+            }
         }
+        // The features this particle left: their histories are not in the batch.
         const auto ended = static_cast<std::uint8_t>(old_mask & ~new_mask);
         for (int feature = 0; feature < features; ++feature) {
             if ((ended >> feature) & 1U) {
-                separation += elastic_energy_of(p, history[feature]);
+                separation += elastic_energy_of(*p, history[feature]);
                 history[feature] = ContactHistory{};
             }
         }
         m_wall_mask[k] = new_mask;
     }
-    m_wrench = wrench;
+    if (batch.size > 0) {
+        flush();
+    }
+    m_wrench.force = Vec3(wrench_fx, wrench_fy, wrench_fz);
+    m_wrench.moment = Vec3(wrench_mx, wrench_my, wrench_mz);
     m_flows.normal_damping += energy.normal_damping;
     m_flows.tangential_damping += energy.tangential_damping;
     m_flows.friction += energy.friction;

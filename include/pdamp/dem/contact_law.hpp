@@ -94,6 +94,7 @@
 // binary_collision.cpp shows the prediction.
 
 #include <cmath>
+#include <cstddef>
 
 #include "pdamp/config/materials.hpp"
 #include "pdamp/core/error.hpp"
@@ -300,5 +301,72 @@ struct ContactForce {
     result.elastic_energy = elastic_energy(p, d, result.history.spring);
     return result;
 }
+
+/// Many contacts of one parameter set, x, y and z apart (structure of arrays), for
+/// contact_forces(): the DEM contact loops gather their contacts into a batch, the law runs
+/// over it several contacts to a SIMD register, and the loops scatter the results in contact
+/// order. Lane k holds what rotate_into_tangent_plane() and contact_force() take and give for
+/// contact k; the spring and sliding state are overwritten with those after the step.
+struct ContactBatch {
+    static constexpr std::size_t capacity = 64;
+    std::size_t size = 0;
+
+    // ContactKinematics and ContactHistory. spring_*: as kept from the last step (not yet
+    // rotated; zero for a new contact); sliding: 1 or 0.
+    Real overlap[capacity];
+    Real normal_x[capacity], normal_y[capacity], normal_z[capacity];
+    Real velocity_x[capacity], velocity_y[capacity], velocity_z[capacity];
+    Real correction_x[capacity], correction_y[capacity], correction_z[capacity];
+    Real spring_x[capacity], spring_y[capacity], spring_z[capacity];
+    Real last_overlap[capacity];
+    Real sliding[capacity];
+
+    // ContactForce (without the elastic energy).
+    Real force_x[capacity], force_y[capacity], force_z[capacity];
+    Real tangential_x[capacity], tangential_y[capacity], tangential_z[capacity];
+    Real normal_force[capacity];
+    Real normal_damping[capacity], tangential_damping[capacity], friction[capacity],
+        stiffening[capacity];
+
+    [[nodiscard]] bool full() const { return size == capacity; }
+
+    /// Appends a contact (the batch must not be full).
+    void push(const ContactKinematics& contact, const ContactHistory& history) {
+        PDAMP_ASSERT(size < capacity);
+        const std::size_t k = size++;
+        overlap[k] = contact.overlap;
+        normal_x[k] = contact.normal.x();
+        normal_y[k] = contact.normal.y();
+        normal_z[k] = contact.normal.z();
+        velocity_x[k] = contact.relative_velocity.x();
+        velocity_y[k] = contact.relative_velocity.y();
+        velocity_z[k] = contact.relative_velocity.z();
+        correction_x[k] = contact.velocity_correction.x();
+        correction_y[k] = contact.velocity_correction.y();
+        correction_z[k] = contact.velocity_correction.z();
+        spring_x[k] = history.spring.x();
+        spring_y[k] = history.spring.y();
+        spring_z[k] = history.spring.z();
+        last_overlap[k] = history.overlap;
+        sliding[k] = history.sliding ? 1.0 : 0.0;
+    }
+
+    [[nodiscard]] Vec3 force(std::size_t k) const { return {force_x[k], force_y[k], force_z[k]}; }
+    [[nodiscard]] Vec3 tangential_force(std::size_t k) const {
+        return {tangential_x[k], tangential_y[k], tangential_z[k]};
+    }
+    [[nodiscard]] ContactHistory history(std::size_t k) const {
+        return {Vec3(spring_x[k], spring_y[k], spring_z[k]), overlap[k], sliding[k] != 0.0};
+    }
+    [[nodiscard]] ContactEnergy energy(std::size_t k) const {
+        return {normal_damping[k], tangential_damping[k], friction[k], stiffening[k]};
+    }
+};
+
+/// For every contact k of the batch: history.spring = rotate_into_tangent_plane(spring, n),
+/// then contact_force(p, contact, history, dt), bit for bit (the same operations in the same
+/// order, lane by lane; the sticking and sliding results are both computed and one selected).
+/// Empties nothing: the results stay in the batch until the caller resets its size.
+void contact_forces(const ContactParameters& p, ContactBatch& batch, Real dt);
 
 }  // namespace pdamp

@@ -34,6 +34,7 @@
 //
 // Every loop runs in index order on one thread, so the same inputs give bit-identical results.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -187,7 +188,17 @@ class DemWorld {
     NeighbourList m_neighbours;
     std::vector<ContactHistory> m_pair_history, m_pair_history_swap;
     std::vector<std::uint8_t> m_pair_active, m_pair_active_swap;
-    std::vector<std::int32_t> m_touching;        // scratch: listed pairs in contact now
+    std::vector<std::int32_t> m_touching;  // scratch: listed pairs in contact now
+    // Scratch of the contact passes: a batch for the law and, per lane, what the scatter needs.
+    ContactBatch m_batch;
+    std::array<std::size_t, ContactBatch::capacity> m_batch_slot{};
+    struct WallSlot {
+        Index particle;
+        std::int32_t feature;
+        Vec3 point;          // the contact point, world frame
+        Vec3 wall_velocity;  // of the wall there, at the end of the step
+    };
+    std::array<WallSlot, ContactBatch::capacity> m_wall_slot{};
     std::vector<ContactHistory> m_wall_history;  // particle x feature
     std::vector<std::uint8_t> m_wall_mask;       // per particle, bit per feature
     // Velocities predicted a half kick on under the previous forces (v_{n+1/2} + dt/2 F_n/m):

@@ -2,7 +2,9 @@
 // spring's truncation, the rotation of the spring, the energy split, and a golden table.
 
 #include <cmath>
+#include <cstring>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -266,6 +268,76 @@ TEST_F(RandomStates, DissipationIsNeverNegativeAndTheSplitIsExact) {
     }
     EXPECT_GT(sliding, 2000);
     EXPECT_LT(sliding, 18000);
+}
+
+// The batch kernel against rotate_into_tangent_plane() + contact_force(), bit for bit, over
+// random states with new, kept (off the tangent plane: the normal turned) and axial springs,
+// sticking and sliding, in batches of every fill.
+TEST_F(RandomStates, BatchMatchesContactForceBitForBit) {
+    const ContactParameters p = steel_pair({0.4, 0.5, 0.35});
+    std::uniform_real_distribution<Real> log_overlap(std::log(1e-9), std::log(1e-5));
+    auto same = [](Real a, Real b) { return std::memcmp(&a, &b, sizeof(Real)) == 0; };
+    auto same3 = [&](const Vec3& a, const Vec3& b) {
+        return same(a.x(), b.x()) && same(a.y(), b.y()) && same(a.z(), b.z());
+    };
+    ContactBatch batch;
+    std::vector<ContactKinematics> kinematics;
+    std::vector<ContactHistory> histories;
+    int sliding = 0;
+    int compared = 0;
+    const Real dt = 1e-7;
+    for (int round = 0; round < 400; ++round) {
+        batch.size = 0;
+        kinematics.clear();
+        histories.clear();
+        const std::size_t fill = 1 + static_cast<std::size_t>(round) % ContactBatch::capacity;
+        for (std::size_t k = 0; k < fill; ++k) {
+            const Real d = std::exp(log_overlap(rng));
+            const Vec3 n = random_unit();
+            const Vec3 v = 2.0 * std::abs(unit(rng)) * random_unit();
+            const Vec3 correction = 0.05 * v.norm() * unit(rng) * random_unit();
+            const Real k_s = p.tangential_stiffness * std::sqrt(d);
+            const Real limit = 0.5 * p.normal_stiffness * std::pow(d, 1.5);
+            ContactHistory h;
+            switch (k % 4) {
+                case 0:  // a new contact
+                    break;
+                case 1:  // the normal along the kept spring: it comes back zero
+                    h.spring = 1e-9 * n;
+                    break;
+                default:  // a spring of an earlier tangent plane
+                    h.spring = 2.0 * std::abs(unit(rng)) * limit / k_s * random_unit();
+                    h.overlap = d * (1.0 + 0.01 * unit(rng));
+                    h.sliding = unit(rng) > 0.0;
+            }
+            kinematics.push_back({d, n, v, correction});
+            histories.push_back(h);
+            batch.push(kinematics.back(), h);
+        }
+        contact_forces(p, batch, dt);
+        ASSERT_EQ(batch.size, fill);
+        for (std::size_t k = 0; k < fill; ++k) {
+            ContactHistory h = histories[k];
+            h.spring = rotate_into_tangent_plane(h.spring, kinematics[k].normal);
+            const ContactForce c = contact_force(p, kinematics[k], h, dt);
+            const ContactHistory out = batch.history(k);
+            const ContactEnergy e = batch.energy(k);
+            EXPECT_TRUE(same3(batch.force(k), c.force)) << round << " " << k;
+            EXPECT_TRUE(same3(batch.tangential_force(k), c.tangential_force)) << round << " " << k;
+            EXPECT_TRUE(same(batch.normal_force[k], c.normal_force));
+            EXPECT_TRUE(same3(out.spring, c.history.spring)) << round << " " << k;
+            EXPECT_TRUE(same(out.overlap, c.history.overlap));
+            EXPECT_EQ(out.sliding, c.history.sliding);
+            EXPECT_TRUE(same(e.normal_damping, c.energy.normal_damping));
+            EXPECT_TRUE(same(e.tangential_damping, c.energy.tangential_damping));
+            EXPECT_TRUE(same(e.friction, c.energy.friction)) << round << " " << k;
+            EXPECT_TRUE(same(e.tangential_stiffening, c.energy.tangential_stiffening));
+            sliding += c.history.sliding ? 1 : 0;
+            ++compared;
+        }
+    }
+    EXPECT_GT(sliding, compared / 10);
+    EXPECT_LT(sliding, compared - compared / 10);
 }
 
 // A golden table of contact_force() outputs (LAMMPS-style regression): computed once with

@@ -12,9 +12,15 @@ Mat3 rotation_from_vector(const Vec3& theta) {
     const Real angle = theta.norm();
     Mat3 k;
     k << 0.0, -theta.z(), theta.y(), theta.z(), 0.0, -theta.x(), -theta.y(), theta.x(), 0.0;
-    if (angle < 1e-8) {
-        // Series of sin(a)/a and (1 - cos a)/a^2, exact to rounding at this size.
-        return Mat3::Identity() + k + 0.5 * k * k;
+    if (angle < 1e-2) {
+        // Taylor series of sin(a)/a and (1 - cos a)/a^2 to a^4: the first omitted terms,
+        // a^6/5040 and a^6/40320, are below 2.2e-16 here, so the series is exact to rounding,
+        // and it spares the coupling loop a sin and a cos every step (plate rotations are
+        // about 1e-4 rad).
+        const Real a2 = angle * angle;
+        const Real sin_over_a = 1.0 - a2 / 6.0 * (1.0 - a2 / 20.0);
+        const Real one_minus_cos_over_a2 = 0.5 - a2 / 24.0 * (1.0 - a2 / 30.0);
+        return Mat3::Identity() + sin_over_a * k + one_minus_cos_over_a2 * k * k;
     }
     return Mat3::Identity() + (std::sin(angle) / angle) * k +
            ((1.0 - std::cos(angle)) / (angle * angle)) * k * k;

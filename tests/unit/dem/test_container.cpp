@@ -83,6 +83,14 @@ TEST(RigidMotion, BodyFrameAndPointVelocity) {
     const Mat3 r_small = rotation_from_vector(small);
     EXPECT_NEAR((r_small * Vec3(1, 0, 0) - Vec3(1, 0, 0) - small.cross(Vec3(1, 0, 0))).norm(), 0.0,
                 1e-17);
+    // Just inside the series' range it matches Rodrigues' closed form to rounding.
+    const Vec3 edge = Vec3(0.6, -0.3, 0.7).normalized() * 0.0099;
+    Mat3 k;
+    k << 0.0, -edge.z(), edge.y(), edge.z(), 0.0, -edge.x(), -edge.y(), edge.x(), 0.0;
+    const Real a = edge.norm();
+    const Mat3 rodrigues =
+        Mat3::Identity() + std::sin(a) / a * k + (1.0 - std::cos(a)) / (a * a) * k * k;
+    EXPECT_NEAR((rotation_from_vector(edge) - rodrigues).cwiseAbs().maxCoeff(), 0.0, 4e-16);
     const Mat3 r_big = rotation_from_vector(Vec3(0.3, -1.1, 0.7));
     EXPECT_NEAR((r_big.transpose() * r_big - Mat3::Identity()).norm(), 0.0, 1e-15);
     EXPECT_NEAR(r_big.determinant(), 1.0, 1e-15);

@@ -57,6 +57,26 @@ inline Cross cross(Real ux, Real uy, Real uz, Real wx, Real wy, Real wz) {
     return {uy * wz - uz * wy, uz * wx - ux * wz, ux * wy - uy * wx};
 }
 
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__ELF__)
+#define PDAMP_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define PDAMP_VECTOR_CLONES
+#endif
+
+/// In SIMD lanes, for the pair contacts gathered into `batch` as centre offset x_i - x_j (in
+/// normal_*) and its squared length (in overlap): the unit normal (x_i - x_j) / |x_i - x_j| and
+/// the overlap reach - |x_i - x_j|.
+PDAMP_VECTOR_CLONES void pair_normals(ContactBatch& batch, const Real* reach) {
+    for (std::size_t b = 0; b < batch.size; ++b) {
+        const Real dist = std::sqrt(batch.overlap[b]);
+        const Real inverse = 1.0 / dist;  // one division, not three
+        batch.normal_x[b] = batch.normal_x[b] * inverse;
+        batch.normal_y[b] = batch.normal_y[b] * inverse;
+        batch.normal_z[b] = batch.normal_z[b] * inverse;
+        batch.overlap[b] = reach[b] - dist;
+    }
+}
+
 /// What a contact's springs hold after its last step.
 inline Real elastic_energy_of(const ContactParameters& p, const ContactHistory& h) {
     return h.overlap > 0.0 ? elastic_energy(p, h.overlap, h.spring) : 0.0;
@@ -252,6 +272,42 @@ PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
     std::size_t* slot = m_batch_slot.data();
     const ContactParameters* batch_params = nullptr;
     auto flush = [&]() {
+        pair_normals(batch, m_batch_reach.data());
+        // Contact-point velocities, relative: v = (v_i + w_i x arm_i) - (v_j + w_j x arm_j) with
+        // arm_i = -r_i n, arm_j = r_j n, and u likewise from the predicted velocities.
+        for (std::size_t b = 0; b < batch.size; ++b) {
+            const std::size_t k = slot[b];
+            const std::int32_t i = pair[k].i;
+            const std::int32_t j = pair[k].j;
+            const Real nx = batch.normal_x[b];
+            const Real ny = batch.normal_y[b];
+            const Real nz = batch.normal_z[b];
+            const Real ri = -r[i];
+            const Real rj = r[j];
+            const Real aix = ri * nx, aiy = ri * ny, aiz = ri * nz;
+            const Real ajx = rj * nx, ajy = rj * ny, ajz = rj * nz;
+            const Real* vi = v[i].data();
+            const Real* vj = v[j].data();
+            const Real* wi = w[i].data();
+            const Real* wj = w[j].data();
+            const Cross ci = cross(wi[0], wi[1], wi[2], aix, aiy, aiz);
+            const Cross cj = cross(wj[0], wj[1], wj[2], ajx, ajy, ajz);
+            const Real vx = (vi[0] + ci.x) - (vj[0] + cj.x);
+            const Real vy = (vi[1] + ci.y) - (vj[1] + cj.y);
+            const Real vz = (vi[2] + ci.z) - (vj[2] + cj.z);
+            const Real* ui = pv[i].data();
+            const Real* uj = pv[j].data();
+            const Real* qi = pw[i].data();
+            const Real* qj = pw[j].data();
+            const Cross di = cross(qi[0], qi[1], qi[2], aix, aiy, aiz);
+            const Cross dj = cross(qj[0], qj[1], qj[2], ajx, ajy, ajz);
+            batch.velocity_x[b] = vx;
+            batch.velocity_y[b] = vy;
+            batch.velocity_z[b] = vz;
+            batch.correction_x[b] = ((ui[0] + di.x) - (uj[0] + dj.x)) - vx;
+            batch.correction_y[b] = ((ui[1] + di.y) - (uj[1] + dj.y)) - vy;
+            batch.correction_z[b] = ((ui[2] + di.z) - (uj[2] + dj.z)) - vz;
+        }
         contact_forces(*batch_params, batch, dt);
         for (std::size_t b = 0; b < batch.size; ++b) {
             const std::size_t k = slot[b];
@@ -285,11 +341,6 @@ PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
         const auto k = static_cast<std::size_t>(touching[t_index]);
         const std::int32_t i = pair[k].i;
         const std::int32_t j = pair[k].j;
-        const Vec3 dx = x[i] - x[j];
-        const Real reach = r[i] + r[j];
-        const Real dist2 = dx.squaredNorm();
-        const Real dist = std::sqrt(dist2);
-        const Vec3 n = dx * (1.0 / dist);  // one division, not three
         const ContactParameters* p = &m_pair_params[static_cast<std::size_t>(species[i]) * s +
                                                     static_cast<std::size_t>(species[j])];
         if (p != batch_params) {
@@ -298,14 +349,28 @@ PDAMP_FLATTEN void DemWorld::pair_forces(Real dt) {
             }
             batch_params = p;
         }
+        // The centre offset and its squared length now; flush() takes the normals, overlaps
+        // and velocities from them.
+        const std::size_t b = batch.size;
+        const Real* xi = x[i].data();
+        const Real* xj = x[j].data();
+        const Real dx = xi[0] - xj[0];
+        const Real dy = xi[1] - xj[1];
+        const Real dz = xi[2] - xj[2];
+        slot[b] = k;
+        m_batch_reach[b] = r[i] + r[j];
+        batch.overlap[b] = (dx * dx + dy * dy) + dz * dz;
+        batch.normal_x[b] = dx;
+        batch.normal_y[b] = dy;
+        batch.normal_z[b] = dz;
         // A new contact starts from no spring (which the batch's rotation keeps zero).
         const ContactHistory h = active[k] ? history[k] : ContactHistory{};
-        const Vec3 arm_i = -r[i] * n;
-        const Vec3 arm_j = r[j] * n;
-        const Vec3 vrel = (v[i] + w[i].cross(arm_i)) - (v[j] + w[j].cross(arm_j));
-        const Vec3 urel = (pv[i] + pw[i].cross(arm_i)) - (pv[j] + pw[j].cross(arm_j));
-        slot[batch.size] = k;
-        batch.push({reach - dist, n, vrel, urel - vrel}, h);
+        batch.spring_x[b] = h.spring.x();
+        batch.spring_y[b] = h.spring.y();
+        batch.spring_z[b] = h.spring.z();
+        batch.last_overlap[b] = h.overlap;
+        batch.sliding[b] = h.sliding ? 1.0 : 0.0;
+        batch.size = b + 1;
         if (batch.full()) {
             flush();
         }

@@ -192,6 +192,7 @@ class DemWorld {
     // Scratch of the contact passes: a batch for the law and, per lane, what the scatter needs.
     ContactBatch m_batch;
     std::array<std::size_t, ContactBatch::capacity> m_batch_slot{};
+    std::array<Real, ContactBatch::capacity> m_batch_reach{};
     struct WallSlot {
         Index particle;
         std::int32_t feature;

@@ -20,8 +20,12 @@ RayleighDamping RayleighDamping::from_ratios(Real omega1, Real zeta1, Real omega
 }
 
 ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
-                       const ModalPlateGeometry& geometry)
-    : m_geometry(geometry) {
+                       const ModalPlateGeometry& geometry, int substeps)
+    : m_geometry(geometry), m_substeps(substeps) {
+    if (substeps < 1) {
+        throw InputError("modal plate: " + std::to_string(substeps) +
+                         " DEM steps a plate step; it needs at least one");
+    }
     const Index n = basis.mode_count();
     if (n == 0) {
         throw RunError("modal plate: the basis has no modes");
@@ -66,7 +70,8 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
     update_kinematics();
 }
 
-void ModalPlate::prepare_propagator(Real dt) {
+void ModalPlate::prepare_propagator(Real plate_dt) {
+    const Real dt = plate_dt;  // the propagator below is over one plate step
     const Index n = mode_count();
     m_e11.resize(n);
     m_e12.resize(n);
@@ -96,7 +101,12 @@ void ModalPlate::prepare_propagator(Real dt) {
         m_e21(i) = -decay * m_omega2(i) * s;
         m_e22(i) = decay * (c - zeta * omega * s);
     }
-    m_dt = dt;
+    if (m_substeps > 1) {
+        m_gain_q = (1.0 - m_e11.array()) * m_inv_omega2.array();
+        m_gain_v = -m_e21.array() * m_inv_omega2.array();
+        m_gain_displacement.noalias() = m_coupling * m_gain_q.asDiagonal() * m_coupling.transpose();
+        m_gain_velocity.noalias() = m_coupling * m_gain_v.asDiagonal() * m_coupling.transpose();
+    }
 }
 
 ModalPlate::CouplingVector ModalPlate::coupling_load(const PlateLoads& loads) const {
@@ -120,9 +130,41 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
         throw RunError("modal plate: time step " + std::to_string(dt) + " is not positive");
     }
     if (dt != m_dt) {
-        prepare_propagator(dt);
+        if (m_substep != 0) {
+            throw RunError("modal plate: the DEM step changed from " + std::to_string(m_dt) +
+                           " s to " + std::to_string(dt) + " s within a plate step");
+        }
+        prepare_propagator(m_substeps * dt);
+        m_dt = dt;
     }
-    m_force.noalias() = m_coupling.transpose() * coupling_load(loads);
+    m_time += dt;
+    const CouplingVector load = coupling_load(loads);
+    if (m_substeps == 1) {
+        propagate(load);
+        update_kinematics();
+        return;
+    }
+    if (m_substep == 0) {
+        start_plate_step();
+        m_load_sum.setZero();
+    }
+    ++m_substep;
+    m_load_sum += load;
+    if (m_substep < m_substeps) {
+        // The loads so far, and the current one held for the rest of the step.
+        const CouplingVector mean_load =
+            (m_load_sum + static_cast<Real>(m_substeps - m_substep) * load) /
+            static_cast<Real>(m_substeps);
+        interpolate_interface(m_substep, mean_load);
+        return;
+    }
+    propagate(m_load_sum / static_cast<Real>(m_substeps));
+    m_substep = 0;
+    update_kinematics();
+}
+
+void ModalPlate::propagate(const CouplingVector& load) {
+    m_force.noalias() = m_coupling.transpose() * load;
     const auto f = m_force.array();
     const auto q_static = f * m_inv_omega2.array();
     m_x = m_q - q_static.matrix();
@@ -139,8 +181,52 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
     m_work_per_mode.array() += f * (x_next - x);
     m_qdot = v_next.matrix();
     m_q = (x_next + q_static).matrix();
-    m_time += dt;
-    update_kinematics();
+}
+
+void ModalPlate::start_plate_step() {
+    // The start's interface motion is the last update_kinematics()'s.
+    m_x = m_e11.cwiseProduct(m_q) + m_e12.cwiseProduct(m_qdot);       // q at H, unloaded
+    m_x_next = m_e21.cwiseProduct(m_q) + m_e22.cwiseProduct(m_qdot);  // q' at H, unloaded
+    m_free_displacement.noalias() = m_coupling * m_x;
+    m_free_velocity.noalias() = m_coupling * m_x_next;
+}
+
+namespace {
+
+/// Cubic Hermite on [0, h] through values a0, a1 and slopes b0, b1, at s = t / h: the value and
+/// the slope there.
+template <class V>
+std::pair<V, V> hermite(const V& a0, const V& b0, const V& a1, const V& b1, Real h, Real s) {
+    const Real s2 = s * s, s3 = s2 * s;
+    V value = (2.0 * s3 - 3.0 * s2 + 1.0) * a0 + (s3 - 2.0 * s2 + s) * h * b0 +
+              (3.0 * s2 - 2.0 * s3) * a1 + (s3 - s2) * h * b1;
+    V slope = (6.0 * s2 - 6.0 * s) / h * (a0 - a1) + (3.0 * s2 - 4.0 * s + 1.0) * b0 +
+              (3.0 * s2 - 2.0 * s) * b1;
+    return {value, slope};
+}
+
+}  // namespace
+
+void ModalPlate::interpolate_interface(int k, const CouplingVector& mean_load) {
+    m_mean_load = mean_load;
+    const CouplingVector end_displacement = m_free_displacement + m_gain_displacement * mean_load;
+    const CouplingVector end_velocity = m_free_velocity + m_gain_velocity * mean_load;
+    const auto [displacement, velocity] = hermite(
+        m_start_displacement, m_start_velocity, end_displacement, end_velocity,
+        static_cast<Real>(m_substeps) * m_dt, static_cast<Real>(k) / static_cast<Real>(m_substeps));
+    set_kinematics(displacement, velocity);
+}
+
+PlateSensors ModalPlate::interpolated_sensors() const {
+    const Real force_response =
+        m_sensor_z.dot((m_coupling.transpose() * m_mean_load).cwiseProduct(m_gain_q));
+    const Real force_response_velocity =
+        m_sensor_z.dot((m_coupling.transpose() * m_mean_load).cwiseProduct(m_gain_v));
+    const auto [w, v] = hermite(
+        m_sensor_z.dot(m_q), m_sensor_z.dot(m_qdot), m_sensor_z.dot(m_x) + force_response,
+        m_sensor_z.dot(m_x_next) + force_response_velocity, static_cast<Real>(m_substeps) * m_dt,
+        static_cast<Real>(m_substep) / static_cast<Real>(m_substeps));
+    return {w, v};
 }
 
 void ModalPlate::set_static_state(const PlateLoads& loads) {
@@ -154,11 +240,17 @@ void ModalPlate::set_static_state(const PlateLoads& loads) {
     }
     m_dissipated_per_mode.setZero();
     m_work_per_mode.setZero();
+    m_substep = 0;
 }
 
 void ModalPlate::update_kinematics() {
-    const CouplingVector displacement = m_coupling * m_q;
-    const CouplingVector velocity = m_coupling * m_qdot;
+    m_start_displacement.noalias() = m_coupling * m_q;
+    m_start_velocity.noalias() = m_coupling * m_qdot;
+    set_kinematics(m_start_displacement, m_start_velocity);
+}
+
+void ModalPlate::set_kinematics(const CouplingVector& displacement,
+                                const CouplingVector& velocity) {
     const Vec3 theta = displacement.segment<3>(3);
     const Vec3 omega = velocity.segment<3>(3);
     m_patch_displacement = displacement.head<3>();
@@ -185,6 +277,9 @@ PlateEnergy ModalPlate::energy() const {
 }
 
 PlateSensors ModalPlate::sensors() const {
+    if (m_substep != 0) {
+        return interpolated_sensors();
+    }
     return {m_sensor_z.dot(m_q), m_sensor_z.dot(m_qdot)};
 }
 

@@ -12,6 +12,21 @@
 // (translation t and small rotation theta at the patch reference point c), the impact patch
 // as a translation.
 //
+// Sub-cycling (the same scheme as the full plate's, full_plate.hpp): the plate step H may be a
+// whole number n of DEM steps dt, so that the O(modes) update runs once every n DEM steps.
+// advance() is still called every DEM step with that step's load. The end of a plate step is
+// affine in its mean load c (the propagator is exact for a held load):
+//     q(H) = q_free + g_q f,  q'(H) = q'_free + g_v f,  f = (T Phi)^T c,
+//     g_q = (1 - E11) / w^2,  g_v = -E21 / w^2  (per mode, E = exp(A H)),
+// so the coupling points' end motion is d_free + G c with G = (T Phi) diag(g) (T Phi)^T, a
+// 9 x 9 block computed once. Each DEM sub-step k takes the loads seen so far with the current
+// one held for the rest of the step as the mean, reads the end motion off the affine map, and
+// places the coupling points (and the sensor) on the cubic Hermite interpolant between the
+// step's start and that end, whose value and slope match both ends: 81-term products a
+// sub-step instead of 27 n. At the last sub-step the mean is the true one and the state is the
+// exact propagation over H, so the modal state, its energy and the input work are those of
+// whole plate steps; modal_coordinates() and energy() describe the end of the last one.
+//
 //     ModalPlate plate(basis, {alpha, beta}, geometry);
 //     plate.set_static_state(preload);  // equilibrium under a held load: no ringing
 //     plate.advance(loads, dt);
@@ -44,10 +59,11 @@ struct ModalPlateGeometry {
 
 class ModalPlate final : public PlateModel {
   public:
-    /// RunError for a basis without modes, with a non-positive eigenvalue, or whose coupling
-    /// blocks do not match its mode count.
+    /// `substeps`: DEM steps a plate step (1: the plate steps with the DEM). RunError for a
+    /// basis without modes, with a non-positive eigenvalue, or whose coupling blocks do not
+    /// match its mode count; InputError for substeps < 1.
     ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
-               const ModalPlateGeometry& geometry);
+               const ModalPlateGeometry& geometry, int substeps = 1);
 
     [[nodiscard]] std::string_view name() const override { return "modal"; }
     [[nodiscard]] Real time() const override { return m_time; }
@@ -55,7 +71,10 @@ class ModalPlate final : public PlateModel {
     [[nodiscard]] PlateSensors sensors() const override;
     [[nodiscard]] PlateEnergy energy() const override;
 
+    /// RunError when dt changes within a plate step.
     void advance(const PlateLoads& loads, Real dt) override;
+
+    [[nodiscard]] int substeps() const { return m_substeps; }
 
     /// The static equilibrium under `loads` held for ever, q = f / w^2, q' = 0 (the modal form
     /// of u0 = K^-1 T^T W); the energy ledger restarts from it (input work and dissipation 0).
@@ -71,10 +90,22 @@ class ModalPlate final : public PlateModel {
 
   private:
     using CouplingVector = Eigen::Matrix<Real, 9, 1>;
+    using CouplingGain = Eigen::Matrix<Real, 9, 9>;
 
     /// (force, moment about the patch point, impact force): what (T Phi)^T multiplies.
     [[nodiscard]] CouplingVector coupling_load(const PlateLoads& loads) const;
-    void prepare_propagator(Real dt);
+    /// exp(A H) and the end-motion gains for the plate step H.
+    void prepare_propagator(Real plate_dt);
+    /// The exact step over H with f = (T Phi)^T load held.
+    void propagate(const CouplingVector& load);
+    /// At the start of a plate step: the coupling points' motion there and, without load,
+    /// at its end.
+    void start_plate_step();
+    /// The coupling points on the step's interpolant at sub-step k of n, for a mean load.
+    void interpolate_interface(int k, const CouplingVector& mean_load);
+    /// The sensor on the same interpolant (only when asked for: it costs O(modes)).
+    [[nodiscard]] PlateSensors interpolated_sensors() const;
+    void set_kinematics(const CouplingVector& displacement, const CouplingVector& velocity);
     void update_kinematics();
 
     /// Rows 0-5: the container patch's (t, theta); rows 6-8: the impact patch, per unit q_i.
@@ -88,15 +119,34 @@ class ModalPlate final : public PlateModel {
     VecX m_force;  ///< the generalised forces of the current step
     ModalPlateGeometry m_geometry;
 
-    // exp(A dt) per mode for the current dt.
-    Real m_dt = 0.0;
+    // exp(A H) per mode for the current plate step H = substeps x dt, and the affine map
+    // of a plate step's end motion on its mean load.
+    Real m_dt = 0.0;  ///< the DEM step advance() is called with
     VecX m_e11, m_e12, m_e21, m_e22;
+    CouplingGain m_gain_displacement = CouplingGain::Zero();
+    CouplingGain m_gain_velocity = CouplingGain::Zero();
+    VecX m_gain_q, m_gain_v;  ///< g_q, g_v per mode
+
+    // Sub-cycling state: sub-steps done in the current plate step (0: at a step's end), the
+    // sum of their loads, the interface at the step's start and its free end.
+    int m_substeps = 1;
+    int m_substep = 0;
+    CouplingVector m_load_sum = CouplingVector::Zero();
+    CouplingVector m_mean_load = CouplingVector::Zero();  ///< the current sub-step's estimate
+    // (T Phi) q and (T Phi) q' at the last whole plate step (the current step's start), and
+    // without load at the current step's end.
+    CouplingVector m_start_displacement = CouplingVector::Zero();
+    CouplingVector m_start_velocity = CouplingVector::Zero();
+    CouplingVector m_free_displacement = CouplingVector::Zero();
+    CouplingVector m_free_velocity = CouplingVector::Zero();
 
     VecX m_q, m_qdot;
     // Per mode, so the step's update has no reduction across modes and vectorises; summed
     // when energy() is asked for.
     VecX m_dissipated_per_mode, m_work_per_mode;
-    VecX m_x, m_x_next;  ///< the step's q - f / w^2 before and after (scratch)
+    /// Scratch of propagate (the step's q - f / w^2 before and after); within a sub-cycled
+    /// step, the unloaded q and q' at its end.
+    VecX m_x, m_x_next;
     Real m_time = 0.0;
     PlateKinematics m_kinematics;
     Vec3 m_patch_displacement = Vec3::Zero();  ///< t, the container patch's translation

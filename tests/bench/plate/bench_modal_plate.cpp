@@ -30,11 +30,14 @@ ModalBasis synthetic_basis(Index modes) {
     return basis;
 }
 
+/// Args: modes, DEM steps a plate step (modal_plate.hpp, "Sub-cycling"). The time is a DEM
+/// step's.
 void BM_ModalPlateStep(benchmark::State& state) {
     const Index modes = state.range(0);
     const ModalBasis basis = synthetic_basis(modes);
-    ModalPlate plate(
-        basis, RayleighDamping::from_ratios(2.0 * pi * 77.0, 0.015, 2.0 * pi * 300.0, 0.015), {});
+    ModalPlate plate(basis,
+                     RayleighDamping::from_ratios(2.0 * pi * 77.0, 0.015, 2.0 * pi * 300.0, 0.015),
+                     {}, static_cast<int>(state.range(1)));
     PlateLoads loads;
     loads.container.force = Vec3(0.0, 0.0, -0.5);
     loads.impact_force = Vec3(0.0, 0.0, -10.0);
@@ -52,6 +55,8 @@ void BM_ModalPlateStep(benchmark::State& state) {
 }  // namespace
 }  // namespace pdamp
 
-BENCHMARK(pdamp::BM_ModalPlateStep)->Arg(10)->Arg(30)->Arg(100)->Arg(300);
+BENCHMARK(pdamp::BM_ModalPlateStep)
+    ->ArgsProduct({{10, 30, 100, 300}, {1}})
+    ->ArgsProduct({{30, 100}, {4, 8}});
 
 BENCHMARK_MAIN();

@@ -170,6 +170,73 @@ TEST(ModalPlate, ForceOffTheOriginMakesAMomentAboutThePatch) {
     EXPECT_NEAR(plate.generalised_forces(sideways)(0), 0.01, 1e-15);
 }
 
+TEST(ModalPlate, SubCycledStepIsTheExactStepUnderTheMeanLoad) {
+    // Eight DEM steps a plate step: at each plate step's end the state is the exact
+    // propagation over 8 dt under the mean of the eight loads (a plate stepping with 8 dt
+    // given that mean), and the interpolated coupling points land on it.
+    const RayleighDamping damping{2.0, 2e-6};
+    const ModalBasis basis =
+        toy_basis({90.0, 210.0, 1500.0, 7000.0}, (Vec6() << 0.1, 0, 1, 0.5, -0.2, 0).finished());
+    ModalPlate sub_cycled(basis, damping, {}, 8);
+    ModalPlate reference(basis, damping, {});
+    const Real dt = 1e-6;
+    for (int plate_step = 0; plate_step < 300; ++plate_step) {
+        PlateLoads sum;
+        for (int k = 0; k < 8; ++k) {
+            const Real t = (8 * plate_step + k) * dt;
+            const PlateLoads loads =
+                impact_load(40.0 * std::sin(2.0 * pi * 2000.0 * t) + (t < 1e-4 ? 50.0 : 0.0));
+            sub_cycled.advance(loads, dt);
+            sum.impact_force += loads.impact_force;
+        }
+        reference.advance(impact_load(sum.impact_force.z() / 8.0), 8.0 * dt);
+        ASSERT_LE((sub_cycled.modal_coordinates() - reference.modal_coordinates()).norm(),
+                  1e-13 * reference.modal_coordinates().norm())
+            << "plate step " << plate_step;
+        ASSERT_NEAR(sub_cycled.kinematics().impact.displacement.z(),
+                    reference.kinematics().impact.displacement.z(),
+                    1e-13 * std::abs(reference.kinematics().impact.displacement.z()));
+        ASSERT_NEAR(sub_cycled.sensors().center_velocity, reference.sensors().center_velocity,
+                    1e-12 * std::abs(reference.sensors().center_velocity) + 1e-18);
+    }
+    const PlateEnergy e = sub_cycled.energy();
+    EXPECT_NEAR(e.input_work, e.kinetic + e.strain + e.dissipated_rayleigh, 1e-12 * e.input_work);
+}
+
+TEST(ModalPlate, SubCycledInterfaceFollowsTheExactMotionWithinAStep) {
+    // A held load: the mean of the loads is known from the first sub-step on, and the
+    // interpolant between exact end states is the cubic Hermite's O(H^4) from the exact motion.
+    const ModalBasis basis = toy_basis({90.0, 1500.0});
+    ModalPlate sub_cycled(basis, {}, {}, 10);
+    ModalPlate every_step(basis, {}, {});
+    const Real dt = 1e-6;  // H = 10 us: w H = 0.094 at 1.5 kHz
+    Real largest_error = 0.0, largest = 0.0, largest_velocity_error = 0.0, largest_velocity = 0.0;
+    for (int step = 0; step < 2000; ++step) {
+        sub_cycled.advance(impact_load(-100.0), dt);
+        every_step.advance(impact_load(-100.0), dt);
+        const ImpactPatch exact = every_step.kinematics().impact;
+        const ImpactPatch interpolated = sub_cycled.kinematics().impact;
+        largest = std::max(largest, std::abs(exact.displacement.z()));
+        largest_error = std::max(largest_error,
+                                 std::abs(interpolated.displacement.z() - exact.displacement.z()));
+        largest_velocity = std::max(largest_velocity, std::abs(exact.velocity.z()));
+        largest_velocity_error = std::max(largest_velocity_error,
+                                          std::abs(interpolated.velocity.z() - exact.velocity.z()));
+    }
+    // Of the 1.5 kHz mode's share: (w H)^4 / 384 = 2e-7 in displacement, (w H)^3 / 24 = 3.5e-5
+    // in velocity (the Hermite derivative is a degree lower).
+    EXPECT_LT(largest_error, 1e-6 * largest);
+    EXPECT_GT(largest_error, 0.0);  // it is an interpolant, not the exact motion
+    EXPECT_LT(largest_velocity_error, 1e-4 * largest_velocity);
+}
+
+TEST(ModalPlate, RefusesAStepChangeWithinASubCycledStep) {
+    ModalPlate plate(toy_basis({90.0}), {}, {}, 4);
+    plate.advance(impact_load(1.0), 1e-6);
+    EXPECT_THROW(plate.advance(impact_load(1.0), 2e-6), RunError);
+    EXPECT_THROW(ModalPlate(toy_basis({90.0}), {}, {}, 0), InputError);
+}
+
 TEST(RayleighDamping, FromTwoRatiosReproducesThem) {
     const Real w1 = 2.0 * pi * 90.0, w6 = 2.0 * pi * 330.0;
     const RayleighDamping damping = RayleighDamping::from_ratios(w1, 0.015, w6, 0.015);

@@ -208,15 +208,8 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     Wrench preload;
     if (load.count > 0) {
         // 1-3. Fill, settle, and the bed's mean wrench: from the checkpoint when one matches.
-        // Nothing in the fixed container moves faster than a fall through the cavity, so the
-        // settling step resolves contacts at that speed (with a margin) rather than the ball's.
-        CaseConfig settling = config;
-        settling.impactor.enabled = false;
-        settling.time.dt = 0.0;
-        settling.time.max_contact_speed =
-            std::max(0.5, 2.0 * std::sqrt(2.0 * standard_gravity * config.container->inner_height));
-        const Real settle_dt = std::max(dt, choose_time_step(settling).dt_s);
-        const std::uint64_t bed_hash = fnv1a64(settled_bed_key(config, load.count, settle_dt));
+        const Real settle_dt = settling_time_step(config, dt);
+        const std::uint64_t bed_hash = settled_bed_hash(config, load.count, dt);
         const std::filesystem::path bed_path = settled_bed_cache_path(bed_hash);
         std::optional<SettledBed> bed;
         if (options.reuse_settled_bed) {

@@ -1,5 +1,7 @@
 #include "pdamp/sim/settled_bed.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -10,6 +12,7 @@
 #include "pdamp/core/constants.hpp"
 #include "pdamp/modal/modal_basis.hpp"
 #include "pdamp/modal/offline_stage.hpp"
+#include "pdamp/sim/time_step_choice.hpp"
 
 namespace pdamp {
 namespace {
@@ -65,6 +68,19 @@ std::string settled_bed_key(const CaseConfig& config, int particle_count, Real s
 
 std::filesystem::path settled_bed_cache_path(std::uint64_t hash) {
     return basis_cache_dir() / ("bed-" + hash_hex(hash) + ".bin");
+}
+
+Real settling_time_step(const CaseConfig& config, Real impact_dt) {
+    CaseConfig settling = config;
+    settling.impactor.enabled = false;
+    settling.time.dt = 0.0;
+    settling.time.max_contact_speed =
+        std::max(0.5, 2.0 * std::sqrt(2.0 * standard_gravity * config.container->inner_height));
+    return std::max(impact_dt, choose_time_step(settling).dt_s);
+}
+
+std::uint64_t settled_bed_hash(const CaseConfig& config, int particle_count, Real impact_dt) {
+    return fnv1a64(settled_bed_key(config, particle_count, settling_time_step(config, impact_dt)));
 }
 
 void write_settled_bed(const std::filesystem::path& path, std::uint64_t hash,

@@ -46,6 +46,16 @@ struct SettledBed {
 
 [[nodiscard]] std::filesystem::path settled_bed_cache_path(std::uint64_t hash);
 
+/// The step the bed settles with. Nothing in the fixed container moves faster than a fall
+/// through the cavity, so the step resolves contacts at that speed (with a margin) rather than
+/// the ball's; never finer than the impact phase's step `impact_dt`.
+[[nodiscard]] Real settling_time_step(const CaseConfig& config, Real impact_dt);
+
+/// The content hash of the case's checkpoint, fnv1a64 of settled_bed_key at the settling step:
+/// a sweep groups its cases by it so no two workers settle the same bed at once.
+[[nodiscard]] std::uint64_t settled_bed_hash(const CaseConfig& config, int particle_count,
+                                             Real impact_dt);
+
 /// Atomic. RunError on an I/O failure.
 void write_settled_bed(const std::filesystem::path& path, std::uint64_t hash,
                        const SettledBed& bed);

@@ -30,7 +30,8 @@ find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
 # Modules, bottom to top; each may depend only on those listed before it (DESIGN.md, "Layout").
-set(PDAMP_MODULES core config mesh fem modal dem plate sim io analysis)
+# study, the top one, expands and runs sweeps of cases (pdamp sweep) and may use all the others.
+set(PDAMP_MODULES core config mesh fem modal dem plate sim io analysis study)
 foreach(module IN LISTS PDAMP_MODULES)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
         add_subdirectory(src/${module})

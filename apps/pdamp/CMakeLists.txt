@@ -7,6 +7,6 @@ add_executable(pdamp
     run.cpp
     sweep.cpp)
 target_link_libraries(pdamp PRIVATE pdamp::core pdamp::config pdamp::dem pdamp::modal pdamp::sim pdamp::io pdamp::analysis
-                                    CLI11::CLI11 fmt::fmt)
+                                    pdamp::study CLI11::CLI11 fmt::fmt)
 set_target_properties(pdamp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 pdamp_target_options(pdamp)

@@ -2,6 +2,7 @@
 // The subcommands of `pdamp`, one file each. A subcommand parses its own options and calls the
 // library; it holds no physics.
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -30,6 +31,10 @@ void add_run_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);
 void add_contact_command(CLI::App& app, int& exit_code);
+
+/// A flag that SIGINT and SIGTERM set from now on, so a run stops after its current step and
+/// keeps what it has.
+[[nodiscard]] const std::atomic<bool>* stop_on_interrupt();
 
 /// For a subcommand whose stage is not built yet: says so on stderr and returns exit code 1.
 int not_built_yet(const std::string& command, const std::string& what);

@@ -2,6 +2,7 @@
 //
 // Exit codes: 0 success, 1 failure while running, 2 bad command line or bad config.
 
+#include <csignal>
 #include <exception>
 
 #include <CLI/CLI.hpp>
@@ -27,6 +28,23 @@ void add_common_options(CLI::App& command, CommonOptions& options) {
         ->allow_extra_args(false);
     command.add_option("--out", options.out_dir, "Results folder (default: results/<config stem>)");
     command.add_flag("--quiet", options.quiet, "No progress output");
+}
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+
+extern "C" void request_stop(int) {
+    stop_requested.store(true);
+}
+
+}  // namespace
+
+const std::atomic<bool>* stop_on_interrupt() {
+    stop_requested.store(false);
+    std::signal(SIGINT, request_stop);
+    std::signal(SIGTERM, request_stop);
+    return &stop_requested;
 }
 
 int not_built_yet(const std::string& command, const std::string& what) {

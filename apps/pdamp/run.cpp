@@ -2,29 +2,20 @@
 // preloads the plate, drops the ball and integrates the coupled plate and DEM; writes
 // summary.json, timeseries.csv and damping_per_cycle.csv in the results folder.
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <string>
 #include <unistd.h>
 
 #include <fmt/core.h>
 
 #include "commands.hpp"
-#include "pdamp/analysis/run_outputs.hpp"
 #include "pdamp/config/load.hpp"
-#include "pdamp/io/run_vtk.hpp"
-#include "pdamp/sim/impact_run.hpp"
+#include "pdamp/study/case_run.hpp"
 
 namespace pdamp::app {
 namespace {
-
-std::atomic<bool> stop_requested{false};
-
-extern "C" void request_stop(int) {
-    stop_requested.store(true);
-}
 
 /// A bar on a terminal, a line every 10 % otherwise.
 std::function<void(const RunProgress&)> progress_printer() {
@@ -110,36 +101,17 @@ void add_run_command(CLI::App& app, int& exit_code) {
                                 : options->model == "full" ? PlateModelKind::full
                                                            : PlateModelKind::rigid;
         }
+        std::function<void(const std::string&)> note;
         if (!options->common.quiet) {
             run_options.progress = progress_printer();
+            note = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
         }
-        // VTK frames need the modes on the plate's top face, which the cached basis does not
-        // keep: the offline stage is run again for them.
-        std::unique_ptr<RunVtkWriter> vtk;
-        const std::filesystem::path out = options->common.results_dir(options->config);
-        if (config.output.vtk_interval > 0.0) {
-            if (!options->common.quiet) {
-                fmt::print(stderr, "vtk: computing the plate's surface modes\n");
-            }
-            std::optional<ContainerGeometry> container;
-            if (config.container) {
-                container = ContainerGeometry::from_config(*config.container);
-            }
-            vtk = std::make_unique<RunVtkWriter>(out / "vtk", plate_surface(compute_modes(config)),
-                                                 container);
-            run_options.frame_interval_s = config.output.vtk_interval;
-            run_options.frame = [&vtk](Real time_s, const DemWorld& world,
-                                       const PlateModel& plate) {
-                vtk->write_frame(time_s, world, plate);
-            };
-        }
-        stop_requested.store(false);
-        run_options.stop_requested = &stop_requested;
-        std::signal(SIGINT, request_stop);
-        std::signal(SIGTERM, request_stop);
+        run_options.stop_requested = stop_on_interrupt();
 
-        const RunResult result = run_impact(config, run_options);
-        const RunFiles files = write_run_outputs(out, config, result);
+        const CaseRun run =
+            run_case(config, options->common.results_dir(options->config), run_options, note);
+        const RunResult& result = run.result;
+        const RunFiles& files = run.files;
         if (!options->common.quiet) {
             print_summary(result, files);
         }

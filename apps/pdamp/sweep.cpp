@@ -1,12 +1,167 @@
+// pdamp sweep SWEEP_CONFIG: the parametric study of a sweep file (study/sweep_config.hpp).
+// Runs its cases on a pool of worker threads, one folder each (case-NNNN, what `pdamp run`
+// writes), and gathers them in sweep.csv as they finish. --case I runs one case (a job array's
+// task), --collect rebuilds sweep.csv from the folders, --list prints the cases.
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <unistd.h>
+
+#include <fmt/core.h>
+
 #include "commands.hpp"
+#include "pdamp/study/sweep_config.hpp"
+#include "pdamp/study/sweep_runner.hpp"
+#include "pdamp/study/sweep_table.hpp"
 
 namespace pdamp::app {
+namespace {
+
+std::string duration_text(Real seconds) {
+    const auto s = static_cast<long>(seconds + 0.5);
+    return s >= 60 ? fmt::format("{}m{:02d}s", s / 60, s % 60) : fmt::format("{}s", s);
+}
+
+void print_cases(const SweepConfig& sweep, const std::vector<SweepCase>& cases,
+                 const std::filesystem::path& out) {
+    std::vector<std::string> header = {"case"};
+    for (const std::string& column : sweep_columns(sweep)) {
+        header.push_back(column);
+    }
+    header.emplace_back("folder");
+    std::vector<std::vector<std::string>> table;
+    for (const SweepCase& c : cases) {
+        std::vector<std::string> row = {std::to_string(c.index)};
+        row.insert(row.end(), c.values.begin(), c.values.end());
+        row.push_back(case_folder(out, c.index).string());
+        table.push_back(std::move(row));
+    }
+    std::vector<std::size_t> width(header.size());
+    for (std::size_t k = 0; k < header.size(); ++k) {
+        width[k] = header[k].size();
+        for (const auto& row : table) {
+            width[k] = std::max(width[k], row[k].size());
+        }
+    }
+    const auto print_row = [&](const std::vector<std::string>& row) {
+        std::string line;
+        for (std::size_t k = 0; k < row.size(); ++k) {
+            line += fmt::format("{:<{}}", row[k], k + 1 < row.size() ? width[k] + 2 : 0);
+        }
+        fmt::print("{}\n", line);
+    };
+    if (!sweep.description.empty()) {
+        fmt::print("{}\n", sweep.description);
+    }
+    fmt::print("{} cases ({})\n", cases.size(),
+               sweep.combine == SweepCombine::zip ? "zip" : "grid");
+    print_row(header);
+    for (const auto& row : table) {
+        print_row(row);
+    }
+}
+
+/// One bar rewritten on a terminal; otherwise a line each time a case finishes.
+std::function<void(const SweepProgress&)> progress_printer() {
+    const bool terminal = ::isatty(::fileno(stderr)) != 0;
+    auto last_done = std::make_shared<int>(-1);
+    return [terminal, last_done](const SweepProgress& p) {
+        const std::string left =
+            p.remaining_s ? ", about " + duration_text(*p.remaining_s) + " left" : std::string();
+        const std::string counts = fmt::format("{}/{} done, {} running, {} failed{}", p.done,
+                                               p.total, p.running, p.failed, left);
+        if (terminal) {
+            const int filled = p.total > 0 ? 30 * p.done / p.total : 30;
+            fmt::print(stderr, "\rsweep [{:<30}] {:<60}",
+                       std::string(static_cast<std::size_t>(filled), '#'), counts);
+            if (p.done == p.total) {
+                fmt::print(stderr, "\n");
+            }
+        } else if (p.done != *last_done) {
+            *last_done = p.done;
+            fmt::print(stderr, "sweep: {} ({} elapsed)\n", counts, duration_text(p.elapsed_s));
+        }
+    };
+}
+
+}  // namespace
 
 void add_sweep_command(CLI::App& app, int& exit_code) {
-    CLI::App* command = app.add_subcommand("sweep", "the parametric sweep (issue 7)");
-    command->allow_extras();
-    command->callback(
-        [&exit_code] { exit_code = not_built_yet("sweep", "the parametric sweep (issue 7)"); });
+    struct Options {
+        std::string config;
+        int jobs = 0;
+        int only_case = 0;
+        bool resume = false;
+        bool list = false;
+        bool collect = false;
+        CommonOptions common;
+    };
+    auto options = std::make_shared<Options>();
+    CLI::App* command = app.add_subcommand(
+        "sweep",
+        "Runs the cases of a sweep file in parallel, one folder each, gathered in sweep.csv");
+    command->add_option("SWEEP_CONFIG", options->config, "Sweep file (TOML)")->required();
+    command
+        ->add_option(
+            "--jobs", options->jobs,
+            "Worker threads (default: the core count, " + std::to_string(default_job_count()) + ")")
+        ->check(CLI::PositiveNumber);
+    CLI::Option* resume = command->add_flag(
+        "--resume", options->resume, "Skip the cases whose folder holds a completed summary.json");
+    CLI::Option* only =
+        command->add_option("--case", options->only_case,
+                            "Run only case I (a job array's task; sweep.csv is left to --collect)");
+    command->add_flag("--list", options->list, "Print the cases and run nothing")
+        ->excludes(resume)
+        ->excludes(only);
+    command
+        ->add_flag("--collect", options->collect,
+                   "Rebuild sweep.csv from the case folders and run nothing")
+        ->excludes(resume)
+        ->excludes(only);
+    add_common_options(*command, options->common);
+    command->callback([options, only, &exit_code] {
+        const SweepConfig sweep = load_sweep(options->config);
+        const std::vector<SweepCase> cases = expand_sweep(sweep, options->common.overrides);
+        const std::filesystem::path out = options->common.results_dir(options->config);
+        exit_code = 0;
+        if (options->list) {
+            print_cases(sweep, cases, out);
+            return;
+        }
+        if (options->collect) {
+            const int rows = rebuild_sweep_csv(sweep, cases, out);
+            fmt::print("{} of {} cases have results; wrote {}\n", rows, cases.size(),
+                       (out / "sweep.csv").string());
+            return;
+        }
+
+        SweepRunOptions run;
+        run.jobs = options->jobs;
+        run.resume = options->resume;
+        if (only->count() > 0) {
+            run.only_case = options->only_case;
+        }
+        if (!options->common.quiet) {
+            run.progress = progress_printer();
+            run.note = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+        }
+        run.stop_requested = stop_on_interrupt();
+        const SweepOutcome outcome = run_sweep(sweep, cases, out, run);
+        if (!options->common.quiet) {
+            fmt::print("{} cases: {} run ({} completed, {} failed), {} already completed{} in {}\n",
+                       outcome.cases, outcome.run, outcome.completed, outcome.failed,
+                       outcome.skipped,
+                       outcome.not_started > 0
+                           ? fmt::format(", {} not started (stopped)", outcome.not_started)
+                           : std::string(),
+                       duration_text(outcome.wall_time_s));
+            fmt::print("wrote {}\n", outcome.csv.empty() ? case_folder(out, *run.only_case).string()
+                                                         : outcome.csv.string());
+        }
+        exit_code = outcome.failed > 0 || outcome.not_started > 0 ? 1 : 0;
+    });
 }
 
 }  // namespace pdamp::app

@@ -7,11 +7,25 @@ foreach(config IN LISTS example_configs)
     set_tests_properties(check_${stem} PROPERTIES LABELS fast)
 endforeach()
 
+# So are the sweeps in configs/sweeps/: each must expand to its cases, every one of them checked.
+file(GLOB example_sweeps CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/sweeps/*.toml)
+foreach(sweep IN LISTS example_sweeps)
+    get_filename_component(stem ${sweep} NAME_WE)
+    add_test(NAME sweep_list_${stem} COMMAND pdamp sweep ${sweep} --list)
+    set_tests_properties(sweep_list_${stem} PROPERTIES LABELS fast)
+endforeach()
+
 # Exit codes and messages of the command line (INTERFACE.md: 0 success, 2 bad input).
 add_test(NAME cli_exit_codes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:pdamp>
                  ${PROJECT_SOURCE_DIR}/configs)
 set_tests_properties(cli_exit_codes PROPERTIES LABELS fast)
+
+# pdamp sweep end to end on a coarse plate: --jobs, --resume, --case, --collect, failures.
+add_test(NAME sweep_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli.sh $<TARGET_FILE:pdamp>
+                 ${PROJECT_SOURCE_DIR}/configs)
+set_tests_properties(sweep_cli PROPERTIES LABELS fast)
 
 # The code is formatted with the root .clang-format (STYLE: warnings and format in CI).
 find_program(CLANG_FORMAT clang-format)

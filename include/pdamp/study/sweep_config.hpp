@@ -1,0 +1,83 @@
+#pragma once
+// A sweep (DESIGN.md, "Sweeps, and past one machine"): a base case and lists of values for any
+// of its keys, expanded to a numbered list of cases, each a full CaseConfig. A case is
+// addressable by its index alone, so the same sweep runs on a thread pool or as a scheduler's
+// job array.
+//
+//     # configs/sweeps/fig5_mass_ratio.toml
+//     base = "../fig5_lambda_15.toml"       # relative to the sweep file
+//     combine = "grid"                      # "grid": every combination; "zip": the i-th of each
+//     seeds = [1, 2, 3]                     # each case repeated per seed (particles.seed)
+//     [vary]
+//     "particles.mass_ratio" = [0.0, 0.05, 0.10]
+//
+// A varied value is applied to the base exactly as `--set key=value` is (config/load.hpp), so it
+// is checked like one; an error names the sweep file, the line and the key. `base` itself may be
+// varied (`[vary] base = ["../fig4_box.toml", "../fig4_cylinder.toml"]`) for cases whose keys
+// differ, not only their values. Order: the first varied key slowest, the seeds fastest.
+//
+//     SweepConfig sweep = load_sweep("configs/sweeps/fig5_mass_ratio.toml");
+//     std::vector<SweepCase> cases = expand_sweep(sweep);   // 7 x 3 cases, 0 ... 20
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "pdamp/config/case_config.hpp"
+#include "pdamp/core/error.hpp"
+
+namespace pdamp {
+
+enum class SweepCombine { grid, zip };
+
+/// One value of a varied key.
+struct SweepValue {
+    std::string toml;  ///< as TOML text, the VALUE of a `--set key=VALUE` ("0.146", "\"box\"")
+    std::string text;  ///< as shown in sweep.csv and --list (a string without its quotes)
+};
+
+/// A varied key and its values, in the order written.
+struct SweepAxis {
+    std::string key;  ///< a dotted case key, or "base"
+    std::vector<SweepValue> values;
+    SourceLocation location;  ///< of the key in the sweep file
+};
+
+struct SweepConfig {
+    std::filesystem::path file;
+    std::string description;
+    std::filesystem::path base;  ///< resolved against the sweep's folder; empty when varied
+    SourceLocation base_location;
+    std::vector<SweepAxis> axes;  ///< in the order of the file
+    SweepCombine combine = SweepCombine::grid;
+    std::vector<std::uint64_t> seeds;  ///< empty: the base's own seed
+    SourceLocation seeds_location;
+};
+
+/// One case of the sweep.
+struct SweepCase {
+    int index = 0;
+    std::vector<std::string> values;  ///< per sweep_columns(): the text of its value
+    std::filesystem::path base;
+    std::vector<std::string> overrides;  ///< "key=VALUE", the command line's then the sweep's
+    CaseConfig config;
+};
+
+/// Reads and checks a sweep file: an unknown key, a value of the wrong type, an empty list,
+/// zipped lists of unequal length or a repeated seed is an InputError naming file, line, key.
+[[nodiscard]] SweepConfig load_sweep(const std::filesystem::path& file);
+
+/// The varied keys in file order, then "particles.seed" when the sweep repeats seeds.
+[[nodiscard]] std::vector<std::string> sweep_columns(const SweepConfig& sweep);
+
+/// The number of cases, without loading them.
+[[nodiscard]] int sweep_case_count(const SweepConfig& sweep);
+
+/// Every case, loaded and checked: `overrides` (the command line's `--set`) apply to every case
+/// before the sweep's own values and may not name a varied key. A value the case refuses is an
+/// InputError at the varied key's line in the sweep file.
+[[nodiscard]] std::vector<SweepCase> expand_sweep(const SweepConfig& sweep,
+                                                  const std::vector<std::string>& overrides = {});
+
+}  // namespace pdamp

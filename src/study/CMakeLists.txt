@@ -1,0 +1,4 @@
+pdamp_add_module(study
+    SOURCES case_run.cpp sweep_config.cpp sweep_runner.cpp sweep_table.cpp
+    PUBLIC_DEPS pdamp::config pdamp::sim pdamp::io pdamp::analysis
+    PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt Threads::Threads)

@@ -1,0 +1,159 @@
+#include "pdamp/study/sweep_table.hpp"
+
+#include <algorithm>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "pdamp/core/atomic_file.hpp"
+
+namespace pdamp {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The columns every row takes from the case's summary.json, after the varied keys.
+const std::vector<std::string> summary_columns = {"particle_count",
+                                                  "mass_ratio",
+                                                  "equivalent_damping_ratio",
+                                                  "settling_time_s",
+                                                  "peak_displacement_m",
+                                                  "rms_displacement_m",
+                                                  "wall_time_s",
+                                                  "status"};
+
+/// A JSON value as a cell: reals in their shortest exact form, null (a metric that does not
+/// exist) empty.
+std::string cell(const nlohmann::json& value) {
+    if (value.is_null()) {
+        return "";
+    }
+    if (value.is_string()) {
+        return value.get<std::string>();
+    }
+    if (value.is_number_float()) {
+        return fmt::format("{}", value.get<double>());
+    }
+    return value.dump();
+}
+
+std::string quoted(const std::string& text) {
+    if (text.find_first_of(",\"\r\n") == std::string::npos) {
+        return text;
+    }
+    std::string out = "\"";
+    for (const char c : text) {
+        out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    }
+    return out + "\"";
+}
+
+std::optional<nlohmann::json> read_json(const fs::path& file, std::string& error) {
+    std::ifstream in(file);
+    if (!in) {
+        return std::nullopt;
+    }
+    try {
+        return nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+        error = "unreadable " + file.string() + ": " + e.what();
+        return nlohmann::json::object();
+    }
+}
+
+SweepRow row_from_record(const SweepCase& sweep_case, const nlohmann::json& record) {
+    SweepRow row;
+    row.index = sweep_case.index;
+    row.status = record.value("status", "");
+    row.cells = sweep_case.values;
+    for (const std::string& column : summary_columns) {
+        row.cells.push_back(cell(record.value(column, nlohmann::json())));
+    }
+    row.cells.push_back(std::to_string(sweep_case.index));
+    row.cells.push_back(cell(record.value("error", nlohmann::json())));
+    return row;
+}
+
+nlohmann::json failure_record(const std::string& error) {
+    return {{"status", "failed"}, {"error", error}};
+}
+
+}  // namespace
+
+fs::path case_folder(const fs::path& sweep_dir, int index) {
+    return sweep_dir / fmt::format("case-{:04d}", index);
+}
+
+bool case_completed(const fs::path& folder) {
+    std::string error;
+    const std::optional<nlohmann::json> summary = read_json(folder / "summary.json", error);
+    return summary && error.empty() && summary->value("status", "") == "completed";
+}
+
+void write_case_failure(const fs::path& folder, const std::string& error) {
+    write_file_atomically(folder / "failure.json", failure_record(error).dump(2) + "\n");
+}
+
+void clear_case_results(const fs::path& folder) {
+    std::error_code ignored;
+    for (const char* name : {"summary.json", "failure.json"}) {
+        fs::remove(folder / name, ignored);
+    }
+}
+
+std::optional<SweepRow> read_sweep_row(const SweepCase& sweep_case, const fs::path& folder) {
+    std::string unreadable;
+    std::optional<nlohmann::json> record = read_json(folder / "summary.json", unreadable);
+    if (!record) {
+        record = read_json(folder / "failure.json", unreadable);
+    }
+    if (!record) {
+        return std::nullopt;
+    }
+    return row_from_record(sweep_case, unreadable.empty() ? *record : failure_record(unreadable));
+}
+
+SweepRow failed_sweep_row(const SweepCase& sweep_case, const std::string& error) {
+    return row_from_record(sweep_case, failure_record(error));
+}
+
+std::vector<std::string> sweep_csv_header(const SweepConfig& sweep) {
+    std::vector<std::string> header = sweep_columns(sweep);
+    header.insert(header.end(), summary_columns.begin(), summary_columns.end());
+    header.emplace_back("case");
+    header.emplace_back("error");
+    return header;
+}
+
+std::string sweep_csv_text(const SweepConfig& sweep, std::vector<SweepRow> rows) {
+    std::sort(rows.begin(), rows.end(),
+              [](const SweepRow& a, const SweepRow& b) { return a.index < b.index; });
+    const auto line = [](const std::vector<std::string>& cells) {
+        std::string text;
+        for (std::size_t k = 0; k < cells.size(); ++k) {
+            text += (k > 0 ? "," : "") + quoted(cells[k]);
+        }
+        return text + "\n";
+    };
+    std::string text = line(sweep_csv_header(sweep));
+    for (const SweepRow& row : rows) {
+        text += line(row.cells);
+    }
+    return text;
+}
+
+int rebuild_sweep_csv(const SweepConfig& sweep, const std::vector<SweepCase>& cases,
+                      const fs::path& sweep_dir) {
+    std::vector<SweepRow> rows;
+    for (const SweepCase& c : cases) {
+        if (std::optional<SweepRow> row = read_sweep_row(c, case_folder(sweep_dir, c.index))) {
+            rows.push_back(std::move(*row));
+        }
+    }
+    const int count = static_cast<int>(rows.size());
+    write_file_atomically(sweep_dir / "sweep.csv", sweep_csv_text(sweep, std::move(rows)));
+    return count;
+}
+
+}  // namespace pdamp

@@ -50,6 +50,14 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
     j["rayleigh_alpha"] = result.rayleigh_alpha;
     j["rayleigh_beta"] = result.rayleigh_beta;
     j["dt_s"] = result.dt_s;
+    if (result.full_plate) {
+        const RunFullPlateStats& full = *result.full_plate;
+        j["full_plate"] = {
+            {"fem_dt_s", result.fem_dt_s}, {"substeps", result.fem_substeps},
+            {"dofs", full.dofs},           {"nnz_factor", full.nnz_factor},
+            {"fem_steps", full.fem_steps}, {"factorise_s", full.factorise_s},
+            {"solve_s", full.solve_s},     {"matrix_vector_s", full.matrix_vector_s}};
+    }
     j["steps"] = result.steps;
     j["impact_speed_m_s"] = result.impact_speed_m_s;
     j["rebound_speed_m_s"] = result.rebound_speed_m_s ? nlohmann::json(*result.rebound_speed_m_s)

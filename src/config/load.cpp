@@ -390,6 +390,7 @@ TimeConfig read_time(TableReader& reader) {
     time.settle_time = reader.quantity("settle_time", Dimension::time, non_negative(), 0.3);
     time.max_contact_speed =
         reader.quantity("max_contact_speed", Dimension::velocity, non_negative(), 0.0);
+    time.full_dt = reader.quantity("full_dt", Dimension::time, positive(), 2.5e-5);
     return time;
 }
 

@@ -126,32 +126,61 @@ std::string basis_hash_key(const CaseConfig& config, const OfflineOptions& optio
     return key.str();
 }
 
+PlateSystem assemble_plate_system(const CaseConfig& config) {
+    PlateSystem system;
+    auto start = Clock::now();
+    system.mesh = make_mesh(config);
+    system.material = plate_material(config);
+    system.dofs = DofMap(system.mesh.node_count(), system.mesh.node_set("clamped"));
+    system.mesh_s = seconds_since(start);
+
+    start = Clock::now();
+    PlateMatrices km = assemble_stiffness_and_mass(system.mesh, system.material, system.dofs);
+    system.stiffness = std::move(km.stiffness);
+    system.mass = std::move(km.mass);
+    system.stiffness.makeCompressed();
+    system.mass.makeCompressed();
+    system.io = make_plate_interface(system.mesh, system.dofs, config);
+    if (system.io.container) {
+        system.container_mass =
+            rigid_body_mass_matrix(*system.io.container_body, system.io.container->reference_point);
+    }
+    system.assembly_s = seconds_since(start);
+    return system;
+}
+
+SpMat mass_with_container(const PlateSystem& system) {
+    if (!system.io.container) {
+        return system.mass;
+    }
+    SpMat mass = add_rigid_body_mass(system.mass, system.io.container->operator_matrix,
+                                     system.container_mass);
+    mass.makeCompressed();
+    return mass;
+}
+
 OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& options) {
     const auto start_total = Clock::now();
     OfflineResult result;
     result.basis.hash_key = basis_hash_key(config, options);
     result.basis.content_hash = fnv1a64(result.basis.hash_key);
 
-    auto start = Clock::now();
-    result.mesh = make_mesh(config);
-    result.material = plate_material(config);
-    result.dofs = DofMap(result.mesh.node_count(), result.mesh.node_set("clamped"));
-    result.timings.mesh_s = seconds_since(start);
+    PlateSystem system = assemble_plate_system(config);
+    result.mesh = std::move(system.mesh);
+    result.dofs = std::move(system.dofs);
+    result.material = system.material;
+    result.timings.mesh_s = system.mesh_s;
     say(options, "mesh: " + std::to_string(result.mesh.node_count()) + " nodes, " +
                      std::to_string(result.mesh.element_count()) + " TET10 elements, " +
                      std::to_string(result.dofs.free_dof_count()) + " free DOFs");
 
-    start = Clock::now();
-    PlateMatrices km = assemble_stiffness_and_mass(result.mesh, result.material, result.dofs);
-    const PlateInterface io = make_plate_interface(result.mesh, result.dofs, config);
-    if (io.container) {
-        km.mass = add_rigid_body_mass(
-            km.mass, io.container->operator_matrix,
-            rigid_body_mass_matrix(*io.container_body, io.container->reference_point));
-    }
-    km.stiffness.makeCompressed();
-    km.mass.makeCompressed();
-    result.timings.assembly_s = seconds_since(start);
+    auto start = Clock::now();
+    PlateMatrices km;
+    km.mass = mass_with_container(system);
+    system.mass = SpMat();
+    km.stiffness = std::move(system.stiffness);
+    const PlateInterface io = std::move(system.io);
+    result.timings.assembly_s = system.assembly_s + seconds_since(start);
     say(options, "assembled K and M (" + std::to_string(km.stiffness.nonZeros()) + " non-zeros)");
 
     EigenOptions eigen_options = options.eigen;

@@ -12,6 +12,7 @@
 #include "pdamp/dem/world.hpp"
 #include "pdamp/modal/modal_basis.hpp"
 #include "pdamp/modal/offline_stage.hpp"
+#include "pdamp/plate/full_plate.hpp"
 #include "pdamp/plate/modal_plate.hpp"
 #include "pdamp/plate/rigid_plate.hpp"
 #include "pdamp/sim/case_estimates.hpp"
@@ -167,11 +168,9 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     };
     RunResult result;
     const PlateModelKind kind = options.model.value_or(config.plate.model);
-    if (kind == PlateModelKind::full) {
-        throw InputError(config.location_of("plate.model"), "plate.model",
-                         "the full FEM plate model is not built yet; use \"modal\" or \"rigid\"");
-    }
-    result.model = kind == PlateModelKind::modal ? "modal" : "rigid";
+    result.model = kind == PlateModelKind::modal  ? "modal"
+                   : kind == PlateModelKind::full ? "full"
+                                                  : "rigid";
 
     // The basis gives m1, and so the particle count, for every model.
     auto phase_start = Clock::now();
@@ -246,6 +245,18 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
         auto modal = std::make_unique<ModalPlate>(basis, damping, geometry);
         modal->set_static_state({preload, Vec3::Zero()});
         plate = std::move(modal);
+    } else if (kind == PlateModelKind::full) {
+        // The full mesh the basis was computed on; the FEM step a whole number of DEM steps.
+        report("plate setup", 0.0);
+        const auto setup_start = Clock::now();
+        const int substeps = std::max(1, static_cast<int>(std::llround(config.time.full_dt / dt)));
+        auto full = std::make_unique<FullPlate>(assemble_plate_system(config), damping, geometry,
+                                                FullPlateOptions{.dt = dt, .substeps = substeps});
+        full->set_static_state({preload, Vec3::Zero()});
+        result.phase_times_s["plate_setup"] = seconds_since(setup_start);
+        result.fem_dt_s = full->fem_dt();
+        result.fem_substeps = substeps;
+        plate = std::move(full);
     } else {
         plate = std::make_unique<RigidPlate>(rest, geometry.impact_rest_point);
     }
@@ -304,7 +315,13 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
         }
     };
 
-    const auto total_steps = static_cast<Index>(std::ceil(config.time.duration / dt - 1e-9));
+    auto total_steps = static_cast<Index>(std::ceil(config.time.duration / dt - 1e-9));
+    if (result.fem_substeps > 1) {
+        // The full plate's state and energy are the Newmark step's at whole FEM steps: the run
+        // ends on one (at most a FEM step past the duration).
+        total_steps =
+            (total_steps + result.fem_substeps - 1) / result.fem_substeps * result.fem_substeps;
+    }
     const Index output_every =
         std::max<Index>(1, static_cast<Index>(std::llround(config.time.output_interval / dt)));
     const Index progress_every = std::max<Index>(1, total_steps / 100);
@@ -382,6 +399,12 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     const Real impact_seconds = seconds_since(phase_start);
     result.phase_times_s["impact"] = impact_seconds;
     result.plate_time_s = plate_seconds;
+    if (const auto* full = dynamic_cast<const FullPlate*>(plate.get())) {
+        const FullPlateStats& stats = full->stats();
+        result.full_plate =
+            RunFullPlateStats{stats.dofs,        stats.nnz_factor, stats.fem_steps,
+                              stats.factorise_s, stats.solve_s,    stats.matrix_vector_s};
+    }
     if (impact_seconds > 0.0 && load.count > 0) {
         result.particle_steps_per_s =
             static_cast<Real>(load.count) * static_cast<Real>(result.steps) / impact_seconds;

@@ -62,7 +62,11 @@ expect 0 "NRMSE of w" -- "$pdamp" compare "$work/run" "$work/run2"
 grep -q '"nrmse": 0.0' "$work/run/compare.json" ||
     { echo "FAIL: two identical runs compared as different"; failures=$((failures + 1)); }
 expect 2 "cannot open '$work/absent/timeseries.csv'" -- "$pdamp" compare "$work/run" "$work/absent"
-expect 2 "full FEM plate model is not built yet" -- "$pdamp" run "$configs/default.toml" --model full
+expect 0 "wrote $work/full" -- "$pdamp" run "$configs/default.toml" "${coarse[@]}" --model full \
+    --out "$work/full"
+grep -q '"model": "full"' "$work/full/summary.json" ||
+    { echo "FAIL: the full run's summary.json does not say model full"; failures=$((failures + 1)); }
+expect 2 "time.full_dt" -- "$pdamp" check "$configs/default.toml" --set time.full_dt=-1e-5
 expect 2 "" -- "$pdamp" run "$configs/default.toml" --model wobbly
 
 if [ "$failures" -eq 0 ]; then

@@ -101,6 +101,9 @@ struct TimeConfig {
     /// Largest relative contact speed the automatic step must resolve, m/s; 0: the impact
     /// speed sqrt(2 g H) (or 1 m/s without an impactor).
     Real max_contact_speed = 0.0;
+    /// The full plate model's FEM step, s, rounded to a whole number (at least one) of DEM
+    /// steps: the plate is sub-cycled (plate/full_plate.hpp). Unused by the other models.
+    Real full_dt = 0.0;
 };
 
 struct OutputConfig {

@@ -29,6 +29,7 @@
 #include "pdamp/mesh/tet10_mesh.hpp"
 #include "pdamp/modal/eigensolver.hpp"
 #include "pdamp/modal/modal_basis.hpp"
+#include "pdamp/modal/plate_interface.hpp"
 
 namespace pdamp {
 
@@ -84,6 +85,30 @@ struct OfflineResult {
     OfflineTimings timings;
     std::string blas;  ///< the BLAS CHOLMOD ran on (loaded_blas())
 };
+
+/// A case's plate assembled on its free DOFs, what both the modal basis and the full plate
+/// model are built from (one assembly, so the full model is the system the basis reduces):
+/// K, the plate's own M, the container's rigid mass M_c in the patch coordinates (t, theta) at
+/// the patch reference point (zero without a container), and the coupling operators. The
+/// whole mass is M + T^T M_c T (mass_with_container).
+struct PlateSystem {
+    Tet10Mesh mesh;
+    DofMap dofs;
+    ElasticMaterial material;
+    SpMat stiffness;  ///< full storage, compressed
+    SpMat mass;       ///< the plate alone, full storage, compressed, K's pattern
+    Mat6 container_mass = Mat6::Zero();
+    PlateInterface io;
+    Real mesh_s = 0.0;      ///< wall seconds of the mesh and DOF map
+    Real assembly_s = 0.0;  ///< of K, M, the interface operators and M_c
+};
+
+/// Meshes the case's plate and assembles it. InputError for a bad mesh or patch.
+[[nodiscard]] PlateSystem assemble_plate_system(const CaseConfig& config);
+
+/// M + T^T M_c T: the plate's mass with the container carried by its patch (the plate's own M
+/// without a container).
+[[nodiscard]] SpMat mass_with_container(const PlateSystem& system);
 
 /// The text the basis content hash is taken of: every input the basis depends on, one
 /// "name=value" line each, reals in hexadecimal floating point (exact). InputError when a

@@ -59,6 +59,16 @@ struct RunEnergy {
     Real balance_relative_error = 0.0;
 };
 
+/// What the full plate model cost (plate/full_plate.hpp).
+struct RunFullPlateStats {
+    Index dofs = 0;
+    Index nnz_factor = 0;  ///< nnz(L) of the effective stiffness
+    Index fem_steps = 0;
+    Real factorise_s = 0.0;
+    Real solve_s = 0.0;          ///< the one solve a FEM step, all steps
+    Real matrix_vector_s = 0.0;  ///< the K du, M du products, all steps
+};
+
 struct RunResult {
     std::string model;
     int particle_count = 0;
@@ -70,6 +80,9 @@ struct RunResult {
     Real rayleigh_alpha = 0.0;
     Real rayleigh_beta = 0.0;
     Real dt_s = 0.0;
+    Real fem_dt_s = 0.0;   ///< the full model's FEM step (0 for the others)
+    int fem_substeps = 0;  ///< DEM steps a FEM step (full model)
+    std::optional<RunFullPlateStats> full_plate;
     Index steps = 0;  ///< impact-phase steps taken
     Real impact_speed_m_s = 0.0;
     /// The ball's vertical speed when it first left the plate (up positive); nullopt if it

@@ -183,9 +183,43 @@ TEST(ImpactRun, RigidPlateHoldsStill) {
                 config.materials.pair("steel", "acrylic").restitution, 0.01);
 }
 
-TEST(ImpactRun, FullModelIsRefusedUntilBuilt) {
-    const CaseConfig config = coarse_case("fig8b", {"plate.model=\"full\""});
-    EXPECT_THROW((void)run_impact(config), InputError);
+TEST(ImpactRun, FullPlateIsPreloadedAtRestBeforeTheImpact) {
+    // The full plate's preload u0 = K^-1 T^T W holds the bed's weight as the modal one does.
+    const CaseConfig config = coarse_case(
+        "fig8b", {"impactor.enabled=false", "time.duration=0.01", "plate.model=\"full\""});
+    const RunResult run = run_impact(config);
+    ASSERT_EQ(run.status, RunStatus::completed) << run.error;
+    EXPECT_EQ(run.model, "full");
+    ASSERT_GT(run.particle_count, 100);
+    Real drift = 0.0;
+    for (const Real w : run.series.w_center_m) {
+        drift = std::max(drift, std::abs(w));
+    }
+    EXPECT_LT(drift, 0.5e-3 * 1e-3);
+}
+
+TEST(ImpactRun, FullAndModalPlatesRunOneCase) {
+    // Same particles, DEM step and phases; the run ends on a whole FEM step; on a coarse mesh
+    // the full plate's first peak lies under the 24-mode basis's, which is too stiff under the
+    // ball (DESIGN.md, "How many modes the impact needs"), by about the 10 % the modal
+    // convergence study gives there.
+    const CaseConfig config = coarse_case("fig8b", {"time.duration=0.005"});
+    RunOptions full_model;
+    full_model.model = PlateModelKind::full;
+    const RunResult full = run_impact(config, full_model);
+    const RunResult modal = run_impact(config);
+    ASSERT_EQ(full.status, RunStatus::completed) << full.error;
+    EXPECT_EQ(full.particle_count, modal.particle_count);
+    EXPECT_EQ(full.dt_s, modal.dt_s);
+    ASSERT_TRUE(full.full_plate.has_value());
+    EXPECT_EQ(full.steps % full.fem_substeps, 0);
+    EXPECT_EQ(full.full_plate->fem_steps * full.fem_substeps, full.steps);
+    EXPECT_NEAR(full.fem_dt_s, config.time.full_dt, full.dt_s);
+    const ResponseMetrics f = analyse_response(full.series.t_s, full.series.w_center_m);
+    const ResponseMetrics m = analyse_response(modal.series.t_s, modal.series.w_center_m);
+    EXPECT_GT(m.peak_displacement_m, f.peak_displacement_m);
+    EXPECT_LT(m.peak_displacement_m, 1.25 * f.peak_displacement_m);
+    EXPECT_LT(full.energy.balance_relative_error, 0.05);
 }
 
 TEST(ImpactRun, StopRequestKeepsWhatWasRecorded) {

@@ -1,0 +1,149 @@
+#pragma once
+// The full plate: the whole TET10 mesh of the offline stage (the same K, M, container mass and
+// coupling operators: modal/offline_stage.hpp, assemble_plate_system), with Rayleigh damping
+// C = alpha M + beta K, M = M_plate + T_c^T M_c T_c, integrated by Newmark's average
+// acceleration rule, written in its trapezoidal form (for a linear system the two are one
+// scheme; Hughes, "The Finite Element Method", 9.1):
+//
+//     M (v1 - v0) / H = f - C (v0 + v1) / 2 - K (u0 + u1) / 2,   (u1 - u0) / H = (v0 + v1) / 2,
+//     so  K_eff du = 2 (f - K u0) + (4 / H) M v0,   K_eff = K + (2 / H) C + (4 / H^2) M,
+//
+// with f = T^T c the coupling load averaged over the step. It is unconditionally stable,
+// second order, without numerical dissipation, and its energy balance is exact:
+// E1 - E0 = f . du - du^T C du / H, E = v^T M v / 2 + u^T K u / 2. K_eff is factorised once
+// (CHOLMOD, METIS ordering) and reused every step. The container's rank-6 mass term would fill
+// a dense block over the patch's DOFs in the factor; by default it is kept out of it and put
+// back by the Sherman-Morrison-Woodbury identity (6 extra columns solved once).
+//
+// Sub-cycling: the FEM step H is a whole number n of DEM steps dt. advance() is called every
+// DEM step with that step's load. The end of a FEM step is affine in its mean load,
+// u1 = u_free + G c_mean with G = K_eff^-1 2 T^T (9 columns, solved once), so the first
+// DEM sub-step of a FEM step solves the free response (one solve a FEM step), and every
+// sub-step reads the coupling points off the affine map with the loads seen so far and the
+// current one held for the rest of the step: velocity linear and displacement quadratic in
+// time within the step (the trapezoidal rule's own interpolant). At the last sub-step the mean
+// load is the true one and the state is the Newmark step's, exactly. energy() describes the
+// end of the last whole FEM step. While a FullPlate lives, OpenBLAS runs on one thread (its
+// one-vector solves are faster so: sparse_cholesky.hpp).
+//
+//     PlateSystem system = assemble_plate_system(config);
+//     FullPlate plate(std::move(system), {alpha, beta}, geometry, {.dt = dt, .substeps = 40});
+//     plate.set_static_state(preload);  // u0 = K^-1 T^T W: no ringing
+//     plate.advance(loads, dt);         // every DEM step
+
+#include <memory>
+
+#include "pdamp/modal/offline_stage.hpp"
+#include "pdamp/modal/sparse_cholesky.hpp"
+#include "pdamp/plate/modal_plate.hpp"
+#include "pdamp/plate/plate_model.hpp"
+
+namespace pdamp {
+
+struct FullPlateOptions {
+    Real dt = 0.0;     ///< the DEM step advance() is called with, s
+    int substeps = 1;  ///< DEM steps a FEM step: H = substeps x dt
+    /// Keep the container's rank-6 mass out of the factor (Woodbury) rather than factorise
+    /// the dense block it makes over the patch's DOFs.
+    bool woodbury = true;
+    /// METIS: nested dissection fills a plate's factor least (offline_stage.hpp).
+    CholeskyOrdering ordering = CholeskyOrdering::metis;
+};
+
+/// What the model's set-up and steps cost, and the factor's size.
+struct FullPlateStats {
+    Index dofs = 0;
+    Index nnz_factor = 0;        ///< nnz(L) of K_eff (without the container term when Woodbury)
+    Real factorise_s = 0.0;      ///< ordering + numeric factorisation of K_eff, wall seconds
+    Real setup_s = 0.0;          ///< all of the constructor
+    Real static_s = 0.0;         ///< set_static_state (its own factorisation of K)
+    Index fem_steps = 0;         ///< Newmark steps taken
+    Real solve_s = 0.0;          ///< in the one solve a FEM step
+    Real matrix_vector_s = 0.0;  ///< in the K du, M du products a FEM step
+};
+
+class FullPlate final : public PlateModel {
+  public:
+    /// InputError for a step or sub-step count that is not positive; RunError when K_eff
+    /// is not positive definite.
+    FullPlate(PlateSystem system, const RayleighDamping& damping,
+              const ModalPlateGeometry& geometry, const FullPlateOptions& options);
+    ~FullPlate() override;
+    FullPlate(const FullPlate&) = delete;
+    FullPlate& operator=(const FullPlate&) = delete;
+
+    [[nodiscard]] std::string_view name() const override { return "full"; }
+    [[nodiscard]] Real time() const override { return m_time; }
+    [[nodiscard]] PlateKinematics kinematics() const override { return m_kinematics; }
+    [[nodiscard]] PlateSensors sensors() const override { return m_sensors; }
+    [[nodiscard]] PlateEnergy energy() const override;
+
+    /// RunError when dt is not the DEM step the model was built for (K_eff is factorised for
+    /// one FEM step).
+    void advance(const PlateLoads& loads, Real dt) override;
+
+    /// The static equilibrium under `loads` held for ever, u = K^-1 T^T c, v = 0 (the
+    /// container's moment arm settled by a second pass, as ModalPlate does); the energy
+    /// ledger restarts from it. Only between whole FEM steps (RunError otherwise).
+    void set_static_state(const PlateLoads& loads);
+
+    [[nodiscard]] const VecX& displacement() const { return m_u; }
+    [[nodiscard]] const VecX& velocity() const { return m_v; }
+    [[nodiscard]] Index dof_count() const { return m_u.size(); }
+    [[nodiscard]] Real fem_dt() const { return m_fem_dt; }
+    [[nodiscard]] int substeps() const { return m_substeps; }
+    /// True between whole FEM steps (the state and energy() are the Newmark step's).
+    [[nodiscard]] bool at_fem_step() const { return m_substep == 0; }
+    [[nodiscard]] const FullPlateStats& stats() const { return m_stats; }
+
+  private:
+    /// Rows 0-5 container patch (t, theta) (zero without a container), 6-8 impact patch,
+    /// 9 the sensor's vertical displacement.
+    using Readout = Eigen::Matrix<Real, 10, 1>;
+    using CouplingVector = Eigen::Matrix<Real, 9, 1>;
+
+    [[nodiscard]] CouplingVector coupling_load(const PlateLoads& loads) const;
+    [[nodiscard]] VecX mass_times(const VecX& x) const;
+    /// x = K_eff^-1 b (with the Woodbury correction when the container term is kept apart).
+    void solve_effective(const VecX& b, VecX& x) const;
+    void begin_fem_step();
+    void end_fem_step();
+    /// The kinematics and sensors of given readouts.
+    void set_readouts(const Readout& displacement, const Readout& velocity);
+
+    SpMat m_stiffness, m_mass;  ///< K and the plate's own M
+    SpMat m_container_patch;    ///< T_c, 6 x n (empty without a container)
+    Mat6 m_container_mass = Mat6::Zero();
+    SpMat m_coupling;  ///< 9 x n: T_c; T_i (what the coupling vector multiplies)
+    SpMat m_readout;   ///< 10 x n: T_c; T_i; sensor z
+    RayleighDamping m_damping;
+    ModalPlateGeometry m_geometry;
+    bool m_has_container = false;
+    bool m_shared_pattern = false;  ///< K and M share one pattern: one pass for both products
+
+    Real m_dt = 0.0, m_fem_dt = 0.0;
+    int m_substeps = 1;
+    bool m_woodbury = true;
+    std::unique_ptr<SparseCholesky> m_factor;
+    std::unique_ptr<BlasThreadLimit> m_one_blas_thread;
+    MatX m_woodbury_z;                          ///< A^-1 T_c^T, n x 6
+    Mat6 m_woodbury_w;                          ///< (C^-1 + T_c A^-1 T_c^T)^-1
+    MatX m_gain;                                ///< G = K_eff^-1 2 T^T, n x 9
+    Eigen::Matrix<Real, 10, 9> m_readout_gain;  ///< R G
+
+    VecX m_u, m_v, m_ku, m_mv;  ///< the state at the last whole FEM step, and K u, M v
+    // The FEM step in progress.
+    int m_substep = 0;
+    VecX m_du_free;  ///< du under the step's start state and no load
+    Readout m_r0, m_rd0, m_r_free;
+    CouplingVector m_load_sum = CouplingVector::Zero();
+
+    Real m_time = 0.0;
+    PlateKinematics m_kinematics;
+    PlateSensors m_sensors;
+    Vec3 m_patch_displacement = Vec3::Zero();
+    PlateEnergy m_energy;  ///< the accumulated terms; kinetic and strain come from the state
+    FullPlateStats m_stats;
+};
+
+}  // namespace pdamp

@@ -1,0 +1,20 @@
+# The validation of the reduced plate against the full one (issue 6; validate.py says what it
+# runs and asserts): `cmake --build --preset release --target validate` writes
+# validation/report.md and its figures in the build tree, and fails when a threshold does.
+set(PDAMP_PYTHON /usr/bin/python3 CACHE FILEPATH
+    "Python with matplotlib for the validation (Debian's; python3 on PATH may lack it)")
+add_custom_target(validate
+    COMMAND ${PDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validate.py --pdamp $<TARGET_FILE:pdamp>
+            --configs ${PROJECT_SOURCE_DIR}/configs --out ${CMAKE_CURRENT_BINARY_DIR}
+    DEPENDS pdamp
+    USES_TERMINAL
+    COMMENT "Full against reduced plate: ${CMAKE_CURRENT_BINARY_DIR}/report.md")
+
+# Its short version in the test suite: coarse mesh, 20 ms, looser thresholds of its own.
+if(PDAMP_BUILD_TESTS)
+    add_test(NAME validation_short
+             COMMAND ${PDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validate.py --short
+                     --pdamp $<TARGET_FILE:pdamp> --configs ${PROJECT_SOURCE_DIR}/configs
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/short)
+    set_tests_properties(validation_short PROPERTIES LABELS slow TIMEOUT 900)
+endif()

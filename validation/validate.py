@@ -1,0 +1,385 @@
+#!/usr/bin/python3
+"""Validation of the reduced (modal) plate against the full TET10 plate (issue 6).
+
+Usage (the `validate` target runs the first; CTest runs the second):
+    /usr/bin/python3 validation/validate.py --pdamp build/release/bin/pdamp \\
+        --configs configs --out build/release/validation
+    /usr/bin/python3 validation/validate.py --pdamp ... --configs configs --out DIR --short
+
+Runs the study's cases (fig8a_empty, fig8b, fig4_box) with both plate models on the same DEM
+step, compares them with `pdamp compare` (reduced judged against the full reference), runs a
+mode-count study and a FEM-step halving of the full model, and writes DIR/report.md with its
+figures (DIR/figures/*.png). Exits 1 when a threshold fails, 2 on a usage error.
+
+Thresholds (issue 6): fig8a_empty NRMSE < 1 % over the first 0.2 s with the default mode count
+and first-peak difference < 1 %, the error falling as modes are added; fig8b and fig4_box first
+peak within 3 %, fitted damping ratio within 10 %, envelope NRMSE < 5 %; speed-up of the
+reduced model >= 50x; halving the FEM step changes the full model's centre displacement by
+< 0.5 % NRMSE. `--short` runs every study on a coarse mesh over a short window and asserts
+looser thresholds of its own (what a coarse mesh and 12 modes can promise).
+
+Each study is one function taking the Context and adding rows, checks and figures to it;
+STUDIES lists them in report order, so another study is one function and one list entry.
+"""
+
+import argparse
+import csv
+import json
+import math
+import os
+import pathlib
+import subprocess
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+# What a coarse mesh with few modes over a short window must still show: the full and the
+# reduced model are one system (same mesh, operators and DEM), so they agree closely in the
+# first milliseconds where the plate rings in its lowest modes.
+SHORT = {
+    "overrides": ["mesh.nx=10", "mesh.ny=10", "mesh.nz=1", "modes.count=12"],
+    "duration": {"fig8a_empty": 0.02, "fig8b": 0.02, "fig4_box": 0.02},
+    "window": 0.02,
+    "mode_counts": [4, 8, 16, 32],
+    "halving_duration": 0.02,
+    "limits": {
+        "empty_nrmse": 0.15,
+        "empty_peak": 0.15,
+        "particles_peak": 0.15,
+        "particles_envelope": 0.25,
+        "particles_zeta": None,  # no decay to fit in 20 ms
+        "speed_up": 1.0,
+        "halving_nrmse": 0.015,
+    },
+}
+LONG = {
+    "overrides": [],
+    "duration": {"fig8a_empty": 0.2, "fig8b": 0.5, "fig4_box": 0.2},
+    "window": 0.2,
+    "mode_counts": [5, 10, 20, 40, 100],
+    "halving_duration": 0.05,
+    "limits": {
+        "empty_nrmse": 0.01,
+        "empty_peak": 0.01,
+        "particles_peak": 0.03,
+        "particles_envelope": 0.05,
+        "particles_zeta": 0.10,
+        "speed_up": 50.0,
+        "halving_nrmse": 0.005,
+    },
+}
+CASES = ["fig8a_empty", "fig8b", "fig4_box"]
+
+
+class Context:
+    def __init__(self, args):
+        self.pdamp = pathlib.Path(args.pdamp).resolve()
+        self.configs = pathlib.Path(args.configs).resolve()
+        self.out = pathlib.Path(args.out).resolve()
+        self.short = args.short
+        self.reuse = args.reuse
+        self.mode = SHORT if args.short else LONG
+        self.limits = self.mode["limits"]
+        self.env = dict(os.environ)
+        self.env.setdefault("PDAMP_CACHE_DIR", str(self.out / "cache"))
+        self.sections = []  # (title, markdown text)
+        self.checks = []  # (name, value, limit, passed)
+        self.full_runs = {}  # case -> results folder of its full run
+        self.modal_runs = {}
+        (self.out / "figures").mkdir(parents=True, exist_ok=True)
+        (self.out / "runs").mkdir(parents=True, exist_ok=True)
+
+    def config(self, case):
+        return self.configs / (case + ".toml")
+
+    def config_with_rayleigh(self, case, alpha, beta):
+        """The case with its damping given as alpha, beta (what zeta and zeta_modes gave the
+        reference run), so bases of fewer modes than zeta_modes names take the same C."""
+        lines, in_damping = [], False
+        for line in self.config(case).read_text().splitlines():
+            stripped = line.strip()
+            if stripped.startswith("["):
+                in_damping = stripped == "[damping]"
+                lines.append(line)
+                if in_damping:
+                    lines += ["alpha = %.17g" % alpha, "beta = %.17g" % beta]
+                continue
+            if in_damping and stripped.split("=")[0].strip() in ("zeta", "zeta_modes", "alpha",
+                                                                  "beta"):
+                continue
+            lines.append(line)
+        first_table = next(i for i, l in enumerate(lines) if l.strip().startswith("["))
+        lines.insert(first_table, 'materials_file = "%s"' % (self.configs / "materials.toml"))
+        path = self.out / "runs" / ("%s-rayleigh.toml" % case)
+        path.write_text("\n".join(lines) + "\n")
+        return path
+
+    def run(self, case, model, name, duration, extra=(), config=None):
+        """pdamp run CASE --model MODEL into runs/NAME; reused when --reuse and finished."""
+        folder = self.out / "runs" / name
+        summary = folder / "summary.json"
+        if self.reuse and summary.exists():
+            return folder
+        config = config or self.config(case)
+        command = [str(self.pdamp), "run", str(config), "--model", model,
+                   "--out", str(folder), "--quiet", "--set", "time.duration=%g" % duration]
+        for override in list(self.mode["overrides"]) + list(extra):
+            command += ["--set", override]
+        started = time.time()
+        result = subprocess.run(command, env=self.env, capture_output=True, text=True)
+        if result.returncode != 0:
+            raise RuntimeError("%s failed (exit %d):\n%s" %
+                               (" ".join(command), result.returncode, result.stderr))
+        print("ran %-28s %7.1f s" % (name, time.time() - started), flush=True)
+        return folder
+
+    def compare(self, judged, reference, window):
+        """pdamp compare JUDGED REFERENCE over [0, window]: compare.json as a dict."""
+        out = self.out / "runs" / ("compare-%s-%s" % (judged.name, reference.name))
+        command = [str(self.pdamp), "compare", str(judged), str(reference), "--window",
+                   "%g" % window, "--out", str(out)]
+        result = subprocess.run(command, env=self.env, capture_output=True, text=True)
+        if result.returncode != 0:
+            raise RuntimeError("%s failed (exit %d):\n%s" %
+                               (" ".join(command), result.returncode, result.stderr))
+        with open(out / "compare.json") as handle:
+            return json.load(handle)
+
+    def check(self, name, value, limit, at_least=False):
+        """Records |value| < limit (or value >= limit); a missing value fails."""
+        if limit is None:
+            return
+        finite = value is not None and math.isfinite(value)
+        passed = finite and (value >= limit if at_least else abs(value) < limit)
+        self.checks.append((name, value, limit, at_least, passed))
+
+    def figure(self, fig, name):
+        path = self.out / "figures" / name
+        fig.savefig(path, dpi=110, bbox_inches="tight")
+        plt.close(fig)
+        return "figures/" + name
+
+
+def summary(folder):
+    with open(folder / "summary.json") as handle:
+        return json.load(handle)
+
+
+def series(folder):
+    with open(folder / "timeseries.csv", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    return [float(r["t_s"]) for r in rows], [float(r["w_center_m"]) for r in rows]
+
+
+def impact_seconds(s):
+    return s.get("phase_times_s", {}).get("impact", float("nan"))
+
+
+def pct(value):
+    return "n/a" if value is None or not math.isfinite(value) else "%+.3f %%" % (100 * value)
+
+
+def study_cases(ctx):
+    """The study's cases with both models, same DEM step; reduced judged against full."""
+    rows = ["| case | modes | NRMSE w | NRMSE envelope | first peak | zeta_eq | frequency | "
+            "wall full / modal | impact phase full / modal | full wall (s) |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    images = []
+    for case in CASES:
+        duration = ctx.mode["duration"][case]
+        modal = ctx.run(case, "modal", case + "-modal", duration)
+        full = ctx.run(case, "full", case + "-full", duration)
+        ctx.modal_runs[case], ctx.full_runs[case] = modal, full
+        window = min(ctx.mode["window"], duration)
+        c = ctx.compare(modal, full, window)
+        sm, sf = summary(modal), summary(full)
+        if sm["dt_s"] != sf["dt_s"]:
+            raise RuntimeError("%s: the models ran different DEM steps" % case)
+        speed_up = impact_seconds(sf) / impact_seconds(sm)
+        rows.append("| %s | %d | %s | %s | %s | %s | %s | %.1f | %.1f | %.0f |" % (
+            case, sm["mode_count"], pct(c["nrmse"]), pct(c["envelope_nrmse"]),
+            pct(c["peak_rel_diff"]), pct(c["zeta_rel_diff"]), pct(c["frequency_rel_diff"]),
+            c["wall_time_ratio"] or float("nan"), speed_up, sf["wall_time_s"]))
+        if case == "fig8a_empty":
+            ctx.check("%s NRMSE over %g s" % (case, window), c["nrmse"], ctx.limits["empty_nrmse"])
+            ctx.check("%s first peak" % case, c["peak_rel_diff"], ctx.limits["empty_peak"])
+        else:
+            ctx.check("%s first peak" % case, c["peak_rel_diff"], ctx.limits["particles_peak"])
+            ctx.check("%s envelope NRMSE" % case, c["envelope_nrmse"],
+                      ctx.limits["particles_envelope"])
+            ctx.check("%s zeta_eq" % case, c["zeta_rel_diff"], ctx.limits["particles_zeta"])
+        ctx.check("%s speed-up (impact phase)" % case, speed_up, ctx.limits["speed_up"],
+                  at_least=True)
+
+        fig, axes = plt.subplots(2, 1, figsize=(8, 6))
+        for folder, label, style in ((full, "full", "-"), (modal, "modal", "--")):
+            t, w = series(folder)
+            axes[0].plot(t, [1e3 * x for x in w], style, lw=0.8, label=label)
+            early = [i for i, x in enumerate(t) if x <= min(0.02, duration)]
+            axes[1].plot([1e3 * t[i] for i in early], [1e3 * w[i] for i in early], style,
+                         lw=1.0, label=label)
+        axes[0].set_xlabel("t (s)")
+        axes[1].set_xlabel("t (ms)")
+        for ax in axes:
+            ax.set_ylabel("w centre (mm)")
+            ax.legend()
+            ax.grid(alpha=0.3)
+        axes[0].set_title("%s: centre displacement, full and reduced (%d modes)" %
+                          (case, sm["mode_count"]))
+        images.append(ctx.figure(fig, case + "_overlay.png"))
+
+    speeds = [impact_seconds(summary(ctx.full_runs[c])) / impact_seconds(summary(ctx.modal_runs[c]))
+              for c in CASES]
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ax.bar(CASES, speeds)
+    ax.axhline(ctx.limits["speed_up"], color="k", ls=":", label="threshold")
+    ax.set_ylabel("impact-phase wall time, full / modal")
+    ax.set_yscale("log")
+    ax.legend()
+    images.append(ctx.figure(fig, "speed_up.png"))
+
+    text = "\n".join(rows) + "\n\n" + "".join("![](%s)\n\n" % i for i in images)
+    text += full_plate_costs(ctx)
+    ctx.sections.append(("Full against reduced, the study's cases", text))
+
+
+def full_plate_costs(ctx):
+    rows = ["| case | DOFs | nnz(L) | FEM step (us) | DEM steps a FEM step | FEM steps | "
+            "factorise (s) | solves (s) | K du, M du (s) | plate (s) | impact phase (s) | "
+            "basis (s) | plate set-up (s) | settle (s) | wall (s) |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | "
+            "--- |"]
+    for case in CASES:
+        s = summary(ctx.full_runs[case])
+        f = s.get("full_plate", {})
+        p = s.get("phase_times_s", {})
+        rows.append("| %s | %d | %d | %.2f | %d | %d | %.2f | %.1f | %.1f | %.1f | %.1f | %.1f | "
+                    "%.1f | %.1f | %.1f |" % (
+                        case, f.get("dofs", 0), f.get("nnz_factor", 0),
+                        1e6 * f.get("fem_dt_s", 0.0), f.get("substeps", 0),
+                        f.get("fem_steps", 0), f.get("factorise_s", 0.0), f.get("solve_s", 0.0),
+                        f.get("matrix_vector_s", 0.0), s.get("plate_time_s", 0.0),
+                        p.get("impact", 0.0), p.get("basis", 0.0), p.get("plate_setup", 0.0),
+                        p.get("settle", 0.0), s["wall_time_s"]))
+    return ("Where the full runs' time goes (the DEM and the output are the impact phase less "
+            "the plate's share):\n\n" + "\n".join(rows) + "\n\n")
+
+
+def study_mode_count(ctx):
+    """fig8a_empty's reduced model with more and more modes against its full run."""
+    case = "fig8a_empty"
+    full = ctx.full_runs[case]
+    duration = ctx.mode["duration"][case]
+    window = min(ctx.mode["window"], duration)
+    reference = summary(full)
+    config = ctx.config_with_rayleigh(case, reference["rayleigh_alpha"], reference["rayleigh_beta"])
+    counts, errors, peaks, walls = [], [], [], []
+    for n in ctx.mode["mode_counts"]:
+        modal = ctx.run(case, "modal", "%s-modal-%d" % (case, n), duration,
+                        extra=["modes.count=%d" % n], config=config)
+        c = ctx.compare(modal, full, window)
+        counts.append(n)
+        errors.append(c["nrmse"])
+        peaks.append(c["peak_rel_diff"])
+        walls.append(impact_seconds(summary(modal)))
+    rows = ["| modes | NRMSE w | first peak | impact phase (s) |", "| --- | --- | --- | --- |"]
+    rows += ["| %d | %s | %s | %.2f |" % (n, pct(e), pct(p), w)
+             for n, e, p, w in zip(counts, errors, peaks, walls)]
+    # "The error falls as modes are added": over the whole range, and never rising by more
+    # than a tenth from one count to the next (the fitted metrics carry a little noise).
+    falls = errors[-1] < errors[0] and all(b <= 1.1 * a for a, b in zip(errors, errors[1:]))
+    ctx.checks.append(("%s error falls with the mode count %s" % (case, counts),
+                       errors[-1], errors[0], False, falls))
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.loglog(counts, [100 * e for e in errors], "o-", label="NRMSE of w")
+    ax.loglog(counts, [100 * abs(p) for p in peaks], "s--", label="|first-peak difference|")
+    ax.set_xlabel("modes")
+    ax.set_ylabel("error against the full model (%)")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend()
+    ax.set_title("%s over %g s" % (case, window))
+    image = ctx.figure(fig, "error_vs_modes.png")
+    ctx.sections.append(("Mode count (%s)" % case,
+                         "\n".join(rows) + "\n\n![](%s)\n" % image))
+
+
+def study_fem_step(ctx):
+    """The full model with its FEM step halved, against the default step."""
+    case = "fig8a_empty"
+    full = ctx.full_runs[case]
+    s = summary(full)
+    fem_dt = s["full_plate"]["fem_dt_s"]
+    duration = min(ctx.mode["halving_duration"], ctx.mode["duration"][case])
+    half = ctx.run(case, "full", "%s-full-half-step" % case, duration,
+                   extra=["time.full_dt=%.17g" % (fem_dt / 2)])
+    c = ctx.compare(half, full, duration)
+    sh = summary(half)
+    ctx.check("%s: halving the FEM step (NRMSE)" % case, c["nrmse"], ctx.limits["halving_nrmse"])
+    text = ("FEM step %.3f us (%d DEM steps) against %.3f us (%d), over %g s: NRMSE %s, first "
+            "peak %s.\n" % (1e6 * fem_dt, s["full_plate"]["substeps"],
+                            1e6 * sh["full_plate"]["fem_dt_s"], sh["full_plate"]["substeps"],
+                            duration, pct(c["nrmse"]), pct(c["peak_rel_diff"])))
+    ctx.sections.append(("Sub-cycling: the FEM step halved (%s)" % case, text))
+
+
+STUDIES = [study_cases, study_mode_count, study_fem_step]
+
+
+def write_report(ctx, elapsed):
+    lines = ["# Validation: reduced (modal) against full TET10 plate", "",
+             "%s run of `validation/validate.py` (%s), %.0f s. Reduced runs are judged against "
+             "the full run of the same case and DEM step (`pdamp compare MODAL FULL`)." % (
+                 "Short (coarse mesh, short window)" if ctx.short else "Full-length",
+                 " ".join("--set " + o for o in ctx.mode["overrides"]) or "configs as shipped",
+                 elapsed), "",
+             "## Thresholds", "", "| check | value | limit | result |", "| --- | --- | --- | --- |"]
+    for name, value, limit, at_least, passed in ctx.checks:
+        shown = "n/a" if value is None or not math.isfinite(value) else "%.4g" % value
+        lines.append("| %s | %s | %s %.4g | %s |" % (name, shown, ">=" if at_least else "<",
+                                                     limit, "pass" if passed else "**FAIL**"))
+    for title, text in ctx.sections:
+        lines += ["", "## " + title, "", text]
+    report = ctx.out / "report.md"
+    tmp = report.with_suffix(".md.tmp")
+    tmp.write_text("\n".join(lines) + "\n")
+    tmp.replace(report)
+    return report
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--pdamp", required=True)
+    parser.add_argument("--configs", required=True)
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--short", action="store_true", help="coarse mesh, short window")
+    parser.add_argument("--reuse", action="store_true",
+                        help="reuse the runs already in OUT/runs (to redraw the report)")
+    args = parser.parse_args()
+    if not pathlib.Path(args.pdamp).is_file():
+        print("validate: no pdamp at %s" % args.pdamp, file=sys.stderr)
+        return 2
+    ctx = Context(args)
+    started = time.time()
+    try:
+        for study in STUDIES:
+            study(ctx)
+    except RuntimeError as error:
+        print("validate: %s" % error, file=sys.stderr)
+        return 1
+    report = write_report(ctx, time.time() - started)
+    failed = [c for c in ctx.checks if not c[4]]
+    for name, value, limit, at_least, passed in ctx.checks:
+        print("%-4s %s: %s (limit %s %g)" % ("ok" if passed else "FAIL", name,
+                                              "n/a" if value is None else "%.4g" % value,
+                                              ">=" if at_least else "<", limit))
+    print("wrote %s" % report)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

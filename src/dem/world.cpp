@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "pdamp/core/error.hpp"
@@ -75,6 +76,59 @@ PDAMP_VECTOR_CLONES void pair_normals(ContactBatch& batch, const Real* reach) {
         batch.normal_z[b] = batch.normal_z[b] * inverse;
         batch.overlap[b] = reach[b] - dist;
     }
+}
+
+// The integrator's loops over the particles' x, y, z as flat arrays (Vec3 is three packed
+// doubles), which vectorise; the operations are those of the Vec3 form in the same order.
+
+/// v += dt/2 F/m, the predicted velocity u = v + dt/2 F/m, x += dt v (and the same for the
+/// spin), then the force and torque reset to gravity and zero for the next evaluation.
+PDAMP_VECTOR_CLONES void kick_and_drift(std::size_t n, Real dt, const Vec3& gravity,
+                                        Real* __restrict x, Real* __restrict v, Real* __restrict w,
+                                        Real* __restrict f, Real* __restrict t,
+                                        const Real* __restrict inv_m, const Real* __restrict inv_i,
+                                        const Real* __restrict mass, Real* __restrict pv,
+                                        Real* __restrict pw) {
+    const Real half = 0.5 * dt;
+    const Real g[3] = {gravity.x(), gravity.y(), gravity.z()};
+    for (std::size_t k = 0; k < n; ++k) {
+        const Real a = half * inv_m[k];
+        const Real b = half * inv_i[k];
+        for (std::size_t c = 0; c < 3; ++c) {
+            const std::size_t e = 3 * k + c;
+            const Real dv = a * f[e];
+            const Real dw = b * t[e];
+            v[e] += dv;
+            w[e] += dw;
+            pv[e] = v[e] + dv;
+            pw[e] = w[e] + dw;
+            x[e] += dt * v[e];
+            f[e] = mass[k] * g[c];
+            t[e] = 0.0;
+        }
+    }
+}
+
+/// v += dt/2 F/m and the same for the spin; false if a position or velocity is not finite.
+PDAMP_VECTOR_CLONES bool kick(std::size_t n, Real dt, const Real* __restrict x, Real* __restrict v,
+                              Real* __restrict w, const Real* __restrict f,
+                              const Real* __restrict t, const Real* __restrict inv_m,
+                              const Real* __restrict inv_i) {
+    const Real half = 0.5 * dt;
+    const Real largest = std::numeric_limits<Real>::max();
+    int finite = 1;
+    for (std::size_t k = 0; k < n; ++k) {
+        const Real a = half * inv_m[k];
+        const Real b = half * inv_i[k];
+        for (std::size_t c = 0; c < 3; ++c) {
+            const std::size_t e = 3 * k + c;
+            v[e] += a * f[e];
+            w[e] += b * t[e];
+            // false for NaN as for infinity
+            finite &= (std::abs(x[e]) <= largest) & (std::abs(v[e]) <= largest);
+        }
+    }
+    return finite != 0;
 }
 
 /// What a contact's springs hold after its last step.
@@ -562,14 +616,16 @@ void DemWorld::impactor_force(Real dt) {
     m_flows.plate_work += c.force.dot(m_plate_velocity) * dt;
 }
 
-void DemWorld::compute_forces(Real dt) {
+void DemWorld::compute_forces(Real dt, bool reset) {
     sync_sizes();
     update_neighbours();
-    const Index n = m_particles.size();
-    const Vec3 g = m_options.gravity;
-    for (Index k = 0; k < n; ++k) {
-        m_particles.force[k] = m_particles.mass[k] * g;
-        m_particles.torque[k] = Vec3::Zero();
+    if (reset) {
+        const Index n = m_particles.size();
+        const Vec3 g = m_options.gravity;
+        for (Index k = 0; k < n; ++k) {
+            m_particles.force[k] = m_particles.mass[k] * g;
+            m_particles.torque[k] = Vec3::Zero();
+        }
     }
     pair_forces(dt);
     wall_forces(dt);
@@ -603,34 +659,24 @@ void DemWorld::step(Real dt) {
     Vec3* x = m_particles.position.data();
     Vec3* v = m_particles.velocity.data();
     Vec3* w = m_particles.angular_velocity.data();
-    const Vec3* f = m_particles.force.data();
-    const Vec3* t = m_particles.torque.data();
+    Vec3* f = m_particles.force.data();
+    Vec3* t = m_particles.torque.data();
     const Real* inv_m = m_particles.inv_mass.data();
     const Real* inv_i = m_particles.inv_inertia.data();
     Vec3* pv = m_predicted_velocity.data();
     Vec3* pw = m_predicted_spin.data();
-    for (Index k = 0; k < n; ++k) {
-        const Vec3 dv = (half * inv_m[k]) * f[k];
-        const Vec3 dw = (half * inv_i[k]) * t[k];
-        v[k] += dv;
-        w[k] += dw;
-        pv[k] = v[k] + dv;
-        pw[k] = w[k] + dw;
-        x[k] += dt * v[k];
-    }
+    kick_and_drift(static_cast<std::size_t>(n), dt, m_options.gravity, x->data(), v->data(),
+                   w->data(), f->data(), t->data(), inv_m, inv_i, m_particles.mass.data(),
+                   pv->data(), pw->data());
     if (m_impactor) {
         Impactor& imp = *m_impactor;
         imp.velocity += (half / imp.mass) * imp.force;
         imp.angular_velocity += (half / imp.inertia) * imp.torque;
         imp.position += dt * imp.velocity;
     }
-    compute_forces(dt);
-    Real check = 0.0;  // NaN or infinity anywhere makes the sum non-finite
-    for (Index k = 0; k < n; ++k) {
-        v[k] += (half * inv_m[k]) * f[k];
-        w[k] += (half * inv_i[k]) * t[k];
-        check += x[k].sum() + v[k].sum();
-    }
+    compute_forces(dt, false);
+    const bool finite = kick(static_cast<std::size_t>(n), dt, x->data(), v->data(), w->data(),
+                             f->data(), t->data(), inv_m, inv_i);
     if (m_impactor) {
         Impactor& imp = *m_impactor;
         imp.velocity += (half / imp.mass) * imp.force;
@@ -640,7 +686,7 @@ void DemWorld::step(Real dt) {
     m_previous_plate_velocity = m_plate_velocity;
     m_time += dt;
     ++m_steps;
-    if (!std::isfinite(check)) {
+    if (!finite) {
         for (Index k = 0; k < n; ++k) {
             if (!std::isfinite(x[k].sum() + v[k].sum())) {
                 throw RunError("DEM: particle " + std::to_string(k) +

@@ -161,7 +161,9 @@ class DemWorld {
     void rebuild_parameters();
     void sync_sizes();
     void update_neighbours();
-    void compute_forces(Real dt);
+    /// reset = false: the forces and torques already hold gravity and zero (step() resets them
+    /// in its first kick).
+    void compute_forces(Real dt, bool reset = true);
     void pair_forces(Real dt);
     void wall_forces(Real dt);
     void impactor_force(Real dt);

@@ -28,6 +28,7 @@ import json
 import math
 import os
 import pathlib
+import resource
 import subprocess
 import sys
 import time
@@ -130,11 +131,18 @@ class Context:
         for override in list(self.mode["overrides"]) + list(extra):
             command += ["--set", override]
         started = time.time()
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         result = subprocess.run(command, env=self.env, capture_output=True, text=True)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
         if result.returncode != 0:
             raise RuntimeError("%s failed (exit %d):\n%s" %
                                (" ".join(command), result.returncode, result.stderr))
-        print("ran %-28s %7.1f s" % (name, time.time() - started), flush=True)
+        # CPU seconds beside the wall time: on a shared machine the wall time measures the
+        # neighbours as much as pdamp.
+        cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+        (folder / "cpu.json").write_text(json.dumps({"cpu_s": cpu}) + "\n")
+        print("ran %-28s %7.1f s wall, %7.1f s CPU" % (name, time.time() - started, cpu),
+              flush=True)
         return folder
 
     def compare(self, judged, reference, window):
@@ -179,6 +187,15 @@ def impact_seconds(s):
     return s.get("phase_times_s", {}).get("impact", float("nan"))
 
 
+def cpu_seconds(folder):
+    """The run's CPU seconds (cpu.json beside its results), NaN when not measured."""
+    try:
+        with open(folder / "cpu.json") as handle:
+            return float(json.load(handle)["cpu_s"])
+    except (OSError, ValueError, KeyError):
+        return float("nan")
+
+
 def pct(value):
     return "n/a" if value is None or not math.isfinite(value) else "%+.3f %%" % (100 * value)
 
@@ -186,8 +203,9 @@ def pct(value):
 def study_cases(ctx):
     """The study's cases with both models, same DEM step; reduced judged against full."""
     rows = ["| case | modes | NRMSE w | NRMSE envelope | first peak | zeta_eq | frequency | "
-            "wall full / modal | impact phase full / modal | full wall (s) |",
-            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+            "wall full / modal | impact phase full / modal | CPU full / modal | full wall (s) | "
+            "full CPU (s) |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     images = []
     for case in CASES:
         duration = ctx.mode["duration"][case]
@@ -200,10 +218,12 @@ def study_cases(ctx):
         if sm["dt_s"] != sf["dt_s"]:
             raise RuntimeError("%s: the models ran different DEM steps" % case)
         speed_up = impact_seconds(sf) / impact_seconds(sm)
-        rows.append("| %s | %d | %s | %s | %s | %s | %s | %.1f | %.1f | %.0f |" % (
+        cpu_ratio = cpu_seconds(full) / cpu_seconds(modal)
+        rows.append("| %s | %d | %s | %s | %s | %s | %s | %.1f | %.1f | %.1f | %.0f | %.0f |" % (
             case, sm["mode_count"], pct(c["nrmse"]), pct(c["envelope_nrmse"]),
             pct(c["peak_rel_diff"]), pct(c["zeta_rel_diff"]), pct(c["frequency_rel_diff"]),
-            c["wall_time_ratio"] or float("nan"), speed_up, sf["wall_time_s"]))
+            c["wall_time_ratio"] or float("nan"), speed_up, cpu_ratio, sf["wall_time_s"],
+            cpu_seconds(full)))
         if case == "fig8a_empty":
             ctx.check("%s NRMSE over %g s" % (case, window), c["nrmse"], ctx.limits["empty_nrmse"])
             ctx.check("%s first peak" % case, c["peak_rel_diff"], ctx.limits["empty_peak"])
@@ -242,7 +262,12 @@ def study_cases(ctx):
     ax.legend()
     images.append(ctx.figure(fig, "speed_up.png"))
 
-    text = "\n".join(rows) + "\n\n" + "".join("![](%s)\n\n" % i for i in images)
+    text = "\n".join(rows) + "\n\n"
+    text += ("The speed-up checked is the impact phase's wall time, full over modal, in one run "
+             "each with the same DEM step (the phases before it, basis and settling, are shared "
+             "or cached). CPU seconds are of the whole run (the modal run's include its basis "
+             "when not cached).\n\n")
+    text += "".join("![](%s)\n\n" % i for i in images)
     text += full_plate_costs(ctx)
     ctx.sections.append(("Full against reduced, the study's cases", text))
 

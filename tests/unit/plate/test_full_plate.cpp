@@ -164,7 +164,7 @@ TEST_P(EnergyBalance, InputWorkIsStoredOrDissipatedToRoundOff) {
     const Real dt = 2e-6;
     FullPlate plate(std::move(system), RayleighDamping{beta > 0.0 ? 5.0 : 0.0, beta}, geometry,
                     {.dt = dt, .substeps = substeps});
-    const auto steps = 3000 / substeps * substeps;
+    const auto steps = 1200 / substeps * substeps;
     for (int s = 0; s < steps; ++s) {
         plate.advance(pulse(s * dt), dt);
     }

@@ -42,17 +42,17 @@ void say(const SweepRunOptions& options, const std::string& line) {
 }
 
 /// Loads or computes the basis of every distinct plate and container once, in the calling
-/// thread, and finds which cases share a settled bed.
-std::map<int, CasePlan> prepare(const std::vector<SweepCase>& cases, const std::vector<int>& runs,
-                                const SweepRunOptions& options) {
-    std::map<int, CasePlan> plans;
+/// thread, and finds which cases share a settled bed. One plan a case, by index.
+std::vector<CasePlan> prepare(const std::vector<SweepCase>& cases, const std::vector<int>& runs,
+                              const SweepRunOptions& options) {
+    std::vector<CasePlan> plans(cases.size());
     std::map<std::uint64_t, std::vector<int>> by_basis;
     for (const int i : runs) {
         try {
             by_basis[fnv1a64(basis_hash_key(cases[static_cast<std::size_t>(i)].config, {}))]
                 .push_back(i);
         } catch (const std::exception& error) {
-            plans[i].error = error.what();
+            plans[static_cast<std::size_t>(i)].error = error.what();
         }
     }
     std::map<std::uint64_t, int> bed_settler;
@@ -67,13 +67,14 @@ std::map<int, CasePlan> prepare(const std::vector<SweepCase>& cases, const std::
             m1_kg = load_or_compute_basis(first).basis.m1_kg;
         } catch (const std::exception& error) {
             for (const int i : members) {
-                plans[i].error = std::string("offline stage: ") + error.what();
+                plans[static_cast<std::size_t>(i)].error =
+                    std::string("offline stage: ") + error.what();
             }
             continue;
         }
         for (const int i : members) {
             const CaseConfig& config = cases[static_cast<std::size_t>(i)].config;
-            CasePlan& plan = plans[i];
+            CasePlan& plan = plans[static_cast<std::size_t>(i)];
             try {
                 const int count = particle_load(config.particles, config.materials, m1_kg).count;
                 if (count > 0 && config.container) {
@@ -85,7 +86,7 @@ std::map<int, CasePlan> prepare(const std::vector<SweepCase>& cases, const std::
         }
     }
     for (const int i : runs) {
-        CasePlan& plan = plans[i];
+        CasePlan& plan = plans[static_cast<std::size_t>(i)];
         if (!plan.bed || fs::exists(settled_bed_cache_path(*plan.bed))) {
             continue;
         }
@@ -138,7 +139,7 @@ SweepOutcome run_sweep(const SweepConfig& sweep, const std::vector<SweepCase>& c
             runs.push_back(i);
         }
     }
-    std::map<int, CasePlan> plans = prepare(cases, runs, options);
+    std::vector<CasePlan> plans = prepare(cases, runs, options);
 
     std::mutex mutex;
     std::condition_variable changed;
@@ -182,7 +183,7 @@ SweepOutcome run_sweep(const SweepConfig& sweep, const std::vector<SweepCase>& c
     const auto run_one = [&](int i) {
         const SweepCase& c = cases[static_cast<std::size_t>(i)];
         const fs::path folder = case_folder(sweep_dir, i);
-        const CasePlan& plan = plans[i];
+        const CasePlan& plan = plans[static_cast<std::size_t>(i)];
         try {
             clear_case_results(folder);
             if (!plan.error.empty()) {
@@ -209,7 +210,7 @@ SweepOutcome run_sweep(const SweepConfig& sweep, const std::vector<SweepCase>& c
         std::unique_lock<std::mutex> lock(mutex);
         while (!stopping()) {
             const auto next = std::find_if(pending.begin(), pending.end(), [&](int i) {
-                const int settler = plans[i].waits_for;
+                const int settler = plans[static_cast<std::size_t>(i)].waits_for;
                 return settler == no_case || finished[static_cast<std::size_t>(settler)];
             });
             if (next == pending.end()) {
@@ -238,12 +239,12 @@ SweepOutcome run_sweep(const SweepConfig& sweep, const std::vector<SweepCase>& c
             }
             // A case that ended before leaving its bed: the next case waiting for that bed
             // settles it, the others wait for that one.
-            if (const CasePlan& plan = plans[i];
+            if (const CasePlan& plan = plans[static_cast<std::size_t>(i)];
                 plan.bed && !fs::exists(settled_bed_cache_path(*plan.bed))) {
                 int successor = no_case;
                 for (const int p : pending) {
-                    if (plans[p].waits_for == i) {
-                        plans[p].waits_for = successor;
+                    if (plans[static_cast<std::size_t>(p)].waits_for == i) {
+                        plans[static_cast<std::size_t>(p)].waits_for = successor;
                         successor = successor == no_case ? p : successor;
                     }
                 }

@@ -3,6 +3,7 @@
 // the folders equal to the one written as the cases finished, a failing case kept as a row,
 // the basis and the settled bed computed once each.
 
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -139,6 +140,26 @@ TEST_F(SweepRun, ResumeSkipsTheCompletedCasesAndRunsTheRest) {
     const SweepOutcome again = run("out", 2, true);
     EXPECT_EQ(again.skipped, 2);
     EXPECT_EQ(again.run, 0);
+}
+
+TEST_F(SweepRun, AStoppedSweepKeepsItsRowsAndResumeFinishesIt) {
+    make("seeds = [1, 2, 3]\n");
+    std::atomic<bool> stop{false};
+    SweepRunOptions options;
+    options.jobs = 1;
+    options.stop_requested = &stop;
+    options.progress = [&stop](const SweepProgress& p) { stop = stop || p.done == 1; };
+    const SweepOutcome stopped = run_sweep(m_sweep, m_cases, m_folder / "out", options);
+    EXPECT_EQ(stopped.completed, 1);
+    EXPECT_EQ(stopped.not_started, 2);
+    const std::string csv = read_text(m_folder / "out" / "sweep.csv");
+    EXPECT_NE(csv.find(",completed,0,\n"), std::string::npos) << csv;
+    EXPECT_EQ(csv.find(",1,\n"), std::string::npos) << csv;
+
+    const SweepOutcome resumed = run("out", 2, true);
+    EXPECT_EQ(resumed.skipped, 1);
+    EXPECT_EQ(resumed.completed, 2);
+    EXPECT_EQ(rebuild_sweep_csv(m_sweep, m_cases, m_folder / "out"), 3);
 }
 
 TEST_F(SweepRun, TheCsvRebuiltFromTheFoldersIsTheOneWrittenAsCasesFinished) {

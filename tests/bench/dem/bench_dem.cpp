@@ -7,8 +7,9 @@
 //     bench_dem --benchmark_counters_tabular=true
 //
 // Counters: particle_steps/s (the target figure), contacts/particle (particle-particle
-// contacts counted at both ends, plus wall contacts, per particle), rebuilds (neighbour-list
-// builds during the timed steps).
+// contacts counted at both ends, plus wall contacts, per particle), wall_contacts/particle,
+// pairs/particle (listed neighbour pairs), kinetic_ratio (the bed is at rest), rebuilds
+// (neighbour-list builds during the timed steps).
 
 #include <cmath>
 #include <map>
@@ -83,6 +84,7 @@ void BM_SettledBed(benchmark::State& state) {
     state.counters["contacts/particle"] = (2.0 * static_cast<Real>(world.pair_contacts()) +
                                            static_cast<Real>(world.wall_contacts_now())) /
                                           n;
+    state.counters["wall_contacts/particle"] = static_cast<Real>(world.wall_contacts_now()) / n;
     state.counters["pairs/particle"] = static_cast<Real>(world.neighbours().pairs().size()) / n;
     state.counters["kinetic_ratio"] = kinetic_ratio(world);
     state.counters["rebuilds"] = static_cast<Real>(world.neighbours().builds() - builds_before);

@@ -20,14 +20,23 @@ void print_summary(const OfflineResult& offline, const CaseConfig& config,
                    const ModesFiles& files) {
     const ModalBasis& basis = offline.basis;
     fmt::print("{:>4}  {:>10}  {:>12}\n", "mode", "f (Hz)", "rel. resid.");
-    const Index shown = std::min<Index>(basis.mode_count(), 12);
+    const Index shown = std::min<Index>(basis.eigenmode_count(), 12);
     for (Index i = 0; i < shown; ++i) {
         fmt::print("{:>4}  {:>10.3f}  {:>12.2e}\n", i + 1, basis.frequencies_hz(i),
                    offline.eigen.residuals(i));
     }
-    if (basis.mode_count() > shown) {
-        fmt::print("   ... {} modes up to {:.1f} Hz\n", basis.mode_count(),
-                   basis.frequencies_hz(basis.mode_count() - 1));
+    if (basis.eigenmode_count() > shown) {
+        fmt::print("   ... {} modes up to {:.1f} Hz\n", basis.eigenmode_count(),
+                   basis.frequencies_hz(basis.eigenmode_count() - 1));
+    }
+    if (basis.enrichment_count > 0) {
+        fmt::print(
+            "+ {} {} vectors, Ritz frequencies {:.4g} to {:.4g} Hz ({} of {} offered "
+            "already in the span)\n",
+            basis.enrichment_count, to_string(config.modes.enrichment),
+            basis.frequencies_hz(basis.eigenmode_count()),
+            basis.frequencies_hz(basis.mode_count() - 1), offline.enrichment.dropped,
+            offline.enrichment.candidates);
     }
     fmt::print("k1 = {:.5g} N/m ({} patch), m1 = k1 / (2 pi f1)^2 = {:.5g} kg\n", basis.k1_n_per_m,
                config.container ? "container" : "impact", basis.m1_kg);
@@ -43,9 +52,9 @@ void print_summary(const OfflineResult& offline, const CaseConfig& config,
     const OfflineTimings& t = offline.timings;
     fmt::print(
         "{} nodes, {} elements, {} DOFs; {:.2f} s (mesh {:.2f}, assembly {:.2f}, factorisation "
-        "{:.2f}, eigen-iterations {:.2f}, static {:.2f}, output {:.2f})\n",
+        "{:.2f}, eigen-iterations {:.2f}, static {:.2f}, enrichment {:.2f}, output {:.2f})\n",
         basis.nodes, basis.elements, basis.dofs, t.total_s + files.write_s, t.mesh_s, t.assembly_s,
-        t.factorise_s, t.iterate_s, t.static_s, files.write_s);
+        t.factorise_s, t.iterate_s, t.static_s, t.enrichment_s, files.write_s);
     fmt::print("wrote {}, {}, {}\n", files.json.string(), files.basis.string(), files.vtu.string());
 }
 

@@ -453,6 +453,17 @@ CaseConfig read_case(toml::table root, const fs::path& source,
     TableReader modes = reader_for("modes");
     config.modes.count = modes.integer("count", 1, 5000, 100);
     config.modes.shift = modes.optional_quantity("shift", Dimension::dimensionless, any_value());
+    config.modes.enrichment = modes.choice<ModeEnrichment>(
+        "enrichment",
+        {{"none", ModeEnrichment::none},
+         {"residual_flexibility", ModeEnrichment::residual_flexibility},
+         {"ritz", ModeEnrichment::ritz}},
+        ModeEnrichment::none);
+    if (config.modes.enrichment == ModeEnrichment::ritz) {
+        config.modes.ritz_blocks = modes.integer("ritz_blocks", 1, 20, 2);
+    } else if (modes.has("ritz_blocks")) {
+        modes.fail("ritz_blocks", "only used with enrichment = \"ritz\"");
+    }
     modes.finish();
 
     TableReader damping = reader_for("damping");

@@ -38,7 +38,21 @@ nlohmann::json modes_json(const OfflineResult& offline, const CaseConfig& config
     const ModalBasis& basis = offline.basis;
     const EigenResult& eigen = offline.eigen;
     nlohmann::json j;
-    j["frequencies_hz"] = to_json(basis.frequencies_hz);
+    // The eigenmodes' frequencies; the enrichment's Ritz values under their own key.
+    const Index eigenmodes = basis.eigenmode_count();
+    j["frequencies_hz"] = to_json(basis.frequencies_hz.head(eigenmodes));
+    j["basis_vectors"] = basis.mode_count();
+    j["enrichment"] = {
+        {"kind", to_string(config.modes.enrichment)},
+        {"ritz_blocks",
+         config.modes.enrichment == ModeEnrichment::none ? 0 : config.modes.ritz_blocks},
+        {"vectors", basis.enrichment_count},
+        {"offered", offline.enrichment.candidates},
+        {"dropped", offline.enrichment.dropped},
+        {"smallest_kept_fraction", offline.enrichment.smallest_kept_fraction},
+        {"ritz_frequencies_hz", to_json(basis.frequencies_hz.tail(basis.enrichment_count))},
+        {"time_s", offline.timings.enrichment_s},
+    };
     j["modal_mass_center_kg"] = basis.modal_mass_center_kg(0);
     j["k1_n_per_m"] = basis.k1_n_per_m;
     j["m1_kg"] = basis.m1_kg;
@@ -87,7 +101,8 @@ nlohmann::json modes_json(const OfflineResult& offline, const CaseConfig& config
     j["timings_s"] = {
         {"mesh", offline.timings.mesh_s},           {"assembly", offline.timings.assembly_s},
         {"factorise", offline.timings.factorise_s}, {"iterate", offline.timings.iterate_s},
-        {"static", offline.timings.static_s},       {"total", offline.timings.total_s},
+        {"static", offline.timings.static_s},       {"enrichment", offline.timings.enrichment_s},
+        {"total", offline.timings.total_s},
     };
     j["basis"] = {{"file", basis_file_name}, {"content_hash", hash_hex(basis.content_hash)}};
     j["config"] = config_json(config);

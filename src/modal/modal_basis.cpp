@@ -1,5 +1,6 @@
 #include "pdamp/modal/modal_basis.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -122,7 +123,8 @@ void write_basis_file(const std::filesystem::path& path, const ModalBasis& basis
     const Index n = basis.mode_count();
     if (basis.frequencies_hz.size() != n || basis.modal_mass_center_kg.size() != n ||
         (basis.container.size() > 0 && basis.container.cols() != n) || basis.impact.cols() != n ||
-        basis.sensor.cols() != n || (basis.full.size() > 0 && basis.full.cols() != n)) {
+        basis.sensor.cols() != n || (basis.full.size() > 0 && basis.full.cols() != n) ||
+        basis.enrichment_count < 0 || basis.enrichment_count >= std::max<Index>(n, 1)) {
         throw RunError("basis file: the blocks of the basis disagree on the mode count");
     }
     std::string out(magic, sizeof(magic));
@@ -142,6 +144,10 @@ void write_basis_file(const std::filesystem::path& path, const ModalBasis& basis
     blocks.emplace_back("frequencies_hz", &frequencies);
     blocks.emplace_back("modal_mass_center_kg", &modal_mass);
     blocks.emplace_back("scalars", &scalars);
+    const MatX enrichment = MatX::Constant(1, 1, static_cast<Real>(basis.enrichment_count));
+    if (basis.enrichment_count > 0) {
+        blocks.emplace_back("enrichment_count", &enrichment);
+    }
     const MatX container_reference = basis.container_reference;
     if (basis.container.size() > 0) {
         blocks.emplace_back("container", &basis.container);
@@ -258,6 +264,14 @@ BasisReadResult read_basis_file(const std::filesystem::path& path,
     }
     if (auto it = blocks.find("full"); it != blocks.end()) {
         basis.full = std::move(it->second);
+    }
+    if (auto it = blocks.find("enrichment_count"); it != blocks.end()) {
+        const Real count = it->second.size() == 1 ? it->second(0) : -1.0;
+        if (!(count >= 0.0 && count < static_cast<Real>(n))) {
+            return failure(BasisStatus::corrupt,
+                           "'" + path.string() + "' has an impossible enrichment count");
+        }
+        basis.enrichment_count = static_cast<Index>(count);
     }
     BasisReadResult result;
     result.status = BasisStatus::ok;

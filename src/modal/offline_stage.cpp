@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 
 #include "pdamp/core/constants.hpp"
@@ -114,6 +115,12 @@ std::string basis_hash_key(const CaseConfig& config, const OfflineOptions& optio
     }
     key << "modes.count=" << config.modes.count << "\n";
     key << "modes.shift=" << hex_real(config.modes.shift.value_or(default_modal_shift)) << "\n";
+    key << "modes.enrichment=" << to_string(config.modes.enrichment) << "\n";
+    if (config.modes.enrichment != ModeEnrichment::none) {
+        key << "modes.ritz_blocks=" << config.modes.ritz_blocks << "\n";
+        key << "enrichment.drop_tolerance=" << hex_real(EnrichmentOptions{}.drop_tolerance)
+            << "\nenrichment.continued=impact_z\n";
+    }
     const EigenOptions& e = options.eigen;
     key << "eigen.extra=" << e.extra << "\neigen.ncv_factor=" << hex_real(e.ncv_factor)
         << "\neigen.tolerance=" << hex_real(e.arpack_tolerance) << "\neigen.seed=" << e.seed
@@ -206,47 +213,101 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
                      " operator applications (" + std::to_string(result.eigen.operator_s) +
                      " s of solves), checks " + std::to_string(result.eigen.check_s) + " s");
 
-    // k1: a unit vertical force spread over the patch, its mean vertical deflection read back
-    // through the same operator (rigid-fit translation of the container patch, or the impact
-    // patch's mean), so it is the patch's stiffness, not a node's (DESIGN.md, "Known traps").
+    // The static responses to unit loads on the coupling patches, U = K^-1 T^T (the container
+    // patch's 6 rows, then the impact patch's 3), in one multi-right-hand-side solve on the
+    // shifted factorisation. k1: a unit vertical force spread over the patch, its mean
+    // vertical deflection read back through the same operator (rigid-fit translation of the
+    // container patch, or the impact patch's mean), so it is the patch's stiffness, not a
+    // node's (DESIGN.md, "Known traps"). The enrichment starts from all of U.
     start = Clock::now();
+    const Index container_rows = io.container ? 6 : 0;
+    MatX loads(result.dofs.free_dof_count(), container_rows + 3);
+    if (io.container) {
+        loads.leftCols(6) = MatX(io.container->operator_matrix.transpose());
+    }
+    loads.rightCols(3) = MatX(io.impact.operator_matrix.transpose());
+    std::optional<SparseCholesky> direct;
+    const StaticSolver solve_static = [&](const MatX& f) -> MatX {
+        if (!direct) {
+            try {
+                return op.solve_unshifted_many(f);
+            } catch (const RunError&) {
+                direct.emplace(eigen_options.ordering);
+                direct->compute(km.stiffness);
+            }
+        }
+        return direct->solve_many(f);
+    };
+    const bool enriched = config.modes.enrichment != ModeEnrichment::none;
+    // Without enrichment only k1's column is needed.
+    const Index k1_column = 2;
+    const MatX statics = enriched ? solve_static(loads) : solve_static(loads.col(k1_column));
     const SpMat& load_patch =
         io.container ? io.container->operator_matrix : io.impact.operator_matrix;
-    VecX unit(load_patch.rows());
-    unit.setZero();
-    unit(2) = 1.0;
-    const VecX force = load_patch.transpose() * unit;
-    VecX u;
-    try {
-        u = op.solve_unshifted(force);
-    } catch (const RunError&) {
-        SparseCholesky direct(eigen_options.ordering);
-        direct.compute(km.stiffness);
-        u = direct.solve(force);
-    }
-    const Real deflection = (load_patch * u)(2);
+    const Real deflection = (load_patch * statics.col(enriched ? k1_column : 0))(2);
     if (!(deflection > 0.0)) {
         throw RunError("offline stage: the static deflection under the unit patch load is " +
                        std::to_string(deflection) + " m; K is not a stable plate");
     }
     result.timings.static_s = seconds_since(start);
 
+    if (enriched) {
+        start = Clock::now();
+        EnrichmentOptions enrichment_options;
+        enrichment_options.kind = config.modes.enrichment;
+        enrichment_options.blocks = config.modes.ritz_blocks;
+        // The Krylov sequence continues from the impact patch's normal load only: the ball's
+        // 0.3 ms contact is what needs the plate's dynamic response above the kept modes
+        // (bending waves under the patch, DESIGN.md "How many modes the impact needs"). The
+        // in-plane loads meet a stiffness about (L / h)^2 higher (lowest in-plane modes above
+        // 3 kHz), and the container's loads reach the plate through a rigid body tens of times
+        // heavier than a particle: their static vectors in the first block suffice. Measured
+        // on fig8a_empty with 30 vectors: continuing the four out-of-plane loads (container
+        // t_z, theta_x, theta_y, impact z) leaves fewer blocks for the impact and a first peak
+        // 7 to 13 % high, against 4 to 5 % continuing the impact's alone.
+        enrichment_options.continued_columns = {container_rows + 2};
+        // The first block is the static solve already made: hand it over instead of solving
+        // again.
+        bool first = true;
+        const StaticSolver reuse_first = [&](const MatX& f) -> MatX {
+            if (first) {
+                first = false;
+                return statics;
+            }
+            return solve_static(f);
+        };
+        result.enrichment = enrich_basis(km.stiffness, km.mass, result.eigen.modes, loads,
+                                         reuse_first, enrichment_options);
+        result.timings.enrichment_s = seconds_since(start);
+        say(options, "enrichment (" + std::string(to_string(config.modes.enrichment)) +
+                         "): " + std::to_string(result.enrichment.vectors.cols()) + " vectors of " +
+                         std::to_string(result.enrichment.candidates) + " offered (" +
+                         std::to_string(result.enrichment.dropped) + " already in the span), " +
+                         std::to_string(result.timings.enrichment_s) + " s");
+    }
+    const Index extra = result.enrichment.vectors.cols();
+    MatX vectors(result.eigen.modes.rows(), result.eigen.modes.cols() + extra);
+    vectors << result.eigen.modes, result.enrichment.vectors;
+    VecX omega2(vectors.cols());
+    omega2 << result.eigen.eigenvalues, result.enrichment.eigenvalues;
+
     ModalBasis& basis = result.basis;
-    basis.eigenvalues = result.eigen.eigenvalues;
-    basis.frequencies_hz = result.eigen.frequencies_hz();
+    basis.eigenvalues = omega2;
+    basis.frequencies_hz = omega2.cwiseSqrt() / (2.0 * pi);
+    basis.enrichment_count = extra;
     basis.shift = result.eigen.shift;
     basis.k1_n_per_m = 1.0 / deflection;
     const Real w1 = 2.0 * pi * basis.frequencies_hz(0);
     basis.m1_kg = basis.k1_n_per_m / (w1 * w1);
     if (io.container) {
-        basis.container = io.container->operator_matrix * result.eigen.modes;
+        basis.container = io.container->operator_matrix * vectors;
         basis.container_reference = io.container->reference_point;
     }
-    basis.impact = io.impact.operator_matrix * result.eigen.modes;
-    basis.sensor = io.sensor * result.eigen.modes;
+    basis.impact = io.impact.operator_matrix * vectors;
+    basis.sensor = io.sensor * vectors;
     basis.modal_mass_center_kg = basis.sensor.row(2).transpose().array().square().inverse();
     if (options.full_modes_in_basis) {
-        basis.full = result.eigen.modes;
+        basis.full = vectors;
     }
     Real volume = 0.0;
     for (Index e = 0; e < result.mesh.element_count(); ++e) {

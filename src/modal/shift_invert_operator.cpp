@@ -58,6 +58,30 @@ VecX ShiftInvertOperator::solve_unshifted(Eigen::Ref<const VecX> f, Real toleran
                    std::to_string(m_sigma) + " is too far below the lowest eigenvalue)");
 }
 
+MatX ShiftInvertOperator::solve_unshifted_many(Eigen::Ref<const MatX> f, Real tolerance,
+                                               int max_iterations) const {
+    if (f.rows() != rows()) {
+        throw RunError("static solve: loads of " + std::to_string(f.rows()) + " rows for " +
+                       std::to_string(rows()) + " DOFs");
+    }
+    MatX u = m_factor.solve_many(f);
+    if (m_sigma == 0.0 || f.cols() == 0) {
+        return u;
+    }
+    for (int iteration = 0; iteration < max_iterations; ++iteration) {
+        const MatX next = m_factor.solve_many(f - m_sigma * (m_mass * u));
+        const VecX change = (next - u).colwise().norm().transpose();
+        const VecX size = next.colwise().norm().transpose();
+        u = next;
+        if ((change.array() <= tolerance * size.array()).all()) {
+            return u;
+        }
+    }
+    throw RunError("static solve on the shifted factorisation did not converge in " +
+                   std::to_string(max_iterations) + " iterations (shift sigma = " +
+                   std::to_string(m_sigma) + " is too far below the lowest eigenvalue)");
+}
+
 void ShiftInvertOperator::apply_mass(const Real* x, Real* y) const {
     const Eigen::Map<const VecX> in(x, rows());
     Eigen::Map<VecX> out(y, rows());

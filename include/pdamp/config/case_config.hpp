@@ -19,6 +19,8 @@ namespace pdamp {
 enum class PlateModelKind { modal, full, rigid };
 enum class MeshSource { structured, gmsh };
 enum class ContainerShape { box, cylinder };
+/// What the reduced basis holds beyond its eigenmodes (modal/basis_enrichment.hpp).
+enum class ModeEnrichment { none, residual_flexibility, ritz };
 
 /// The rectangular plate, clamped on its four side faces. Coordinates: x, y in-plane from the
 /// plate centre, z through the thickness, the top face (struck by the impactor) at z = +h/2.
@@ -41,8 +43,12 @@ struct MeshConfig {
 };
 
 struct ModesConfig {
-    int count = 0;              ///< modes kept in the reduced basis
+    int count = 0;              ///< eigenmodes kept in the reduced basis
     std::optional<Real> shift;  ///< ARPACK shift sigma, rad^2/s^2; absent: automatic
+    /// Vectors appended to the eigenmodes: none; the static residual flexibility of the
+    /// coupling patches (one block K^-1 T^T); or `ritz_blocks` load-dependent Ritz blocks.
+    ModeEnrichment enrichment = ModeEnrichment::none;
+    int ritz_blocks = 1;  ///< blocks of the enrichment (1 for residual_flexibility)
 };
 
 /// Rayleigh damping C = alpha M + beta K, given directly or as target modal damping ratios

@@ -22,8 +22,9 @@
 // Blocks: "eigenvalues", "frequencies_hz", "modal_mass_center_kg" (n x 1), "scalars" (1 x 8:
 // k1, m1, plate mass, container mass, shift, nodes, free DOFs, elements), "container" (6 x n,
 // absent without a container), "container_reference" (3 x 1, with "container"), "impact"
-// (3 x n), "sensor" (3 x n), "full" (free DOFs x n, optional). Unknown blocks are skipped, so later
-// versions may add blocks.
+// (3 x n), "sensor" (3 x n), "full" (free DOFs x n, optional), "enrichment_count" (1 x 1,
+// absent when 0: the last columns that are enrichment vectors, not eigenmodes). Unknown blocks
+// are skipped, so later versions may add blocks.
 
 #include <cstdint>
 #include <filesystem>
@@ -41,7 +42,7 @@ struct ModalBasis {
     std::uint64_t content_hash = 0;
     std::string hash_key;  ///< what the hash is of (see basis_hash_key)
 
-    VecX eigenvalues;           ///< w^2, ascending, rad^2/s^2
+    VecX eigenvalues;           ///< w^2, ascending, rad^2/s^2 (Ritz values past the eigenmodes)
     VecX frequencies_hz;        ///< w / (2 pi)
     VecX modal_mass_center_kg;  ///< per mode: 1 / phi_c^2, phi mass-normalised, c the sensor
 
@@ -60,7 +61,15 @@ struct ModalBasis {
     MatX sensor;  ///< 3 x modes: displacement at the sensor point
     MatX full;    ///< free DOFs x modes, or empty
 
+    /// The last enrichment_count columns are vectors appended to the eigenmodes
+    /// (modal/basis_enrichment.hpp): Ritz vectors, with their Ritz values in eigenvalues,
+    /// M-orthonormal and K-orthogonal to the rest like the modes, so the online stage treats
+    /// every column alike.
+    Index enrichment_count = 0;
+
+    /// Basis vectors: eigenmodes and enrichment vectors.
     [[nodiscard]] Index mode_count() const { return eigenvalues.size(); }
+    [[nodiscard]] Index eigenmode_count() const { return mode_count() - enrichment_count; }
 };
 
 /// FNV-1a, 64 bit (Fowler, Noll, Vo): offset basis 14695981039346656037, prime 1099511628211.

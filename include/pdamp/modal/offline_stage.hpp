@@ -9,6 +9,9 @@
 //   m1 = k1 / (2 pi f1)^2, f1 of the plate with its empty container (the study's eq. (1))
 //   modal mass at the centre = 1 / phi_c^2 (mass-normalised mode, phi_c at the sensor)
 //   particles: N = round(lambda m1 / m_p), m_p = rho pi d^3 / 6, or the configured count
+//   enrichment (modes.enrichment): vectors appended after the modes.count eigenmodes, from
+//        the static responses K^-1 T^T to unit loads on the coupling patches (the same
+//        factorisation and solve as k1; basis_enrichment.hpp)
 //
 //     OfflineResult offline = compute_modes(load_case("configs/plate_bare.toml"));
 //     offline.basis.frequencies_hz(0);  // f1
@@ -27,15 +30,17 @@
 #include "pdamp/fem/dof_map.hpp"
 #include "pdamp/fem/tet10_element.hpp"
 #include "pdamp/mesh/tet10_mesh.hpp"
+#include "pdamp/modal/basis_enrichment.hpp"
 #include "pdamp/modal/eigensolver.hpp"
 #include "pdamp/modal/modal_basis.hpp"
 #include "pdamp/modal/plate_interface.hpp"
 
 namespace pdamp {
 
-/// Version of the algorithms a basis depends on (mesh split, elements, patches, solver);
-/// part of the content hash, raised when they change so old cache files are recomputed.
-inline constexpr int basis_algorithm_version = 2;
+/// Version of the algorithms a basis depends on (mesh split, elements, patches, solver,
+/// enrichment); part of the content hash, raised when they change so old cache files are
+/// recomputed. 3: the enrichment (modes.enrichment, modes.ritz_blocks) and its drop tolerance.
+inline constexpr int basis_algorithm_version = 3;
 
 /// The mesh's grading comes from the config (mesh.edge_grading, mesh.centre_grading; the
 /// convergence study behind the default mesh is in configs/plate_bare.toml).
@@ -68,10 +73,11 @@ struct ParticleLoad {
 /// Wall-clock seconds of each step.
 struct OfflineTimings {
     Real mesh_s = 0.0;
-    Real assembly_s = 0.0;   ///< K, M, interface operators, container mass
-    Real factorise_s = 0.0;  ///< ordering + numeric factorisation of K - sigma M
-    Real iterate_s = 0.0;    ///< ARPACK iterations, Ritz vectors, checks
-    Real static_s = 0.0;     ///< the k1 solve
+    Real assembly_s = 0.0;    ///< K, M, interface operators, container mass
+    Real factorise_s = 0.0;   ///< ordering + numeric factorisation of K - sigma M
+    Real iterate_s = 0.0;     ///< ARPACK iterations, Ritz vectors, checks
+    Real static_s = 0.0;      ///< the static solves: k1 and the enrichment's K^-1 T^T
+    Real enrichment_s = 0.0;  ///< the enrichment's orthogonalisation and Rayleigh-Ritz
     Real total_s = 0.0;
 };
 
@@ -79,7 +85,8 @@ struct OfflineResult {
     Tet10Mesh mesh;
     DofMap dofs;
     ElasticMaterial material;
-    EigenResult eigen;  ///< modes on the free DOFs
+    EigenResult eigen;      ///< modes on the free DOFs
+    Enrichment enrichment;  ///< the vectors appended to them (basis_enrichment.hpp)
     ModalBasis basis;
     ParticleLoad particles;
     OfflineTimings timings;

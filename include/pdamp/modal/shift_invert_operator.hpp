@@ -41,6 +41,10 @@ class ShiftInvertOperator {
     /// shift too far below w1^2: factorise K instead).
     [[nodiscard]] VecX solve_unshifted(Eigen::Ref<const VecX> f, Real tolerance = 1e-14,
                                        int max_iterations = 50) const;
+    /// As solve_unshifted for every column of f at once (CHOLMOD's multi-right-hand-side
+    /// solves); the tolerance holds for each column.
+    [[nodiscard]] MatX solve_unshifted_many(Eigen::Ref<const MatX> f, Real tolerance = 1e-14,
+                                            int max_iterations = 50) const;
 
     [[nodiscard]] const CholeskyStats& factor_stats() const { return m_factor.stats(); }
 

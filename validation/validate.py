@@ -232,8 +232,14 @@ def study_cases(ctx):
             ctx.check("%s envelope NRMSE" % case, c["envelope_nrmse"],
                       ctx.limits["particles_envelope"])
             ctx.check("%s zeta_eq" % case, c["zeta_rel_diff"], ctx.limits["particles_zeta"])
-        ctx.check("%s speed-up (impact phase)" % case, speed_up, ctx.limits["speed_up"],
-                  at_least=True)
+        # On a shared machine the wall time measures the neighbours as much as pdamp: the
+        # speed-up is checked on CPU seconds when they were measured.
+        if math.isfinite(cpu_ratio):
+            ctx.check("%s speed-up (CPU, whole run)" % case, cpu_ratio, ctx.limits["speed_up"],
+                      at_least=True)
+        else:
+            ctx.check("%s speed-up (impact phase wall)" % case, speed_up,
+                      ctx.limits["speed_up"], at_least=True)
 
         fig, axes = plt.subplots(2, 1, figsize=(8, 6))
         for folder, label, style in ((full, "full", "-"), (modal, "modal", "--")):
@@ -254,19 +260,23 @@ def study_cases(ctx):
 
     speeds = [impact_seconds(summary(ctx.full_runs[c])) / impact_seconds(summary(ctx.modal_runs[c]))
               for c in CASES]
+    cpus = [cpu_seconds(ctx.full_runs[c]) / cpu_seconds(ctx.modal_runs[c]) for c in CASES]
     fig, ax = plt.subplots(figsize=(6, 3.5))
-    ax.bar(CASES, speeds)
+    x = range(len(CASES))
+    ax.bar([i - 0.2 for i in x], speeds, 0.4, label="impact phase, wall")
+    ax.bar([i + 0.2 for i in x], cpus, 0.4, label="whole run, CPU")
+    ax.set_xticks(list(x), CASES)
     ax.axhline(ctx.limits["speed_up"], color="k", ls=":", label="threshold")
-    ax.set_ylabel("impact-phase wall time, full / modal")
+    ax.set_ylabel("full / modal")
     ax.set_yscale("log")
     ax.legend()
     images.append(ctx.figure(fig, "speed_up.png"))
 
     text = "\n".join(rows) + "\n\n"
-    text += ("The speed-up checked is the impact phase's wall time, full over modal, in one run "
-             "each with the same DEM step (the phases before it, basis and settling, are shared "
-             "or cached). CPU seconds are of the whole run (the modal run's include its basis "
-             "when not cached).\n\n")
+    text += ("Full over modal, one run each with the same DEM step: the impact phase's wall "
+             "time, and the whole run's CPU seconds (what the check uses when measured; the "
+             "modal run's include its basis when not cached, the full run's its assembly and "
+             "factorisation).\n\n")
     text += "".join("![](%s)\n\n" % i for i in images)
     text += full_plate_costs(ctx)
     ctx.sections.append(("Full against reduced, the study's cases", text))

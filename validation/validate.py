@@ -97,25 +97,27 @@ class Context:
     def config(self, case):
         return self.configs / (case + ".toml")
 
-    def config_with_rayleigh(self, case, alpha, beta):
-        """The case with its damping given as alpha, beta (what zeta and zeta_modes gave the
-        reference run), so bases of fewer modes than zeta_modes names take the same C."""
-        lines, in_damping = [], False
+    def plain_modes_config(self, case, alpha, beta):
+        """The case with a plain modal basis (no modes.enrichment) and its damping given as
+        alpha, beta (what zeta and zeta_modes gave the reference run), so bases of fewer modes
+        than zeta_modes names take the same C."""
+        dropped = {"[damping]": ("zeta", "zeta_modes", "alpha", "beta"),
+                   "[modes]": ("enrichment", "ritz_blocks")}
+        lines, table = [], ""
         for line in self.config(case).read_text().splitlines():
             stripped = line.strip()
             if stripped.startswith("["):
-                in_damping = stripped == "[damping]"
+                table = stripped
                 lines.append(line)
-                if in_damping:
+                if table == "[damping]":
                     lines += ["alpha = %.17g" % alpha, "beta = %.17g" % beta]
                 continue
-            if in_damping and stripped.split("=")[0].strip() in ("zeta", "zeta_modes", "alpha",
-                                                                  "beta"):
+            if stripped.split("=")[0].strip() in dropped.get(table, ()):
                 continue
             lines.append(line)
         first_table = next(i for i, l in enumerate(lines) if l.strip().startswith("["))
         lines.insert(first_table, 'materials_file = "%s"' % (self.configs / "materials.toml"))
-        path = self.out / "runs" / ("%s-rayleigh.toml" % case)
+        path = self.out / "runs" / ("%s-plain-modes.toml" % case)
         path.write_text("\n".join(lines) + "\n")
         return path
 
@@ -305,16 +307,16 @@ def full_plate_costs(ctx):
 
 
 def study_mode_count(ctx):
-    """fig8a_empty's reduced model with more and more modes against its full run."""
+    """fig8a_empty's reduced model with more and more plain modes against its full run."""
     case = "fig8a_empty"
     full = ctx.full_runs[case]
     duration = ctx.mode["duration"][case]
     window = min(ctx.mode["window"], duration)
     reference = summary(full)
-    config = ctx.config_with_rayleigh(case, reference["rayleigh_alpha"], reference["rayleigh_beta"])
+    config = ctx.plain_modes_config(case, reference["rayleigh_alpha"], reference["rayleigh_beta"])
     counts, errors, peaks, walls = [], [], [], []
     for n in ctx.mode["mode_counts"]:
-        modal = ctx.run(case, "modal", "%s-modal-%d" % (case, n), duration,
+        modal = ctx.run(case, "modal", "%s-plain-%d" % (case, n), duration,
                         extra=["modes.count=%d" % n], config=config)
         c = ctx.compare(modal, full, window)
         counts.append(n)
@@ -339,7 +341,7 @@ def study_mode_count(ctx):
     ax.legend()
     ax.set_title("%s over %g s" % (case, window))
     image = ctx.figure(fig, "error_vs_modes.png")
-    ctx.sections.append(("Mode count (%s)" % case,
+    ctx.sections.append(("Plain mode count (%s, no enrichment)" % case,
                          "\n".join(rows) + "\n\n![](%s)\n" % image))
 
 

@@ -1,6 +1,5 @@
 #pragma once
-// Writes a resolved config as TOML text with the shortest decimal form of each number that
-// reads back to the same double ("0.4", not toml++'s round-trip "0.40000000000000002").
+// Writes a resolved config as TOML text, each value as config/toml_value.hpp writes it.
 
 #include <string>
 

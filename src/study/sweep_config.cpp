@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include "pdamp/config/load.hpp"
+#include "pdamp/config/toml_value.hpp"
 
 namespace pdamp {
 namespace {
@@ -17,65 +18,6 @@ SourceLocation location_of(const toml::node& node, const fs::path& file) {
     const toml::source_region& region = node.source();
     return {file.string(), static_cast<int>(region.begin.line),
             static_cast<int>(region.begin.column)};
-}
-
-std::string toml_string(const std::string& value) {
-    std::string quoted = "\"";
-    for (const char c : value) {
-        switch (c) {
-            case '"':
-                quoted += "\\\"";
-                break;
-            case '\\':
-                quoted += "\\\\";
-                break;
-            case '\n':
-                quoted += "\\n";
-                break;
-            case '\t':
-                quoted += "\\t";
-                break;
-            default:
-                if (static_cast<unsigned char>(c) < 0x20) {
-                    quoted += fmt::format("\\u{:04x}", static_cast<unsigned>(c));
-                } else {
-                    quoted += c;
-                }
-        }
-    }
-    return quoted + "\"";
-}
-
-/// The node as TOML text that reads back to the same value: reals in their shortest exact form.
-std::optional<std::string> toml_text(const toml::node& node) {
-    if (const auto* s = node.as_string()) {
-        return toml_string(s->get());
-    }
-    if (const auto* i = node.as_integer()) {
-        return std::to_string(i->get());
-    }
-    if (const auto* r = node.as_floating_point()) {
-        std::string text = fmt::format("{}", r->get());
-        if (text.find_first_of(".eEni") == std::string::npos) {
-            text += ".0";  // "1" would read back as an integer
-        }
-        return text;
-    }
-    if (const auto* b = node.as_boolean()) {
-        return b->get() ? std::string("true") : std::string("false");
-    }
-    if (const auto* a = node.as_array()) {
-        std::string text = "[";
-        for (std::size_t k = 0; k < a->size(); ++k) {
-            const std::optional<std::string> element = toml_text(*a->get(k));
-            if (!element) {
-                return std::nullopt;
-            }
-            text += (k > 0 ? ", " : "") + *element;
-        }
-        return text + "]";
-    }
-    return std::nullopt;
 }
 
 /// Reads the lists of [vary], a dotted key written as nested tables or as one quoted key.
@@ -100,7 +42,7 @@ void read_axes(const toml::table& table, const std::string& prefix, const fs::pa
         }
         SweepAxis axis{key, {}, where};
         for (const toml::node& element : *list) {
-            const std::optional<std::string> text = toml_text(element);
+            const std::optional<std::string> text = toml_value_text(element);
             if (!text) {
                 throw InputError(location_of(element, file), "vary." + key,
                                  "a value must be a number, a string, a boolean or a list of them");

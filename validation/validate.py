@@ -111,6 +111,8 @@ class Context:
                 lines.append(line)
                 if table == "[damping]":
                     lines += ["alpha = %.17g" % alpha, "beta = %.17g" % beta]
+                if table == "[modes]":
+                    lines.append('enrichment = "none"')
                 continue
             if stripped.split("=")[0].strip() in dropped.get(table, ()):
                 continue

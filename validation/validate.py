@@ -53,7 +53,7 @@ SHORT = {
         "particles_peak": 0.15,
         "particles_envelope": 0.25,
         "particles_zeta": None,  # no decay to fit in 20 ms
-        "speed_up": 1.0,
+        "speed_up": None,  # a 3k-DOF plate costs about what the DEM does: nothing to promise
         "halving_nrmse": 0.015,
     },
 }

@@ -50,6 +50,8 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
     j["rayleigh_alpha"] = result.rayleigh_alpha;
     j["rayleigh_beta"] = result.rayleigh_beta;
     j["dt_s"] = result.dt_s;
+    j["plate_substeps"] = result.plate_substeps;
+    j["plate_dt_s"] = result.plate_substeps * result.dt_s;
     if (result.full_plate) {
         const RunFullPlateStats& full = *result.full_plate;
         j["full_plate"] = {

@@ -209,8 +209,14 @@ std::pair<V, V> hermite(const V& a0, const V& b0, const V& a1, const V& b1, Real
 
 void ModalPlate::interpolate_interface(int k, const CouplingVector& mean_load) {
     m_mean_load = mean_load;
-    const CouplingVector end_displacement = m_free_displacement + m_gain_displacement * mean_load;
-    const CouplingVector end_velocity = m_free_velocity + m_gain_velocity * mean_load;
+    // Column by column: nine fixed-size axpys, vectorised and inlined, where a GEMV call or a
+    // row-wise lazy product took 40 % of a sub-step.
+    CouplingVector end_displacement = m_free_displacement;
+    CouplingVector end_velocity = m_free_velocity;
+    for (int j = 0; j < 9; ++j) {
+        end_displacement += m_gain_displacement.col(j) * mean_load(j);
+        end_velocity += m_gain_velocity.col(j) * mean_load(j);
+    }
     const auto [displacement, velocity] = hermite(
         m_start_displacement, m_start_velocity, end_displacement, end_velocity,
         static_cast<Real>(m_substeps) * m_dt, static_cast<Real>(k) / static_cast<Real>(m_substeps));

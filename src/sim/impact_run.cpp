@@ -145,6 +145,11 @@ PlateLoads midpoint_extrapolation(const PlateLoads& current, const PlateLoads& p
     return held;
 }
 
+/// DEM steps a plate step of about plate_dt (0: one); at least one.
+int substeps_of(Real plate_dt, Real dt) {
+    return std::max(1, static_cast<int>(std::llround(plate_dt / dt)));
+}
+
 }  // namespace
 
 std::string_view to_string(RunStatus status) {
@@ -242,14 +247,16 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     phase_start = Clock::now();
     std::unique_ptr<PlateModel> plate;
     if (kind == PlateModelKind::modal) {
-        auto modal = std::make_unique<ModalPlate>(basis, damping, geometry);
+        result.plate_substeps = substeps_of(config.time.modal_dt, dt);
+        auto modal = std::make_unique<ModalPlate>(basis, damping, geometry, result.plate_substeps);
         modal->set_static_state({preload, Vec3::Zero()});
         plate = std::move(modal);
     } else if (kind == PlateModelKind::full) {
         // The full mesh the basis was computed on; the FEM step a whole number of DEM steps.
         report("plate setup", 0.0);
         const auto setup_start = Clock::now();
-        const int substeps = std::max(1, static_cast<int>(std::llround(config.time.full_dt / dt)));
+        const int substeps = substeps_of(config.time.full_dt, dt);
+        result.plate_substeps = substeps;
         auto full = std::make_unique<FullPlate>(assemble_plate_system(config), damping, geometry,
                                                 FullPlateOptions{.dt = dt, .substeps = substeps});
         full->set_static_state({preload, Vec3::Zero()});
@@ -316,11 +323,11 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     };
 
     auto total_steps = static_cast<Index>(std::ceil(config.time.duration / dt - 1e-9));
-    if (result.fem_substeps > 1) {
-        // The full plate's state and energy are the Newmark step's at whole FEM steps: the run
-        // ends on one (at most a FEM step past the duration).
-        total_steps =
-            (total_steps + result.fem_substeps - 1) / result.fem_substeps * result.fem_substeps;
+    if (result.plate_substeps > 1) {
+        // A sub-cycled plate's state and energy are its step's at whole plate steps: the run
+        // ends on one (at most a plate step past the duration).
+        total_steps = (total_steps + result.plate_substeps - 1) / result.plate_substeps *
+                      result.plate_substeps;
     }
     const Index output_every =
         std::max<Index>(1, static_cast<Index>(std::llround(config.time.output_interval / dt)));
@@ -342,6 +349,7 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     Real last_separation = 0.0;
     const Real min_flight = 0.25 / result.f1_hz;
     Real plate_seconds = 0.0;
+    Index timed_steps = 0;
     PlateLoads previous_loads{world.container_wrench(), world.plate_force()};
     try {
         for (Index s = 1; s <= total_steps && result.status == RunStatus::completed; ++s) {
@@ -351,10 +359,17 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
             const PlateLoads current{world.container_wrench(), world.plate_force()};
             const PlateLoads held = midpoint_extrapolation(current, previous_loads);
             previous_loads = current;
-            const auto plate_start_time = Clock::now();
+            // The plate's share of the time is sampled, over 64 consecutive steps in every
+            // 1024 (all phases of a sub-cycled plate step): a clock read costs some 20 ns,
+            // the plate's step 100 ns, so timing every step would double what it measures.
+            const bool timed = s % 1024 < 64;
+            const auto plate_start_time = timed ? Clock::now() : Clock::time_point{};
             plate->advance(held, dt);
             const PlateKinematics kinematics = plate->kinematics();
-            plate_seconds += seconds_since(plate_start_time);
+            if (timed) {
+                plate_seconds += seconds_since(plate_start_time);
+                ++timed_steps;
+            }
             world.set_container_motion(kinematics.container);
             world.set_plate_surface(kinematics.impact.point(), kinematics.impact.velocity);
             world.step(dt);
@@ -398,7 +413,8 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     }
     const Real impact_seconds = seconds_since(phase_start);
     result.phase_times_s["impact"] = impact_seconds;
-    result.plate_time_s = plate_seconds;
+    result.plate_time_s =
+        timed_steps > 0 ? plate_seconds * static_cast<Real>(result.steps) / timed_steps : 0.0;
     if (const auto* full = dynamic_cast<const FullPlate*>(plate.get())) {
         const FullPlateStats& stats = full->stats();
         result.full_plate =

@@ -110,6 +110,9 @@ struct TimeConfig {
     /// The full plate model's FEM step, s, rounded to a whole number (at least one) of DEM
     /// steps: the plate is sub-cycled (plate/full_plate.hpp). Unused by the other models.
     Real full_dt = 0.0;
+    /// The modal plate's step, s, rounded likewise; 0: the DEM step (no sub-cycling;
+    /// plate/modal_plate.hpp, "Sub-cycling").
+    Real modal_dt = 2e-6;
 };
 
 struct OutputConfig {

@@ -82,6 +82,8 @@ struct RunResult {
     Real dt_s = 0.0;
     Real fem_dt_s = 0.0;   ///< the full model's FEM step (0 for the others)
     int fem_substeps = 0;  ///< DEM steps a FEM step (full model)
+    /// DEM steps a plate step, whatever the model (1: the plate steps with the DEM).
+    int plate_substeps = 1;
     std::optional<RunFullPlateStats> full_plate;
     Index steps = 0;  ///< impact-phase steps taken
     Real impact_speed_m_s = 0.0;
@@ -101,8 +103,10 @@ struct RunResult {
 
     Real wall_time_s = 0.0;
     std::map<std::string, Real> phase_times_s;  ///< basis, settle (with the fill), preload, impact
-    Real plate_time_s = 0.0;                    ///< wall time inside the plate model (impact)
-    Real particle_steps_per_s = 0.0;            ///< particles x steps / impact wall time
+    /// Wall time inside the plate model (impact phase), estimated from the steps timed (one
+    /// window of 64 in every 1024) scaled to all.
+    Real plate_time_s = 0.0;
+    Real particle_steps_per_s = 0.0;  ///< particles x steps / impact wall time
 
     RunStatus status = RunStatus::completed;
     std::string error;  ///< why the run stopped early

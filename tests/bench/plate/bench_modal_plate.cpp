@@ -57,6 +57,6 @@ void BM_ModalPlateStep(benchmark::State& state) {
 
 BENCHMARK(pdamp::BM_ModalPlateStep)
     ->ArgsProduct({{10, 30, 100, 300}, {1}})
-    ->ArgsProduct({{30, 100}, {4, 8}});
+    ->ArgsProduct({{30, 100}, {4, 8, 64}});
 
 BENCHMARK_MAIN();

@@ -270,7 +270,8 @@ def study_cases(ctx):
     ax.bar([i - 0.2 for i in x], speeds, 0.4, label="impact phase, wall")
     ax.bar([i + 0.2 for i in x], cpus, 0.4, label="whole run, CPU")
     ax.set_xticks(list(x), CASES)
-    ax.axhline(ctx.limits["speed_up"], color="k", ls=":", label="threshold")
+    if ctx.limits["speed_up"] is not None:
+        ax.axhline(ctx.limits["speed_up"], color="k", ls=":", label="threshold")
     ax.set_ylabel("full / modal")
     ax.set_yscale("log")
     ax.legend()

@@ -372,11 +372,12 @@ STUDIES = [study_cases, study_mode_count, study_fem_step]
 
 def write_report(ctx, elapsed):
     lines = ["# Validation: reduced (modal) against full TET10 plate", "",
-             "%s run of `validation/validate.py` (%s), %.0f s. Reduced runs are judged against "
-             "the full run of the same case and DEM step (`pdamp compare MODAL FULL`)." % (
+             "%s run of `validation/validate.py` (%s), %.0f s%s. Reduced runs are judged "
+             "against the full run of the same case and DEM step (`pdamp compare MODAL FULL`)." % (
                  "Short (coarse mesh, short window)" if ctx.short else "Full-length",
                  " ".join("--set " + o for o in ctx.mode["overrides"]) or "configs as shipped",
-                 elapsed), "",
+                 elapsed, " (--reuse: the runs already in runs/ were kept)" if ctx.reuse else ""),
+             "",
              "## Thresholds", "", "| check | value | limit | result |", "| --- | --- | --- | --- |"]
     for name, value, limit, at_least, passed in ctx.checks:
         shown = "n/a" if value is None or not math.isfinite(value) else "%.4g" % value

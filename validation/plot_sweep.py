@@ -8,7 +8,8 @@ Usage:
 Writes, in FIGURE_DIR (default: each sweep's own folder), for a sweep folder named NAME:
     NAME_damping.png       equivalent damping ratio and settling time against lambda, one line
                            per value of the other varied keys (material, shape, ...), the mean
-                           over the seeds with error bars of their standard deviation
+                           over the seeds with error bars of their standard deviation (a sweep
+                           that does not vary lambda: one point per value, side by side)
     NAME_displacement.png  centre displacement of the compared cases (the first seed of each
                            line; for a lambda sweep, its smallest, middle and largest lambda)
 It reads sweep.csv and each case's timeseries.csv (INTERFACE.md); it computes no metric that
@@ -66,6 +67,34 @@ def mean_and_spread(values):
     if not values:
         return None, None
     return statistics.fmean(values), statistics.stdev(values) if len(values) > 1 else 0.0
+
+
+def plot_comparison(name, lines, out):
+    """A sweep at one lambda (shape, material): one point per line, lambda in its label."""
+    fig, (ax_z, ax_t) = plt.subplots(1, 2, figsize=(10, 4))
+    labels = []
+    for k, (label, rows) in enumerate(lines.items()):
+        z, z_spread = mean_and_spread([number(r["equivalent_damping_ratio"]) for r in rows])
+        t, t_spread = mean_and_spread([number(r["settling_time_s"]) for r in rows])
+        ratio = statistics.fmean(float(r["mass_ratio"]) for r in rows)
+        labels.append(f"{label}\nlambda = {100 * ratio:.2f} %, {len(rows)} seeds")
+        if z is not None:
+            ax_z.errorbar([k], [100 * z], yerr=[100 * z_spread], fmt="o", capsize=4, ms=7)
+        if t is not None:
+            ax_t.errorbar([k], [t], yerr=[t_spread], fmt="o", capsize=4, ms=7)
+    for ax in (ax_z, ax_t):
+        ax.set_xticks(range(len(labels)), labels, fontsize=8)
+        ax.set_xlim(-0.7, len(labels) - 0.3)
+        ax.set_ylim(bottom=0)
+        ax.grid(alpha=0.3)
+    ax_z.set_ylabel("equivalent damping ratio (%)")
+    ax_t.set_ylabel("settling time to 10 % of the first peak (s)")
+    fig.suptitle(f"{name}: mean over seeds, error bars one standard deviation", fontsize=10)
+    fig.tight_layout()
+    path = out / f"{name}_damping.png"
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path
 
 
 def plot_damping(name, lines, out):
@@ -159,7 +188,8 @@ def main():
             print(f"{folder}: no completed case")
             continue
         name = folder.resolve().name
-        for path in (plot_damping(name, lines, out),
+        damping = plot_damping if "particles.mass_ratio" in varied else plot_comparison
+        for path in (damping(name, lines, out),
                      plot_displacement(name, folder, varied, lines, out)):
             print(f"wrote {path}")
 

@@ -1,5 +1,7 @@
 #include "pdamp/sim/impact_run.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -143,6 +145,19 @@ PlateLoads midpoint_extrapolation(const PlateLoads& current, const PlateLoads& p
                             ? Vec3(1.5 * current.impact_force - 0.5 * previous.impact_force)
                             : current.impact_force;
     return held;
+}
+
+/// What an empty interval between two clock reads measures (the median of 255), s: the
+/// overhead in every timed plate step, subtracted from the plate's time (about 40 ns on a
+/// virtual machine, against a plate step of about 100 ns).
+Real empty_clock_interval_s() {
+    std::array<Real, 255> intervals{};
+    for (Real& interval : intervals) {
+        const auto start = Clock::now();
+        interval = seconds_since(start);
+    }
+    std::nth_element(intervals.begin(), intervals.begin() + 127, intervals.end());
+    return intervals[127];
 }
 
 /// DEM steps a plate step of about plate_dt (0: one); at least one.
@@ -350,6 +365,7 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     const Real min_flight = 0.25 / result.f1_hz;
     Real plate_seconds = 0.0;
     Index timed_steps = 0;
+    const Real clock_interval_s = empty_clock_interval_s();
     PlateLoads previous_loads{world.container_wrench(), world.plate_force()};
     try {
         for (Index s = 1; s <= total_steps && result.status == RunStatus::completed; ++s) {
@@ -413,8 +429,10 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     }
     const Real impact_seconds = seconds_since(phase_start);
     result.phase_times_s["impact"] = impact_seconds;
-    result.plate_time_s =
-        timed_steps > 0 ? plate_seconds * static_cast<Real>(result.steps) / timed_steps : 0.0;
+    result.plate_time_s = timed_steps > 0
+                              ? std::max(0.0, plate_seconds - timed_steps * clock_interval_s) *
+                                    static_cast<Real>(result.steps) / timed_steps
+                              : 0.0;
     if (const auto* full = dynamic_cast<const FullPlate*>(plate.get())) {
         const FullPlateStats& stats = full->stats();
         result.full_plate =

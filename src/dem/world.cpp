@@ -302,11 +302,15 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
     Index contacts = 0;
     // Pass 1: the listed pairs that touch now, appended without a branch (about half the
     // listed pairs do not touch, in no pattern a branch predictor could learn), so the contact
-    // pass runs on contacts alone. A contact that broke (active, not touching; rare, so its
-    // branch predicts well) loses what its springs held at its last step.
+    // pass runs on contacts alone; likewise the contacts that broke (active, not touching; a
+    // branch on `active && !touches` would test `touches` first), which then lose what their
+    // springs held at their last step.
     m_touching.resize(count);
+    m_broken.resize(count);
     std::int32_t* touching = m_touching.data();
+    std::int32_t* broken = m_broken.data();
     std::size_t touching_count = 0;
+    std::size_t broken_count = 0;
     for (std::size_t k = 0; k < count; ++k) {
         const std::int32_t i = pair[k].i;
         const std::int32_t j = pair[k].j;
@@ -314,13 +318,17 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
         const bool touches = (x[i] - x[j]).squaredNorm() < reach * reach;
         touching[touching_count] = static_cast<std::int32_t>(k);
         touching_count += touches ? 1 : 0;
-        if (!touches && active[k]) {
-            separation += elastic_energy_of(m_pair_params[static_cast<std::size_t>(species[i]) * s +
-                                                          static_cast<std::size_t>(species[j])],
-                                            history[k]);
-            active[k] = 0;
-            history[k] = ContactHistory{};
-        }
+        broken[broken_count] = static_cast<std::int32_t>(k);
+        broken_count += static_cast<std::size_t>(active[k] & (touches ? 0U : 1U));
+    }
+    for (std::size_t b = 0; b < broken_count; ++b) {
+        const auto k = static_cast<std::size_t>(broken[b]);
+        separation +=
+            elastic_energy_of(m_pair_params[static_cast<std::size_t>(species[pair[k].i]) * s +
+                                            static_cast<std::size_t>(species[pair[k].j])],
+                              history[k]);
+        active[k] = 0;
+        history[k] = ContactHistory{};
     }
     // Pass 2: the contacts gathered into batches of one parameter set, the law run over each
     // batch in SIMD lanes (contact_forces), the results scattered in contact order (the sums

@@ -191,6 +191,7 @@ class DemWorld {
     std::vector<ContactHistory> m_pair_history, m_pair_history_swap;
     std::vector<std::uint8_t> m_pair_active, m_pair_active_swap;
     std::vector<std::int32_t> m_touching;  // scratch: listed pairs in contact now
+    std::vector<std::int32_t> m_broken;    // scratch: listed pairs that broke now
     // Scratch of the contact passes: a batch for the law and, per lane, what the scatter needs.
     ContactBatch m_batch;
     std::array<std::size_t, ContactBatch::capacity> m_batch_slot{};

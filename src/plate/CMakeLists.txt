@@ -1,3 +1,3 @@
 pdamp_add_module(plate
-    SOURCES rigid_plate.cpp modal_plate.cpp full_plate.cpp
+    SOURCES coupling_points.cpp rigid_plate.cpp modal_plate.cpp full_plate.cpp
     PUBLIC_DEPS pdamp::dem pdamp::modal)

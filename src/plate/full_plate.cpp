@@ -174,16 +174,12 @@ void FullPlate::solve_effective(const VecX& b, VecX& x) const {
 }
 
 FullPlate::CouplingVector FullPlate::coupling_load(const PlateLoads& loads) const {
-    // The operators give (t, theta) at the patch point c; the DEM's moment is about the
-    // container origin o, so the moment about c is M_o + (o - c) x F.
-    const Vec3 patch_point = m_geometry.container_patch_point + m_patch_displacement;
-    const Vec3 arm = m_kinematics.container.position - patch_point;
-    CouplingVector load = CouplingVector::Zero();
-    if (m_has_container) {
-        load.segment<3>(0) = loads.container.force;
-        load.segment<3>(3) = loads.container.moment + arm.cross(loads.container.force);
+    CouplingVector load =
+        pdamp::coupling_load(loads, m_geometry.container_patch_point + m_patch_displacement,
+                             m_kinematics.container.position);
+    if (!m_has_container) {
+        load.head<6>().setZero();
     }
-    load.segment<3>(6) = loads.impact_force;
     return load;
 }
 
@@ -283,20 +279,8 @@ void FullPlate::set_static_state(const PlateLoads& loads) {
 }
 
 void FullPlate::set_readouts(const Readout& displacement, const Readout& velocity) {
-    const Vec3 theta = displacement.segment<3>(3);
-    const Vec3 omega = velocity.segment<3>(3);
     m_patch_displacement = displacement.head<3>();
-    RigidMotion& container = m_kinematics.container;
-    container.rotation = rotation_from_vector(theta);
-    const Vec3 arm =
-        container.rotation * (m_geometry.container_origin - m_geometry.container_patch_point);
-    container.position = m_geometry.container_patch_point + m_patch_displacement + arm;
-    container.velocity = velocity.head<3>() + omega.cross(arm);
-    container.angular_velocity = omega;
-
-    m_kinematics.impact.rest_point = m_geometry.impact_rest_point;
-    m_kinematics.impact.displacement = displacement.segment<3>(6);
-    m_kinematics.impact.velocity = velocity.segment<3>(6);
+    m_kinematics = coupling_kinematics(m_geometry, displacement.head<9>(), velocity.head<9>());
     m_sensors = {displacement(9), velocity(9)};
 }
 

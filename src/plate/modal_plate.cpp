@@ -110,15 +110,8 @@ void ModalPlate::prepare_propagator(Real plate_dt) {
 }
 
 ModalPlate::CouplingVector ModalPlate::coupling_load(const PlateLoads& loads) const {
-    // The basis gives (t, theta) at the patch point c; the DEM's moment is about the container
-    // origin o, so the moment about c is M_o + (o - c) x F.
-    const Vec3 patch_point = m_geometry.container_patch_point + m_patch_displacement;
-    const Vec3 arm = m_kinematics.container.position - patch_point;
-    CouplingVector load;
-    load.segment<3>(0) = loads.container.force;
-    load.segment<3>(3) = loads.container.moment + arm.cross(loads.container.force);
-    load.segment<3>(6) = loads.impact_force;
-    return load;
+    return pdamp::coupling_load(loads, m_geometry.container_patch_point + m_patch_displacement,
+                                m_kinematics.container.position);
 }
 
 VecX ModalPlate::generalised_forces(const PlateLoads& loads) const {
@@ -257,20 +250,8 @@ void ModalPlate::update_kinematics() {
 
 void ModalPlate::set_kinematics(const CouplingVector& displacement,
                                 const CouplingVector& velocity) {
-    const Vec3 theta = displacement.segment<3>(3);
-    const Vec3 omega = velocity.segment<3>(3);
     m_patch_displacement = displacement.head<3>();
-    RigidMotion& container = m_kinematics.container;
-    container.rotation = rotation_from_vector(theta);
-    const Vec3 arm =
-        container.rotation * (m_geometry.container_origin - m_geometry.container_patch_point);
-    container.position = m_geometry.container_patch_point + m_patch_displacement + arm;
-    container.velocity = velocity.head<3>() + omega.cross(arm);
-    container.angular_velocity = omega;
-
-    m_kinematics.impact.rest_point = m_geometry.impact_rest_point;
-    m_kinematics.impact.displacement = displacement.tail<3>();
-    m_kinematics.impact.velocity = velocity.tail<3>();
+    m_kinematics = coupling_kinematics(m_geometry, displacement, velocity);
 }
 
 PlateEnergy ModalPlate::energy() const {

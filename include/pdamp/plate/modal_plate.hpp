@@ -32,6 +32,7 @@
 //     plate.advance(loads, dt);
 
 #include "pdamp/modal/modal_basis.hpp"
+#include "pdamp/plate/coupling_points.hpp"
 #include "pdamp/plate/plate_model.hpp"
 
 namespace pdamp {
@@ -48,13 +49,6 @@ struct RayleighDamping {
     /// The alpha, beta that give damping ratios zeta1, zeta2 at w1 != w2.
     [[nodiscard]] static RayleighDamping from_ratios(Real omega1, Real zeta1, Real omega2,
                                                      Real zeta2);
-};
-
-/// Where the coupling points sit on the undeformed plate, world frame.
-struct ModalPlateGeometry {
-    Vec3 container_patch_point = Vec3::Zero();  ///< c, where the basis's (t, theta) are taken
-    Vec3 container_origin = Vec3::Zero();       ///< the container frame origin (cavity centre)
-    Vec3 impact_rest_point = Vec3::Zero();      ///< impact patch centre on the top face
 };
 
 class ModalPlate final : public PlateModel {

@@ -6,6 +6,13 @@ set(PDAMP_PYTHON /usr/bin/python3 CACHE FILEPATH
 add_custom_target(validate
     COMMAND ${PDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validate.py --pdamp $<TARGET_FILE:pdamp>
             --configs ${PROJECT_SOURCE_DIR}/configs --out ${CMAKE_CURRENT_BINARY_DIR}
+    # The reduced basis against its size, plain and enriched, judged against the full run
+    # above (issue 8); appended to report.md.
+    COMMAND ${PDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/basis_study.py --pdamp $<TARGET_FILE:pdamp>
+            --case ${PROJECT_SOURCE_DIR}/configs/fig8a_empty.toml
+            --out ${CMAKE_CURRENT_BINARY_DIR}/basis_study
+            --reference ${CMAKE_CURRENT_BINARY_DIR}/runs/fig8a_empty-full
+            --append-to ${CMAKE_CURRENT_BINARY_DIR}/report.md
     DEPENDS pdamp
     USES_TERMINAL
     COMMENT "Full against reduced plate: ${CMAKE_CURRENT_BINARY_DIR}/report.md")

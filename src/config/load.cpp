@@ -452,19 +452,19 @@ CaseConfig read_case(toml::table root, const fs::path& source,
     mesh.finish();
 
     TableReader modes = reader_for("modes");
-    config.modes.count = modes.integer("count", 1, 5000, 100);
+    // The defaults: 15 eigenmodes and 7 load-dependent Ritz blocks (30 vectors with a
+    // container), from the basis study (validation/basis_study.py, configs/default.toml).
+    config.modes.count = modes.integer("count", 1, 5000, 15);
     config.modes.shift = modes.optional_quantity("shift", Dimension::dimensionless, any_value());
     config.modes.enrichment = modes.choice<ModeEnrichment>(
         "enrichment",
         {{"none", ModeEnrichment::none},
          {"residual_flexibility", ModeEnrichment::residual_flexibility},
          {"ritz", ModeEnrichment::ritz}},
-        ModeEnrichment::none);
-    if (config.modes.enrichment == ModeEnrichment::ritz) {
-        config.modes.ritz_blocks = modes.integer("ritz_blocks", 1, 20, 2);
-    } else if (modes.has("ritz_blocks")) {
-        modes.fail("ritz_blocks", "only used with enrichment = \"ritz\"");
-    }
+        ModeEnrichment::ritz);
+    // Read (and checked) whatever the enrichment, used by "ritz" alone: a case file may keep
+    // its ritz_blocks when a study sets the enrichment to something else.
+    config.modes.ritz_blocks = modes.integer("ritz_blocks", 1, 20, 7);
     modes.finish();
 
     TableReader damping = reader_for("damping");

@@ -117,9 +117,11 @@ std::string basis_hash_key(const CaseConfig& config, const OfflineOptions& optio
     key << "modes.shift=" << hex_real(config.modes.shift.value_or(default_modal_shift)) << "\n";
     key << "modes.enrichment=" << to_string(config.modes.enrichment) << "\n";
     if (config.modes.enrichment != ModeEnrichment::none) {
-        key << "modes.ritz_blocks=" << config.modes.ritz_blocks << "\n";
+        if (config.modes.enrichment == ModeEnrichment::ritz) {
+            key << "modes.ritz_blocks=" << config.modes.ritz_blocks << "\n";
+        }
         key << "enrichment.drop_tolerance=" << hex_real(EnrichmentOptions{}.drop_tolerance)
-            << "\nenrichment.continued=impact_z\n";
+            << "\nenrichment.continued=impact_z\nenrichment.krylov=shifted\n";
     }
     const EigenOptions& e = options.eigen;
     key << "eigen.extra=" << e.extra << "\neigen.ncv_factor=" << hex_real(e.ncv_factor)
@@ -267,14 +269,24 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
         // 7 to 13 % high, against 4 to 5 % continuing the impact's alone.
         enrichment_options.continued_columns = {container_rows + 2};
         // The first block is the static solve already made: hand it over instead of solving
-        // again.
+        // again. The Krylov blocks after it need no exact K^-1: (K - sigma M)^-1 M X spans a
+        // load-dependent Ritz sequence as good (sigma is 1e-6 of the w^2 they reach; it is
+        // ARPACK's own operator), at one solve a block instead of the fixed-point iteration's
+        // four or five. Only the first block must be K^-1 T^T, for the static exactness.
         bool first = true;
         const StaticSolver reuse_first = [&](const MatX& f) -> MatX {
             if (first) {
                 first = false;
                 return statics;
             }
-            return solve_static(f);
+            if (direct) {
+                return direct->solve_many(f);
+            }
+            MatX x(f.rows(), f.cols());
+            for (Index j = 0; j < f.cols(); ++j) {
+                op.solve(f.col(j).data(), x.col(j).data());
+            }
+            return x;
         };
         result.enrichment = enrich_basis(km.stiffness, km.mass, result.eigen.modes, loads,
                                          reuse_first, enrichment_options);

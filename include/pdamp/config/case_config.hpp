@@ -47,8 +47,8 @@ struct ModesConfig {
     std::optional<Real> shift;  ///< ARPACK shift sigma, rad^2/s^2; absent: automatic
     /// Vectors appended to the eigenmodes: none; the static residual flexibility of the
     /// coupling patches (one block K^-1 T^T); or `ritz_blocks` load-dependent Ritz blocks.
-    ModeEnrichment enrichment = ModeEnrichment::none;
-    int ritz_blocks = 1;  ///< blocks of the enrichment (1 for residual_flexibility)
+    ModeEnrichment enrichment = ModeEnrichment::ritz;
+    int ritz_blocks = 7;  ///< Krylov blocks of "ritz" (read whatever the enrichment)
 };
 
 /// Rayleigh damping C = alpha M + beta K, given directly or as target modal damping ratios

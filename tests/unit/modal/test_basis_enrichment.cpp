@@ -76,7 +76,7 @@ TEST(BasisEnrichment, ResidualFlexibilityGivesTheExactStaticResponseAtThePatches
     const MatX exact = exact_flexibility(full);
     for (const int count : {2, 4, 12}) {
         const std::string modes = "modes.count=" + std::to_string(count);
-        const ModalBasis plain = compute_modes(small_plate({modes})).basis;
+        const ModalBasis plain = compute_modes(small_plate({modes, "modes.enrichment=none"})).basis;
         const ModalBasis enriched =
             compute_modes(small_plate({modes, "modes.enrichment=residual_flexibility"})).basis;
         EXPECT_EQ(enriched.eigenmode_count(), count);
@@ -129,7 +129,7 @@ TEST(BasisEnrichment, AugmentedBasisIsMOrthonormalAndKDiagonalWithAscendingValue
 }
 
 TEST(BasisEnrichment, VectorsAlreadyInTheSpanAreDroppedNotDivided) {
-    const CaseConfig config = small_plate({"modes.count=6"});
+    const CaseConfig config = small_plate({"modes.count=6", "modes.enrichment=none"});
     const FullModel full = full_model(config);
     OfflineOptions options;
     options.full_modes_in_basis = true;
@@ -164,7 +164,7 @@ TEST(BasisEnrichment, VectorsAlreadyInTheSpanAreDroppedNotDivided) {
 
 TEST(BasisEnrichment, ConfigKeyIsCheckedAndHashed) {
     const OfflineOptions options;
-    const std::string plain = basis_hash_key(small_plate(), options);
+    const std::string plain = basis_hash_key(small_plate({"modes.enrichment=none"}), options);
     EXPECT_NE(plain.find("modes.enrichment=none"), std::string::npos);
     const std::string flexible =
         basis_hash_key(small_plate({"modes.enrichment=residual_flexibility"}), options);
@@ -176,11 +176,14 @@ TEST(BasisEnrichment, ConfigKeyIsCheckedAndHashed) {
     EXPECT_NE(flexible, ritz2);
     EXPECT_NE(ritz2, ritz3);
     EXPECT_THROW((void)small_plate({"modes.enrichment=static"}), InputError);
-    EXPECT_THROW((void)small_plate({"modes.ritz_blocks=2"}), InputError);  // without ritz
+    EXPECT_NO_THROW(
+        (void)small_plate({"modes.enrichment=none", "modes.ritz_blocks=2"}));  // without ritz
     EXPECT_THROW((void)small_plate({"modes.enrichment=ritz", "modes.ritz_blocks=0"}), InputError);
-    const CaseConfig resolved = small_plate({"modes.enrichment=ritz"});
+    // The default (from the basis study): ritz, 7 blocks, written back resolved.
+    const CaseConfig resolved = small_plate();
+    EXPECT_EQ(resolved.modes.enrichment, ModeEnrichment::ritz);
     EXPECT_NE(resolved.resolved_toml.find("enrichment = \"ritz\""), std::string::npos);
-    EXPECT_NE(resolved.resolved_toml.find("ritz_blocks = 2"), std::string::npos);
+    EXPECT_NE(resolved.resolved_toml.find("ritz_blocks = 7"), std::string::npos);
 }
 
 }  // namespace

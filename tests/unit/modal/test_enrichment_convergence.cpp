@@ -66,7 +66,7 @@ Errors errors(const RunResult& run, const RunResult& reference) {
 }
 
 TEST(EnrichmentConvergence, EnrichedBasisOfThirtyVectorsBeatsThePlainOne) {
-    const RunResult reference = bare_run({"modes.count=300"});
+    const RunResult reference = bare_run({"modes.count=300", "modes.enrichment=none"});
     // 30 vectors each: 30 eigenmodes; 24 eigenmodes + the 3 static vectors of the impact
     // patch + 3 further Ritz blocks of its normal load.
     const std::vector<std::string> ritz{"modes.enrichment=ritz", "modes.ritz_blocks=4"};
@@ -74,7 +74,7 @@ TEST(EnrichmentConvergence, EnrichedBasisOfThirtyVectorsBeatsThePlainOne) {
         a.insert(a.end(), b.begin(), b.end());
         return a;
     };
-    const Errors plain = errors(bare_run({"modes.count=30"}), reference);
+    const Errors plain = errors(bare_run({"modes.count=30", "modes.enrichment=none"}), reference);
     const Errors enriched = errors(bare_run(with({"modes.count=24"}, ritz)), reference);
     std::printf("30 vectors: plain first peak %+.2f %%, NRMSE %.2f %%; ritz %+.2f %%, %.2f %%\n",
                 100 * plain.first_peak, 100 * plain.nrmse, 100 * enriched.first_peak,
@@ -85,7 +85,7 @@ TEST(EnrichmentConvergence, EnrichedBasisOfThirtyVectorsBeatsThePlainOne) {
     EXPECT_LT(enriched.nrmse, plain.nrmse / 3.0);
     EXPECT_LT(enriched.nrmse, 0.025);
     // And both converge: 80 vectors of either are closer than 30 plain ones.
-    const Errors plain80 = errors(bare_run({"modes.count=80"}), reference);
+    const Errors plain80 = errors(bare_run({"modes.count=80", "modes.enrichment=none"}), reference);
     const Errors enriched80 = errors(bare_run(with({"modes.count=74"}, ritz)), reference);
     std::printf("80 vectors: plain first peak %+.2f %%, NRMSE %.2f %%; ritz %+.2f %%, %.2f %%\n",
                 100 * plain80.first_peak, 100 * plain80.nrmse, 100 * enriched80.first_peak,

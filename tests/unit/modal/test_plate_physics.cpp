@@ -44,8 +44,9 @@ ThinPlate thin_plate_of(const CaseConfig& config) {
 
 // configs/plate_bare.toml as shipped (its mesh, the default grading), six modes.
 TEST(PlatePhysics, PlateBareMatchesThinPlateTheory) {
-    const CaseConfig config = load_case(source_dir / "configs" / "plate_bare.toml",
-                                        {"modes.count=6", "damping.zeta_modes=[1, 6]"});
+    const CaseConfig config =
+        load_case(source_dir / "configs" / "plate_bare.toml",
+                  {"modes.count=6", "damping.zeta_modes=[1, 6]", "modes.enrichment=none"});
     const OfflineResult offline = compute_modes(config);
     const ThinPlate thin = thin_plate_of(config);
     const VecX& f = offline.basis.frequencies_hz;

@@ -258,7 +258,10 @@ TEST(FullPlate, AgreesWithTheModalPlateAsModesAreAdded) {
     FullPlate full(system, damping, geometry, {.dt = dt, .substeps = 1});
     const std::vector<Real> reference = pulse_response(full, dt, duration, sample);
     for (const int modes : {5, 20, 80}) {
-        const CaseConfig config = small_plate({"modes.count=" + std::to_string(modes)});
+        // A plain basis: the default enrichment (load-dependent Ritz vectors) is already at
+        // the step's floor with 5 modes (NRMSE 6.4e-4 at 5 and 7.0e-4 at 20 modes).
+        const CaseConfig config =
+            small_plate({"modes.count=" + std::to_string(modes), "modes.enrichment=none"});
         const ModalBasis basis = compute_modes(config).basis;
         ModalPlate modal(basis, damping, geometry);
         errors.push_back(nrmse(pulse_response(modal, dt, duration, sample), reference));

@@ -254,8 +254,12 @@ TEST_F(SweepRun, FindingDampingGrowsWithTheMassRatioOnAShortVersion) {
 
 TEST_F(SweepRun, FindingBoxAndCylinderDampAlikeOnAShortVersion) {
     m_sweep = load_sweep(fs::path(PDAMP_SOURCE_DIR) / "configs" / "sweeps" / "fig4_shape.toml");
-    m_cases = expand_sweep(m_sweep, {"mesh.nx=10", "mesh.ny=10", "mesh.nz=1", "modes.count=12",
-                                     "time.duration=0.15", "time.settle_time=0.1"});
+    // A plain basis of 12 modes, as this short version was sized: with the default enriched
+    // basis the cylinder's seed 2 has its decay fit window closed at 12.6 ms (the envelope
+    // falls that fast at zeta ~ 0.1) and no damping ratio; the other five fit 0.096 to 0.129.
+    m_cases = expand_sweep(m_sweep,
+                           {"mesh.nx=10", "mesh.ny=10", "mesh.nz=1", "modes.count=12",
+                            "modes.enrichment=none", "time.duration=0.15", "time.settle_time=0.1"});
     ASSERT_EQ(run("out", 2).completed, 6);
     const std::vector<Real> zeta = damping_ratios(m_cases, m_folder / "out");
     const Real box = (zeta[0] + zeta[1] + zeta[2]) / 3.0;

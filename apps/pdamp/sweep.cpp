@@ -112,14 +112,16 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
     CLI::Option* only =
         command->add_option("--case", options->only_case,
                             "Run only case I (a job array's task; sweep.csv is left to --collect)");
-    command->add_flag("--list", options->list, "Print the cases and run nothing")
-        ->excludes(resume)
-        ->excludes(only);
+    CLI::Option* list =
+        command->add_flag("--list", options->list, "Print the cases and run nothing")
+            ->excludes(resume)
+            ->excludes(only);
     command
         ->add_flag("--collect", options->collect,
                    "Rebuild sweep.csv from the case folders and run nothing")
         ->excludes(resume)
-        ->excludes(only);
+        ->excludes(only)
+        ->excludes(list);
     add_common_options(*command, options->common);
     command->callback([options, only, &exit_code] {
         const SweepConfig sweep = load_sweep(options->config);

@@ -69,6 +69,15 @@ def mean_and_spread(values):
     return statistics.fmean(values), statistics.stdev(values) if len(values) > 1 else 0.0
 
 
+def save_damping(fig, name, out):
+    fig.suptitle(f"{name}: mean over seeds, error bars one standard deviation", fontsize=10)
+    fig.tight_layout()
+    path = out / f"{name}_damping.png"
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path
+
+
 def plot_comparison(name, lines, out):
     """A sweep at one lambda (shape, material): one point per line, lambda in its label."""
     fig, (ax_z, ax_t) = plt.subplots(1, 2, figsize=(10, 4))
@@ -89,12 +98,7 @@ def plot_comparison(name, lines, out):
         ax.grid(alpha=0.3)
     ax_z.set_ylabel("equivalent damping ratio (%)")
     ax_t.set_ylabel("settling time to 10 % of the first peak (s)")
-    fig.suptitle(f"{name}: mean over seeds, error bars one standard deviation", fontsize=10)
-    fig.tight_layout()
-    path = out / f"{name}_damping.png"
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-    return path
+    return save_damping(fig, name, out)
 
 
 def plot_damping(name, lines, out):
@@ -132,12 +136,7 @@ def plot_damping(name, lines, out):
     for ax in (ax_z, ax_t):
         ax.grid(alpha=0.3)
     ax_z.legend(fontsize=8)
-    fig.suptitle(f"{name}: mean over seeds, error bars one standard deviation", fontsize=10)
-    fig.tight_layout()
-    path = out / f"{name}_damping.png"
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-    return path
+    return save_damping(fig, name, out)
 
 
 def read_series(case_folder):

@@ -256,9 +256,18 @@ def main():
                 f"{p['plate_us_per_step'] / max(e['plate_us_per_step'], 1e-9):.2f} x, step "
                 f"{p['step_us'] / max(e['step_us'], 1e-9):.2f} x the enriched basis's")
         else:
-            lines.append(f"- {label(kind)} at N = {args.target}: no plain basis run is as "
-                         f"accurate (largest plain: N = {max(r['size'] for r in plain)})")
-    lines.append("")
+            # None as accurate: against the most accurate plain run, which is still less so.
+            p = min(plain, key=lambda r: r["nrmse"])
+            lines.append(
+                f"- {label(kind)} at N = {args.target} (first peak "
+                f"{100 * e['first_peak_error']:+.2f} %, NRMSE {100 * e['nrmse']:.2f} %): no plain "
+                f"basis run is as accurate; the most accurate, N = {p['size']} (first peak "
+                f"{100 * p['first_peak_error']:+.2f} %, NRMSE {100 * p['nrmse']:.2f} %), costs "
+                f"offline {p['offline_s'] / max(e['offline_s'], 1e-9):.2f} x, plate a step "
+                f"{p['plate_us_per_step'] / max(e['plate_us_per_step'], 1e-9):.2f} x, step "
+                f"{p['step_us'] / max(e['step_us'], 1e-9):.2f} x the enriched basis's")
+    lines += ["", "Offline and step times are wall seconds of one run each: on a shared machine "
+              "they measure the neighbours too; the ratios are what to read.", ""]
     (out / "basis_study.md").write_text("\n".join(lines) + "\n")
     (out / "basis_study.json").write_text(json.dumps(
         {"reference": reference_name, "records": records, "target": args.target,

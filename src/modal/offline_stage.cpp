@@ -32,9 +32,33 @@ void say(const OfflineOptions& options, const std::string& line) {
     }
 }
 
+/// A Gmsh plate must sit where the rest of pdamp puts the plate (plate_model.hpp, "Frames and
+/// signs"): centred in x and y, the top face at z = +h/2, of the configured size, since the
+/// patches, the sensor, the container and the ball are placed from the config. A mesh drawn
+/// from a corner would otherwise load the wrong nodes without a word.
+void check_gmsh_placement(const Tet10Mesh& mesh, const CaseConfig& config) {
+    const Vec3 low = mesh.nodes.rowwise().minCoeff();
+    const Vec3 high = mesh.nodes.rowwise().maxCoeff();
+    const Vec3 size(config.plate.length, config.plate.width, config.plate.thickness);
+    const Vec3 expected_low = -0.5 * size;
+    const Real tolerance = 1e-6 * size.maxCoeff();
+    if (((low - expected_low).cwiseAbs().array() > tolerance).any() ||
+        ((high + expected_low).cwiseAbs().array() > tolerance).any()) {
+        std::ostringstream message;
+        message << "the mesh spans x [" << low.x() << ", " << high.x() << "], y [" << low.y()
+                << ", " << high.y() << "], z [" << low.z() << ", " << high.z()
+                << "] m; expected the plate of [plate] centred at the origin, x +-" << size.x() / 2
+                << ", y +-" << size.y() / 2 << ", z +-" << size.z() / 2
+                << " (top face at z = +h/2)";
+        throw InputError(config.location_of("mesh.file"), "mesh.file", message.str());
+    }
+}
+
 Tet10Mesh make_mesh(const CaseConfig& config) {
     if (config.mesh.source == MeshSource::gmsh) {
-        return read_gmsh_mesh(config.mesh.file);
+        Tet10Mesh mesh = read_gmsh_mesh(config.mesh.file);
+        check_gmsh_placement(mesh, config);
+        return mesh;
     }
     PlateMeshSpec spec;
     spec.length = config.plate.length;

@@ -146,5 +146,50 @@ settle_time = "0.3 s"
     EXPECT_NEAR(a.basis.plate_mass_kg, b.basis.plate_mass_kg, 1e-9);
 }
 
+// A Gmsh plate that is not the configured one where pdamp puts it (centred, top at +h/2) is
+// refused: its patches would be placed on the wrong nodes.
+TEST(PlatePhysics, GmshMeshOfAnotherPlateIsRefused) {
+    if (!fs::exists("/usr/bin/gmsh")) {
+        GTEST_SKIP() << "gmsh is not installed";
+    }
+    const fs::path msh = fs::path(::testing::TempDir()) / "plate_placement_test.msh";
+    const std::string command =
+        "/usr/bin/gmsh -3 -order 2 -format msh41 " +
+        (source_dir / "tests" / "unit" / "mesh" / "data" / "plate.geo").string() +
+        " -setnumber size 0.05 -o " + msh.string() + " > /dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const auto with_length = [&](const std::string& length) {
+        return parse_case(R"(
+materials_file = "../../configs/materials.toml"
+[plate]
+length = ")" + length + R"("
+width = "400 mm"
+thickness = "5 mm"
+material = "acrylic"
+[mesh]
+source = "gmsh"
+file = ")" + msh.string() + R"("
+[modes]
+count = 2
+enrichment = "none"
+[impactor]
+material = "steel"
+diameter = "12.7 mm"
+drop_height = "990 mm"
+[time]
+duration = "0.5 s"
+)",
+                          source_dir / "tests" / "data" / "gmsh_placement.toml");
+    };
+    EXPECT_NO_THROW((void)compute_modes(with_length("400 mm")));
+    try {
+        (void)compute_modes(with_length("500 mm"));
+        FAIL() << "a 400 mm mesh of a 500 mm plate was accepted";
+    } catch (const InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("mesh.file"), std::string::npos) << error.what();
+        EXPECT_NE(std::string(error.what()).find("centred"), std::string::npos) << error.what();
+    }
+}
+
 }  // namespace
 }  // namespace pdamp

@@ -263,6 +263,17 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     std::unique_ptr<PlateModel> plate;
     if (kind == PlateModelKind::modal) {
         result.plate_substeps = substeps_of(config.time.modal_dt, dt);
+        // The Hermite interpolant within a plate step follows a vector to (w H)^4 / 384 of its
+        // share; past w H = 1 (a sixth of its period) it no longer does.
+        const Real omega_max = std::sqrt(basis.eigenvalues.maxCoeff());
+        const Real plate_dt = result.plate_substeps * dt;
+        if (result.plate_substeps > 1 && omega_max * plate_dt > 1.0) {
+            throw InputError(config.location_of("time.modal_dt"), "time.modal_dt",
+                             "a plate step of " + std::to_string(plate_dt * 1e6) +
+                                 " us is over a sixth of the basis's shortest period; "
+                                 "expected at most " +
+                                 std::to_string(1e6 / omega_max) + " us (or 0)");
+        }
         auto modal = std::make_unique<ModalPlate>(basis, damping, geometry, result.plate_substeps);
         modal->set_static_state({preload, Vec3::Zero()});
         plate = std::move(modal);

@@ -67,6 +67,9 @@ expect 0 "wrote $work/full" -- "$pdamp" run "$configs/default.toml" "${coarse[@]
 grep -q '"model": "full"' "$work/full/summary.json" ||
     { echo "FAIL: the full run's summary.json does not say model full"; failures=$((failures + 1)); }
 expect 2 "time.full_dt" -- "$pdamp" check "$configs/default.toml" --set time.full_dt=-1e-5
+# A modal plate step too long for the basis's fastest vector is refused with the limit.
+expect 2 "time.modal_dt" -- "$pdamp" run "$configs/default.toml" "${coarse[@]}" \
+    --set time.modal_dt=1e-3 --out "$work/long_plate_step"
 expect 2 "" -- "$pdamp" run "$configs/default.toml" --model wobbly
 
 if [ "$failures" -eq 0 ]; then

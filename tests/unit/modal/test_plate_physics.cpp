@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -98,18 +99,27 @@ TEST(PlatePhysics, FirstFrequencyConvergesUnderMeshRefinement) {
     EXPECT_LT(errors.back(), 0.006);
 }
 
+/// tests/unit/mesh/data/plate.geo meshed by Gmsh at the given element size (m) into the test
+/// temporary folder; std::runtime_error when Gmsh fails.
+fs::path gmsh_plate_mesh(const std::string& name, Real size) {
+    const fs::path msh = fs::path(::testing::TempDir()) / name;
+    const std::string command =
+        "/usr/bin/gmsh -3 -order 2 -format msh41 " +
+        (source_dir / "tests" / "unit" / "mesh" / "data" / "plate.geo").string() +
+        " -setnumber size " + std::to_string(size) + " -o " + msh.string() + " > /dev/null 2>&1";
+    if (std::system(command.c_str()) != 0) {
+        throw std::runtime_error("failed: " + command);
+    }
+    return msh;
+}
+
 // The same plate meshed by Gmsh (unstructured TET10, tests/unit/mesh/data/plate.geo) and by
 // the structured generator: two different discretisations of one problem agree on f1.
 TEST(PlatePhysics, GmshMeshGivesTheStructuredF1) {
     if (!fs::exists("/usr/bin/gmsh")) {
         GTEST_SKIP() << "gmsh is not installed";
     }
-    const fs::path msh = fs::path(::testing::TempDir()) / "plate_modal_test.msh";
-    const std::string command =
-        "/usr/bin/gmsh -3 -order 2 -format msh41 " +
-        (source_dir / "tests" / "unit" / "mesh" / "data" / "plate.geo").string() +
-        " -setnumber size 0.009 -o " + msh.string() + " > /dev/null 2>&1";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const fs::path msh = gmsh_plate_mesh("plate_modal_test.msh", 0.009);
     const std::string gmsh_case = R"(
 materials_file = "../../configs/materials.toml"
 [plate]
@@ -152,12 +162,7 @@ TEST(PlatePhysics, GmshMeshOfAnotherPlateIsRefused) {
     if (!fs::exists("/usr/bin/gmsh")) {
         GTEST_SKIP() << "gmsh is not installed";
     }
-    const fs::path msh = fs::path(::testing::TempDir()) / "plate_placement_test.msh";
-    const std::string command =
-        "/usr/bin/gmsh -3 -order 2 -format msh41 " +
-        (source_dir / "tests" / "unit" / "mesh" / "data" / "plate.geo").string() +
-        " -setnumber size 0.05 -o " + msh.string() + " > /dev/null 2>&1";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const fs::path msh = gmsh_plate_mesh("plate_placement_test.msh", 0.05);
     const auto with_length = [&](const std::string& length) {
         return parse_case(R"(
 materials_file = "../../configs/materials.toml"

@@ -668,18 +668,20 @@ void DemWorld::step(Real dt) {
     }
     const Index n = m_particles.size();
     const Real half = 0.5 * dt;
-    Vec3* x = m_particles.position.data();
-    Vec3* v = m_particles.velocity.data();
-    Vec3* w = m_particles.angular_velocity.data();
-    Vec3* f = m_particles.force.data();
-    Vec3* t = m_particles.torque.data();
+    // The particle arrays as flat x, y, z reals; none without particles (an empty vector's
+    // data() may be null, and reading a member through it is undefined).
+    const auto flat = [](std::vector<Vec3>& vectors) {
+        return vectors.empty() ? nullptr : vectors.front().data();
+    };
+    Real* x = flat(m_particles.position);
+    Real* v = flat(m_particles.velocity);
+    Real* w = flat(m_particles.angular_velocity);
+    Real* f = flat(m_particles.force);
+    Real* t = flat(m_particles.torque);
     const Real* inv_m = m_particles.inv_mass.data();
     const Real* inv_i = m_particles.inv_inertia.data();
-    Vec3* pv = m_predicted_velocity.data();
-    Vec3* pw = m_predicted_spin.data();
-    kick_and_drift(static_cast<std::size_t>(n), dt, m_options.gravity, x->data(), v->data(),
-                   w->data(), f->data(), t->data(), inv_m, inv_i, m_particles.mass.data(),
-                   pv->data(), pw->data());
+    kick_and_drift(static_cast<std::size_t>(n), dt, m_options.gravity, x, v, w, f, t, inv_m, inv_i,
+                   m_particles.mass.data(), flat(m_predicted_velocity), flat(m_predicted_spin));
     if (m_impactor) {
         Impactor& imp = *m_impactor;
         imp.velocity += (half / imp.mass) * imp.force;
@@ -687,8 +689,7 @@ void DemWorld::step(Real dt) {
         imp.position += dt * imp.velocity;
     }
     compute_forces(dt, false);
-    const bool finite = kick(static_cast<std::size_t>(n), dt, x->data(), v->data(), w->data(),
-                             f->data(), t->data(), inv_m, inv_i);
+    const bool finite = kick(static_cast<std::size_t>(n), dt, x, v, w, f, t, inv_m, inv_i);
     if (m_impactor) {
         Impactor& imp = *m_impactor;
         imp.velocity += (half / imp.mass) * imp.force;
@@ -700,7 +701,7 @@ void DemWorld::step(Real dt) {
     ++m_steps;
     if (!finite) {
         for (Index k = 0; k < n; ++k) {
-            if (!std::isfinite(x[k].sum() + v[k].sum())) {
+            if (!std::isfinite(m_particles.position[k].sum() + m_particles.velocity[k].sum())) {
                 throw RunError("DEM: particle " + std::to_string(k) +
                                " left the finite numbers (time step too large?)");
             }

@@ -213,6 +213,10 @@ def study_cases(ctx):
     images = []
     for case in CASES:
         duration = ctx.mode["duration"][case]
+        # A short modal run first computes the case's basis and settles its bed into the
+        # caches, so the timed runs below compare the two plate models, not the offline stage
+        # and the settling that only the first run of a case pays.
+        ctx.run(case, "modal", case + "-warm-up", min(duration, 0.002))
         modal = ctx.run(case, "modal", case + "-modal", duration)
         full = ctx.run(case, "full", case + "-full", duration)
         ctx.modal_runs[case], ctx.full_runs[case] = modal, full

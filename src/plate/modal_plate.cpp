@@ -217,10 +217,9 @@ void ModalPlate::interpolate_interface(int k, const CouplingVector& mean_load) {
 }
 
 PlateSensors ModalPlate::interpolated_sensors() const {
-    const Real force_response =
-        m_sensor_z.dot((m_coupling.transpose() * m_mean_load).cwiseProduct(m_gain_q));
-    const Real force_response_velocity =
-        m_sensor_z.dot((m_coupling.transpose() * m_mean_load).cwiseProduct(m_gain_v));
+    const VecX force = m_coupling.transpose() * m_mean_load;
+    const Real force_response = m_sensor_z.dot(force.cwiseProduct(m_gain_q));
+    const Real force_response_velocity = m_sensor_z.dot(force.cwiseProduct(m_gain_v));
     const auto [w, v] = hermite(
         m_sensor_z.dot(m_q), m_sensor_z.dot(m_qdot), m_sensor_z.dot(m_x) + force_response,
         m_sensor_z.dot(m_x_next) + force_response_velocity, static_cast<Real>(m_substeps) * m_dt,

@@ -247,8 +247,7 @@ void FullPlate::advance(const PlateLoads& loads, Real dt) {
     // The rest of the step under the current load held: the end state it gives, and the
     // trapezoidal interpolant to the current time.
     const Real h = m_fem_dt;
-    const CouplingVector predicted =
-        (m_load_sum + static_cast<Real>(m_substeps - k - 1) * load) / static_cast<Real>(m_substeps);
+    const CouplingVector predicted = predicted_mean_load(m_load_sum, load, k + 1, m_substeps);
     const Readout dr = m_r_free + m_readout_gain * predicted;
     const Readout rd1 = (2.0 / h) * dr - m_rd0;
     const Real tau = static_cast<Real>(k + 1) / static_cast<Real>(m_substeps);

@@ -144,11 +144,8 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
     ++m_substep;
     m_load_sum += load;
     if (m_substep < m_substeps) {
-        // The loads so far, and the current one held for the rest of the step.
-        const CouplingVector mean_load =
-            (m_load_sum + static_cast<Real>(m_substeps - m_substep) * load) /
-            static_cast<Real>(m_substeps);
-        interpolate_interface(m_substep, mean_load);
+        interpolate_interface(m_substep,
+                              predicted_mean_load(m_load_sum, load, m_substep, m_substeps));
         return;
     }
     propagate(m_load_sum / static_cast<Real>(m_substeps));

@@ -30,4 +30,14 @@ using CouplingReadout = Eigen::Matrix<Real, 9, 1>;
 [[nodiscard]] CouplingReadout coupling_load(const PlateLoads& loads, const Vec3& patch_point,
                                             const Vec3& container_origin);
 
+/// The sub-cycling predictor both plate models use (modal_plate.hpp, full_plate.hpp): the mean
+/// load of a plate step of `substeps` DEM steps after `done` of them, taking the loads so far
+/// (their sum) and the current one held for the rest of the step. Exact at done == substeps.
+[[nodiscard]] inline CouplingReadout predicted_mean_load(const CouplingReadout& sum_so_far,
+                                                         const CouplingReadout& current, int done,
+                                                         int substeps) {
+    return (sum_so_far + static_cast<Real>(substeps - done) * current) /
+           static_cast<Real>(substeps);
+}
+
 }  // namespace pdamp

@@ -35,6 +35,7 @@
 
 #include "pdamp/modal/offline_stage.hpp"
 #include "pdamp/modal/sparse_cholesky.hpp"
+#include "pdamp/plate/coupling_points.hpp"
 #include "pdamp/plate/modal_plate.hpp"
 #include "pdamp/plate/plate_model.hpp"
 
@@ -100,7 +101,7 @@ class FullPlate final : public PlateModel {
     /// Rows 0-5 container patch (t, theta) (zero without a container), 6-8 impact patch,
     /// 9 the sensor's vertical displacement.
     using Readout = Eigen::Matrix<Real, 10, 1>;
-    using CouplingVector = Eigen::Matrix<Real, 9, 1>;
+    using CouplingVector = CouplingReadout;
 
     [[nodiscard]] CouplingVector coupling_load(const PlateLoads& loads) const;
     [[nodiscard]] VecX mass_times(const VecX& x) const;

@@ -83,7 +83,7 @@ class ModalPlate final : public PlateModel {
     [[nodiscard]] VecX generalised_forces(const PlateLoads& loads) const;
 
   private:
-    using CouplingVector = Eigen::Matrix<Real, 9, 1>;
+    using CouplingVector = CouplingReadout;
     using CouplingGain = Eigen::Matrix<Real, 9, 9>;
 
     /// (force, moment about the patch point, impact force): what (T Phi)^T multiplies.

@@ -113,25 +113,23 @@ fs::path gmsh_plate_mesh(const std::string& name, Real size) {
     return msh;
 }
 
-// The same plate meshed by Gmsh (unstructured TET10, tests/unit/mesh/data/plate.geo) and by
-// the structured generator: two different discretisations of one problem agree on f1.
-TEST(PlatePhysics, GmshMeshGivesTheStructuredF1) {
-    if (!fs::exists("/usr/bin/gmsh")) {
-        GTEST_SKIP() << "gmsh is not installed";
-    }
-    const fs::path msh = gmsh_plate_mesh("plate_modal_test.msh", 0.009);
-    const std::string gmsh_case = R"(
+/// The bare plate case on a Gmsh mesh: `length` as configured (the mesh is 400 mm), and
+/// `modes` the lines of its [modes] table.
+CaseConfig gmsh_plate_case(const fs::path& msh, const std::string& length,
+                           const std::string& modes) {
+    return parse_case(R"(
 materials_file = "../../configs/materials.toml"
 [plate]
-length = "400 mm"
+length = ")" + length + R"("
 width = "400 mm"
 thickness = "5 mm"
 material = "acrylic"
 [mesh]
 source = "gmsh"
-file = ")" + msh.string() + R"("
+file = ")" + msh.string() +
+                          R"("
 [modes]
-count = 2
+)" + modes + R"(
 [impactor]
 material = "steel"
 diameter = "12.7 mm"
@@ -140,9 +138,18 @@ drop_height = "990 mm"
 duration = "0.5 s"
 output_interval = "50 us"
 settle_time = "0.3 s"
-)";
-    const CaseConfig gmsh =
-        parse_case(gmsh_case, source_dir / "tests" / "data" / "gmsh_plate.toml");
+)",
+                      source_dir / "tests" / "data" / "gmsh_plate.toml");
+}
+
+// The same plate meshed by Gmsh (unstructured TET10, tests/unit/mesh/data/plate.geo) and by
+// the structured generator: two different discretisations of one problem agree on f1.
+TEST(PlatePhysics, GmshMeshGivesTheStructuredF1) {
+    if (!fs::exists("/usr/bin/gmsh")) {
+        GTEST_SKIP() << "gmsh is not installed";
+    }
+    const fs::path msh = gmsh_plate_mesh("plate_modal_test.msh", 0.009);
+    const CaseConfig gmsh = gmsh_plate_case(msh, "400 mm", "count = 2");
     const CaseConfig structured = load_case(
         source_dir / "configs" / "plate_bare.toml",
         {"modes.count=2", "damping.zeta_modes=[1, 2]", "mesh.nx=32", "mesh.ny=32", "mesh.nz=2"});
@@ -164,27 +171,7 @@ TEST(PlatePhysics, GmshMeshOfAnotherPlateIsRefused) {
     }
     const fs::path msh = gmsh_plate_mesh("plate_placement_test.msh", 0.05);
     const auto with_length = [&](const std::string& length) {
-        return parse_case(R"(
-materials_file = "../../configs/materials.toml"
-[plate]
-length = ")" + length + R"("
-width = "400 mm"
-thickness = "5 mm"
-material = "acrylic"
-[mesh]
-source = "gmsh"
-file = ")" + msh.string() + R"("
-[modes]
-count = 2
-enrichment = "none"
-[impactor]
-material = "steel"
-diameter = "12.7 mm"
-drop_height = "990 mm"
-[time]
-duration = "0.5 s"
-)",
-                          source_dir / "tests" / "data" / "gmsh_placement.toml");
+        return gmsh_plate_case(msh, length, "count = 2\nenrichment = \"none\"");
     };
     EXPECT_NO_THROW((void)compute_modes(with_length("400 mm")));
     try {

@@ -1,3 +1,6 @@
 pdamp_add_module(plate
-    SOURCES coupling_points.cpp rigid_plate.cpp modal_plate.cpp full_plate.cpp
+    SOURCES rigid_plate.cpp modal_plate.cpp full_plate.cpp
     PUBLIC_DEPS pdamp::dem pdamp::modal)
+# The sub-step interpolation has an AVX2 clone (modal_plate.cpp); no FMA contraction, so that
+# every clone gives the same bits.
+set_source_files_properties(modal_plate.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -2,10 +2,131 @@
 
 #include <cmath>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "pdamp/core/error.hpp"
 
 namespace pdamp {
+
+namespace {
+
+/// The cubic Hermite interpolant on [0, h] through the values a0, a1 with the slopes b0, b1, at
+/// s = t / h: its value a0 w.a0 + b0 w.b0 + a1 w.a1 + b1 w.b1 and its slope
+/// (a0 - a1) w.slope_a + b0 w.slope_b0 + b1 w.slope_b1.
+struct HermiteWeights {
+    Real a0, b0, a1, b1;
+    Real slope_a, slope_b0, slope_b1;
+
+    HermiteWeights(Real h, Real s) {
+        const Real s2 = s * s, s3 = s2 * s;
+        a0 = 2.0 * s3 - 3.0 * s2 + 1.0;
+        b0 = (s3 - 2.0 * s2 + s) * h;
+        a1 = 3.0 * s2 - 2.0 * s3;
+        b1 = (s3 - s2) * h;
+        slope_a = (6.0 * s2 - 6.0 * s) / h;
+        slope_b0 = 3.0 * s2 - 4.0 * s + 1.0;
+        slope_b1 = 3.0 * s2 - 2.0 * s;
+    }
+};
+
+template <class V>
+std::pair<V, V> hermite(const V& a0, const V& b0, const V& a1, const V& b1,
+                        const HermiteWeights& w) {
+    return {w.a0 * a0 + w.b0 * b0 + w.a1 * a1 + w.b1 * b1,
+            w.slope_a * (a0 - a1) + w.slope_b0 * b0 + w.slope_b1 * b1};
+}
+
+// An AVX2 clone of the sub-step's interpolation, chosen at load time: its 20-row columns are
+// five AVX lanes against ten SSE2 ones. It neither reassociates nor contracts (this file is
+// built with -ffp-contract=off), so both clones give the same bits.
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__ELF__)
+#define PDAMP_PLATE_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define PDAMP_PLATE_CLONES
+#endif
+
+/// The end motion free_end + gain mean_load (20 x 9 column-major) into `end`. Without an
+/// impact load (most of a run) its three columns are skipped.
+[[gnu::always_inline]] inline void affine_end_motion(const Real* __restrict gain,
+                                                     const Real* __restrict free_end,
+                                                     const Real* __restrict mean_load,
+                                                     Real* __restrict end) {
+    constexpr int rows = 20;
+    const int columns = mean_load[6] == 0.0 && mean_load[7] == 0.0 && mean_load[8] == 0.0 ? 6 : 9;
+    for (int r = 0; r < rows; ++r) {
+        end[r] = free_end[r];
+    }
+    for (int j = 0; j < columns; ++j) {
+        const Real load = mean_load[j];
+        for (int r = 0; r < rows; ++r) {
+            end[r] += gain[rows * j + r] * load;
+        }
+    }
+}
+
+/// The coupling points at a sub-step, on the Hermite interpolant from the step's start to its
+/// end under the predicted mean load, in one cloned function: plain loops each clone
+/// vectorises at its own width, and no value goes through memory between its stages (a
+/// sub-step is a chain of short dependent stages, and a store read back at another width
+/// stalls it).
+PDAMP_PLATE_CLONES void place_on_interpolant(
+    const Real* __restrict gain, const Real* __restrict free_end,
+    const Real* __restrict start_displacement, const Real* __restrict start_velocity,
+    const Real* __restrict mean_load, const HermiteWeights& w, const ModalPlateGeometry& geometry,
+    Real* __restrict patch_translation, PlateKinematics& kinematics) {
+    alignas(32) Real end[20];
+    affine_end_motion(gain, free_end, mean_load, end);
+    alignas(32) Real displacement[9], velocity[9];
+    for (int r = 0; r < 9; ++r) {
+        std::tie(displacement[r], velocity[r]) =
+            hermite(start_displacement[r], start_velocity[r], end[r], end[9 + r], w);
+    }
+    place_coupling_points(geometry, displacement, velocity, kinematics);
+    for (int r = 0; r < 3; ++r) {
+        patch_translation[r] = displacement[r];
+    }
+}
+
+PDAMP_PLATE_CLONES void end_of_step_motion(const Real* __restrict gain,
+                                           const Real* __restrict free_end,
+                                           const Real* __restrict mean_load, Real* __restrict end) {
+    affine_end_motion(gain, free_end, mean_load, end);
+}
+
+/// C a and C b (nine readouts each) for the 9 x n coupling block C stored column-major, twelve
+/// rows a column (three AVX lanes; rows 9-11 zero): the interface motion of modal vectors. Two
+/// partial sums over the even and odd modes halve the chain of dependent additions.
+PDAMP_PLATE_CLONES void coupling_readouts(const Real* __restrict readout, Index n,
+                                          const Real* __restrict a, const Real* __restrict b,
+                                          Real* __restrict readout_a, Real* __restrict readout_b) {
+    constexpr int rows = 12;
+    alignas(32) Real even_a[rows] = {}, odd_a[rows] = {};
+    alignas(32) Real even_b[rows] = {}, odd_b[rows] = {};
+    Index i = 0;
+    for (; i + 1 < n; i += 2) {
+        const Real* __restrict even = readout + rows * i;
+        const Real* __restrict odd = even + rows;
+        for (int r = 0; r < rows; ++r) {
+            even_a[r] += even[r] * a[i];
+            even_b[r] += even[r] * b[i];
+            odd_a[r] += odd[r] * a[i + 1];
+            odd_b[r] += odd[r] * b[i + 1];
+        }
+    }
+    if (i < n) {
+        for (int r = 0; r < rows; ++r) {
+            even_a[r] += readout[rows * i + r] * a[i];
+            even_b[r] += readout[rows * i + r] * b[i];
+        }
+    }
+    for (int r = 0; r < 9; ++r) {
+        readout_a[r] = even_a[r] + odd_a[r];
+        readout_b[r] = even_b[r] + odd_b[r];
+    }
+}
+
+}  // namespace
 
 RayleighDamping RayleighDamping::from_ratios(Real omega1, Real zeta1, Real omega2, Real zeta2) {
     if (!(omega1 > 0.0 && omega2 > 0.0) || omega1 == omega2) {
@@ -42,6 +163,8 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
         m_coupling.topRows<6>() = basis.container;
     }
     m_coupling.bottomRows<3>() = basis.impact;
+    m_readout.setZero(12, n);
+    m_readout.topRows<9>() = m_coupling;
     m_sensor_z = basis.sensor.row(2).transpose();
     m_omega2 = basis.eigenvalues;
     // Multiplying by 1 / w^2 each step, not dividing: a hundred divisions cost more than the
@@ -104,14 +227,12 @@ void ModalPlate::prepare_propagator(Real plate_dt) {
     if (m_substeps > 1) {
         m_gain_q = (1.0 - m_e11.array()) * m_inv_omega2.array();
         m_gain_v = -m_e21.array() * m_inv_omega2.array();
-        m_gain_displacement.noalias() = m_coupling * m_gain_q.asDiagonal() * m_coupling.transpose();
-        m_gain_velocity.noalias() = m_coupling * m_gain_v.asDiagonal() * m_coupling.transpose();
+        m_end_gain.setZero();
+        m_end_gain.topRows<9>().noalias() =
+            m_coupling * m_gain_q.asDiagonal() * m_coupling.transpose();
+        m_end_gain.middleRows<9>(9).noalias() =
+            m_coupling * m_gain_v.asDiagonal() * m_coupling.transpose();
     }
-}
-
-ModalPlate::CouplingVector ModalPlate::coupling_load(const PlateLoads& loads) const {
-    return pdamp::coupling_load(loads, m_geometry.container_patch_point + m_patch_displacement,
-                                m_kinematics.container.position);
 }
 
 VecX ModalPlate::generalised_forces(const PlateLoads& loads) const {
@@ -148,9 +269,16 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
                               predicted_mean_load(m_load_sum, load, m_substep, m_substeps));
         return;
     }
-    propagate(m_load_sum / static_cast<Real>(m_substeps));
+    const CouplingVector mean_load = m_load_sum * (1.0 / static_cast<Real>(m_substeps));
+    propagate(mean_load);
     m_substep = 0;
-    update_kinematics();
+    // The coupling points' motion at the step's end is the affine map's at the true mean: the
+    // same as (T Phi) q to rounding, without two O(modes) products.
+    EndMotion end;
+    end_of_step_motion(m_end_gain.data(), m_free_end.data(), mean_load.data(), end.data());
+    m_start_displacement = end.head<9>();
+    m_start_velocity = end.segment<9>(9);
+    set_kinematics(m_start_displacement.data(), m_start_velocity.data());
 }
 
 void ModalPlate::propagate(const CouplingVector& load) {
@@ -177,50 +305,28 @@ void ModalPlate::start_plate_step() {
     // The start's interface motion is the last update_kinematics()'s.
     m_x = m_e11.cwiseProduct(m_q) + m_e12.cwiseProduct(m_qdot);       // q at H, unloaded
     m_x_next = m_e21.cwiseProduct(m_q) + m_e22.cwiseProduct(m_qdot);  // q' at H, unloaded
-    m_free_displacement.noalias() = m_coupling * m_x;
-    m_free_velocity.noalias() = m_coupling * m_x_next;
+    coupling_readouts(m_readout.data(), mode_count(), m_x.data(), m_x_next.data(),
+                      m_free_end.data(), m_free_end.data() + 9);
 }
-
-namespace {
-
-/// Cubic Hermite on [0, h] through values a0, a1 and slopes b0, b1, at s = t / h: the value and
-/// the slope there.
-template <class V>
-std::pair<V, V> hermite(const V& a0, const V& b0, const V& a1, const V& b1, Real h, Real s) {
-    const Real s2 = s * s, s3 = s2 * s;
-    V value = (2.0 * s3 - 3.0 * s2 + 1.0) * a0 + (s3 - 2.0 * s2 + s) * h * b0 +
-              (3.0 * s2 - 2.0 * s3) * a1 + (s3 - s2) * h * b1;
-    V slope = (6.0 * s2 - 6.0 * s) / h * (a0 - a1) + (3.0 * s2 - 4.0 * s + 1.0) * b0 +
-              (3.0 * s2 - 2.0 * s) * b1;
-    return {value, slope};
-}
-
-}  // namespace
 
 void ModalPlate::interpolate_interface(int k, const CouplingVector& mean_load) {
     m_mean_load = mean_load;
-    // Column by column: nine fixed-size axpys, vectorised and inlined, where a GEMV call or a
-    // row-wise lazy product took 40 % of a sub-step.
-    CouplingVector end_displacement = m_free_displacement;
-    CouplingVector end_velocity = m_free_velocity;
-    for (int j = 0; j < 9; ++j) {
-        end_displacement += m_gain_displacement.col(j) * mean_load(j);
-        end_velocity += m_gain_velocity.col(j) * mean_load(j);
-    }
-    const auto [displacement, velocity] = hermite(
-        m_start_displacement, m_start_velocity, end_displacement, end_velocity,
-        static_cast<Real>(m_substeps) * m_dt, static_cast<Real>(k) / static_cast<Real>(m_substeps));
-    set_kinematics(displacement, velocity);
+    place_on_interpolant(m_end_gain.data(), m_free_end.data(), m_start_displacement.data(),
+                         m_start_velocity.data(), mean_load.data(),
+                         HermiteWeights(static_cast<Real>(m_substeps) * m_dt,
+                                        static_cast<Real>(k) / static_cast<Real>(m_substeps)),
+                         m_geometry, m_patch_displacement.data(), m_kinematics);
 }
 
 PlateSensors ModalPlate::interpolated_sensors() const {
     const VecX force = m_coupling.transpose() * m_mean_load;
     const Real force_response = m_sensor_z.dot(force.cwiseProduct(m_gain_q));
     const Real force_response_velocity = m_sensor_z.dot(force.cwiseProduct(m_gain_v));
-    const auto [w, v] = hermite(
-        m_sensor_z.dot(m_q), m_sensor_z.dot(m_qdot), m_sensor_z.dot(m_x) + force_response,
-        m_sensor_z.dot(m_x_next) + force_response_velocity, static_cast<Real>(m_substeps) * m_dt,
-        static_cast<Real>(m_substep) / static_cast<Real>(m_substeps));
+    const auto [w, v] =
+        hermite(m_sensor_z.dot(m_q), m_sensor_z.dot(m_qdot), m_sensor_z.dot(m_x) + force_response,
+                m_sensor_z.dot(m_x_next) + force_response_velocity,
+                HermiteWeights(static_cast<Real>(m_substeps) * m_dt,
+                               static_cast<Real>(m_substep) / static_cast<Real>(m_substeps)));
     return {w, v};
 }
 
@@ -239,15 +345,14 @@ void ModalPlate::set_static_state(const PlateLoads& loads) {
 }
 
 void ModalPlate::update_kinematics() {
-    m_start_displacement.noalias() = m_coupling * m_q;
-    m_start_velocity.noalias() = m_coupling * m_qdot;
-    set_kinematics(m_start_displacement, m_start_velocity);
+    coupling_readouts(m_readout.data(), mode_count(), m_q.data(), m_qdot.data(),
+                      m_start_displacement.data(), m_start_velocity.data());
+    set_kinematics(m_start_displacement.data(), m_start_velocity.data());
 }
 
-void ModalPlate::set_kinematics(const CouplingVector& displacement,
-                                const CouplingVector& velocity) {
-    m_patch_displacement = displacement.head<3>();
-    m_kinematics = coupling_kinematics(m_geometry, displacement, velocity);
+void ModalPlate::set_kinematics(const Real* displacement, const Real* velocity) {
+    m_patch_displacement = Eigen::Map<const Vec3>(displacement);
+    place_coupling_points(m_geometry, displacement, velocity, m_kinematics);
 }
 
 PlateEnergy ModalPlate::energy() const {

@@ -392,7 +392,7 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
             const bool timed = s % 1024 < 64;
             const auto plate_start_time = timed ? Clock::now() : Clock::time_point{};
             plate->advance(held, dt);
-            const PlateKinematics kinematics = plate->kinematics();
+            const PlateKinematics& kinematics = plate->kinematics();
             if (timed) {
                 plate_seconds += seconds_since(plate_start_time);
                 ++timed_steps;

@@ -6,6 +6,8 @@
 // `angular_velocity` is in world axes, so a point fixed to the body at world position x moves
 // with velocity + angular_velocity x (x - position).
 
+#include <cmath>
+
 #include <Eigen/Geometry>
 
 #include "pdamp/core/types.hpp"
@@ -42,6 +44,44 @@ struct Wrench {
 
 /// The rotation matrix of a rotation vector theta (axis theta/|theta|, angle |theta|), by
 /// Rodrigues' formula; for the plate's small rotations it is I + [theta]x to first order.
-[[nodiscard]] Mat3 rotation_from_vector(const Vec3& theta);
+/// Inline: the coupling loop places the container with it every DEM step.
+[[nodiscard]] inline Mat3 rotation_from_vector(const Vec3& theta) {
+    // Rodrigues, R = I + a [theta]x + b [theta]x^2 with a = sin(t)/t, b = (1 - cos t)/t^2,
+    // t = |theta|, and [theta]x^2 = theta theta^T - t^2 I, so no 3 x 3 product is formed.
+    const Real angle2 = theta.squaredNorm();
+    Real a = 0.0, b = 0.0;
+    if (angle2 < 1e-4) {
+        // Taylor series to t^4: the first omitted terms, t^6/5040 and t^6/40320, are below
+        // 2.2e-16 for t < 1e-2, so the series is exact to rounding there, and it spares the
+        // coupling loop a sin and a cos every step (plate rotations are about 1e-4 rad). In
+        // Horner form with the reciprocals as constants: four divisions in a chain cost the
+        // coupling loop more than the rest of the rotation.
+        constexpr Real sixth = 1.0 / 6.0, one_120th = 1.0 / 120.0;
+        constexpr Real one_24th = 1.0 / 24.0, one_720th = 1.0 / 720.0;
+        a = 1.0 + angle2 * (angle2 * one_120th - sixth);
+        b = 0.5 + angle2 * (angle2 * one_720th - one_24th);
+    } else {
+        const Real angle = std::sqrt(angle2);
+        a = std::sin(angle) / angle;
+        b = (1.0 - std::cos(angle)) / angle2;
+    }
+    // Entry by entry: the outer-product expression went through a general product and cost as
+    // much as the plate's whole interpolation step.
+    const Real x = theta.x(), y = theta.y(), z = theta.z();
+    const Real bx = b * x, by = b * y, bz = b * z;
+    const Real diagonal = 1.0 - b * angle2;
+    const Real ax = a * x, ay = a * y, az = a * z;
+    Mat3 r;
+    r(0, 0) = bx * x + diagonal;
+    r(1, 1) = by * y + diagonal;
+    r(2, 2) = bz * z + diagonal;
+    r(0, 1) = bx * y - az;
+    r(1, 0) = by * x + az;
+    r(0, 2) = bx * z + ay;
+    r(2, 0) = bz * x - ay;
+    r(1, 2) = by * z - ax;
+    r(2, 1) = bz * y + ax;
+    return r;
+}
 
 }  // namespace pdamp

@@ -19,16 +19,48 @@ struct ModalPlateGeometry {
 using CouplingReadout = Eigen::Matrix<Real, 9, 1>;
 
 /// The container frame moved rigidly with the patch (rotation_from_vector(theta), its origin
-/// carried about c) and the impact patch translated.
-[[nodiscard]] PlateKinematics coupling_kinematics(const ModalPlateGeometry& geometry,
-                                                  const CouplingReadout& displacement,
-                                                  const CouplingReadout& velocity);
+/// carried about c) and the impact patch translated, written into `kinematics` (the sub-cycled
+/// plates do this every DEM step: in place, the result is stored once and never copied).
+/// This and coupling_load are inline: a call returning through memory stalled the coupling
+/// loop on store forwarding.
+inline void place_coupling_points(const ModalPlateGeometry& geometry, const Real* displacement,
+                                  const Real* velocity, PlateKinematics& kinematics) {
+    const Eigen::Map<const Vec3> translation(displacement), theta(displacement + 3);
+    const Eigen::Map<const Vec3> translation_velocity(velocity), omega(velocity + 3);
+    // The rotation is used from a local: read back from `kinematics`, its entries would be
+    // loaded across the stores that just wrote them (a store-forwarding stall).
+    const Mat3 rotation = rotation_from_vector(theta);
+    const Vec3 arm = rotation * (geometry.container_origin - geometry.container_patch_point);
+    RigidMotion& container = kinematics.container;
+    container.rotation = rotation;
+    container.position = geometry.container_patch_point + translation + arm;
+    container.velocity = translation_velocity + omega.cross(arm);
+    container.angular_velocity = omega;
+    kinematics.impact.rest_point = geometry.impact_rest_point;
+    kinematics.impact.displacement = Eigen::Map<const Vec3>(displacement + 6);
+    kinematics.impact.velocity = Eigen::Map<const Vec3>(velocity + 6);
+}
+
+[[nodiscard]] inline PlateKinematics coupling_kinematics(const ModalPlateGeometry& geometry,
+                                                         const CouplingReadout& displacement,
+                                                         const CouplingReadout& velocity) {
+    PlateKinematics kinematics;
+    place_coupling_points(geometry, displacement.data(), velocity.data(), kinematics);
+    return kinematics;
+}
 
 /// The loads conjugate to the readouts: the container's force, its moment about the patch
 /// point c (the DEM's is about the container origin o: M_c = M_o + (o - c) x F) and the
 /// impact force. `patch_point` and `container_origin` are where they are now.
-[[nodiscard]] CouplingReadout coupling_load(const PlateLoads& loads, const Vec3& patch_point,
-                                            const Vec3& container_origin);
+[[nodiscard]] inline CouplingReadout coupling_load(const PlateLoads& loads, const Vec3& patch_point,
+                                                   const Vec3& container_origin) {
+    CouplingReadout load;
+    load.segment<3>(0) = loads.container.force;
+    load.segment<3>(3) =
+        loads.container.moment + (container_origin - patch_point).cross(loads.container.force);
+    load.segment<3>(6) = loads.impact_force;
+    return load;
+}
 
 /// The sub-cycling predictor both plate models use (modal_plate.hpp, full_plate.hpp): the mean
 /// load of a plate step of `substeps` DEM steps after `done` of them, taking the loads so far
@@ -36,8 +68,10 @@ using CouplingReadout = Eigen::Matrix<Real, 9, 1>;
 [[nodiscard]] inline CouplingReadout predicted_mean_load(const CouplingReadout& sum_so_far,
                                                          const CouplingReadout& current, int done,
                                                          int substeps) {
-    return (sum_so_far + static_cast<Real>(substeps - done) * current) /
-           static_cast<Real>(substeps);
+    // The reciprocal does not wait for the loads: a division here would sit on the coupling
+    // loop's critical path.
+    const Real per_step = 1.0 / static_cast<Real>(substeps);
+    return (sum_so_far + static_cast<Real>(substeps - done) * current) * per_step;
 }
 
 }  // namespace pdamp

@@ -75,7 +75,7 @@ class FullPlate final : public PlateModel {
 
     [[nodiscard]] std::string_view name() const override { return "full"; }
     [[nodiscard]] Real time() const override { return m_time; }
-    [[nodiscard]] PlateKinematics kinematics() const override { return m_kinematics; }
+    [[nodiscard]] const PlateKinematics& kinematics() const override { return m_kinematics; }
     [[nodiscard]] PlateSensors sensors() const override { return m_sensors; }
     [[nodiscard]] PlateEnergy energy() const override;
 

@@ -61,7 +61,7 @@ class ModalPlate final : public PlateModel {
 
     [[nodiscard]] std::string_view name() const override { return "modal"; }
     [[nodiscard]] Real time() const override { return m_time; }
-    [[nodiscard]] PlateKinematics kinematics() const override { return m_kinematics; }
+    [[nodiscard]] const PlateKinematics& kinematics() const override { return m_kinematics; }
     [[nodiscard]] PlateSensors sensors() const override;
     [[nodiscard]] PlateEnergy energy() const override;
 
@@ -84,10 +84,17 @@ class ModalPlate final : public PlateModel {
 
   private:
     using CouplingVector = CouplingReadout;
-    using CouplingGain = Eigen::Matrix<Real, 9, 9>;
+    /// A plate step's end motion, the nine displacements then the nine velocities, padded to
+    /// 20 so that a column is five whole AVX lanes; and its affine map on the mean load.
+    using EndMotion = Eigen::Matrix<Real, 20, 1>;
+    using EndMotionGain = Eigen::Matrix<Real, 20, 9>;
 
     /// (force, moment about the patch point, impact force): what (T Phi)^T multiplies.
-    [[nodiscard]] CouplingVector coupling_load(const PlateLoads& loads) const;
+    /// Inline: returned through memory, it stalled the sub-step on store forwarding.
+    [[nodiscard]] CouplingVector coupling_load(const PlateLoads& loads) const {
+        return pdamp::coupling_load(loads, m_geometry.container_patch_point + m_patch_displacement,
+                                    m_kinematics.container.position);
+    }
     /// exp(A H) and the end-motion gains for the plate step H.
     void prepare_propagator(Real plate_dt);
     /// The exact step over H with f = (T Phi)^T load held.
@@ -99,7 +106,7 @@ class ModalPlate final : public PlateModel {
     void interpolate_interface(int k, const CouplingVector& mean_load);
     /// The sensor on the same interpolant (only when asked for: it costs O(modes)).
     [[nodiscard]] PlateSensors interpolated_sensors() const;
-    void set_kinematics(const CouplingVector& displacement, const CouplingVector& velocity);
+    void set_kinematics(const Real* displacement, const Real* velocity);
     void update_kinematics();
 
     /// Rows 0-5: the container patch's (t, theta); rows 6-8: the impact patch, per unit q_i.
@@ -108,6 +115,9 @@ class ModalPlate final : public PlateModel {
     /// kinematics (T Phi) q nine stride-1 dot products, both SIMD across modes (a column-major
     /// block makes them n short 9-vectors instead, 2.5 times slower at 100 modes).
     Eigen::Matrix<Real, 9, Eigen::Dynamic, Eigen::RowMajor> m_coupling;
+    /// The same block column-major, twelve rows a column (rows 9-11 zero), for the readouts
+    /// (T Phi) q: twelve-row axpys over the modes vectorise with no reduction to reorder.
+    Eigen::Matrix<Real, 12, Eigen::Dynamic> m_readout;
     VecX m_sensor_z;  ///< n: the vertical displacement at the sensor per unit q
     VecX m_omega2, m_inv_omega2, m_zeta;
     VecX m_force;  ///< the generalised forces of the current step
@@ -117,8 +127,7 @@ class ModalPlate final : public PlateModel {
     // of a plate step's end motion on its mean load.
     Real m_dt = 0.0;  ///< the DEM step advance() is called with
     VecX m_e11, m_e12, m_e21, m_e22;
-    CouplingGain m_gain_displacement = CouplingGain::Zero();
-    CouplingGain m_gain_velocity = CouplingGain::Zero();
+    EndMotionGain m_end_gain = EndMotionGain::Zero();
     VecX m_gain_q, m_gain_v;  ///< g_q, g_v per mode
 
     // Sub-cycling state: sub-steps done in the current plate step (0: at a step's end), the
@@ -131,8 +140,7 @@ class ModalPlate final : public PlateModel {
     // without load at the current step's end.
     CouplingVector m_start_displacement = CouplingVector::Zero();
     CouplingVector m_start_velocity = CouplingVector::Zero();
-    CouplingVector m_free_displacement = CouplingVector::Zero();
-    CouplingVector m_free_velocity = CouplingVector::Zero();
+    EndMotion m_free_end = EndMotion::Zero();
 
     VecX m_q, m_qdot;
     // Per mode, so the step's update has no reduction across modes and vectorises; summed

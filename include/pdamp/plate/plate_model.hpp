@@ -23,7 +23,7 @@
 // Timing (staggered, one call per DEM step dt; `world` is a DemWorld, dem/world.hpp):
 //     PlateLoads loads{world.container_wrench(), world.plate_force()};  // evaluated at t_n
 //     plate.advance(loads, dt);             // t_n -> t_n + dt, loads HELD over the step
-//     const PlateKinematics k = plate.kinematics();                     // at t_n + dt
+//     const PlateKinematics& k = plate.kinematics();                    // at t_n + dt
 //     world.set_container_motion(k.container);
 //     world.set_plate_surface(k.impact.point(), k.impact.velocity);
 //     world.step(dt);                       // DEM t_n -> t_n + dt, walls at t_n + dt
@@ -82,7 +82,7 @@ class PlateModel {
     [[nodiscard]] virtual std::string_view name() const = 0;
 
     [[nodiscard]] virtual Real time() const = 0;
-    [[nodiscard]] virtual PlateKinematics kinematics() const = 0;
+    [[nodiscard]] virtual const PlateKinematics& kinematics() const = 0;
     [[nodiscard]] virtual PlateSensors sensors() const = 0;
     [[nodiscard]] virtual PlateEnergy energy() const = 0;
 

@@ -20,7 +20,7 @@ class RigidPlate final : public PlateModel {
 
     [[nodiscard]] std::string_view name() const override { return "rigid"; }
     [[nodiscard]] Real time() const override { return m_time; }
-    [[nodiscard]] PlateKinematics kinematics() const override { return m_kinematics; }
+    [[nodiscard]] const PlateKinematics& kinematics() const override { return m_kinematics; }
     /// Always zero: a rigid plate does not move.
     [[nodiscard]] PlateSensors sensors() const override { return {}; }
     /// Always zero: nothing moves, so no load does work and nothing is stored or dissipated.

@@ -30,8 +30,8 @@ ModalBasis synthetic_basis(Index modes) {
     return basis;
 }
 
-/// Args: modes, DEM steps a plate step (modal_plate.hpp, "Sub-cycling"). The time is a DEM
-/// step's.
+/// Args: modes, DEM steps a plate step (modal_plate.hpp, "Sub-cycling"), and whether the ball
+/// is on the plate (1) or in flight (0, most of a run). The time is a DEM step's.
 void BM_ModalPlateStep(benchmark::State& state) {
     const Index modes = state.range(0);
     const ModalBasis basis = synthetic_basis(modes);
@@ -40,12 +40,12 @@ void BM_ModalPlateStep(benchmark::State& state) {
                      {}, static_cast<int>(state.range(1)));
     PlateLoads loads;
     loads.container.force = Vec3(0.0, 0.0, -0.5);
-    loads.impact_force = Vec3(0.0, 0.0, -10.0);
+    loads.impact_force = state.range(2) != 0 ? Vec3(0.0, 0.0, -10.0) : Vec3::Zero();
     const Real dt = 2.3e-7;  // the default case's DEM step
     for (auto _ : state) {
         plate.advance(loads, dt);
-        PlateKinematics kinematics = plate.kinematics();
-        benchmark::DoNotOptimize(kinematics);
+        const PlateKinematics& kinematics = plate.kinematics();
+        benchmark::DoNotOptimize(&kinematics);
     }
     state.counters["ns_per_mode"] =
         benchmark::Counter(static_cast<double>(state.iterations() * modes),
@@ -56,7 +56,7 @@ void BM_ModalPlateStep(benchmark::State& state) {
 }  // namespace pdamp
 
 BENCHMARK(pdamp::BM_ModalPlateStep)
-    ->ArgsProduct({{10, 30, 100, 300}, {1}})
-    ->ArgsProduct({{30, 100}, {4, 8, 64}});
+    ->ArgsProduct({{10, 30, 100, 300}, {1}, {1}})
+    ->ArgsProduct({{30, 100}, {4, 8, 64}, {0, 1}});
 
 BENCHMARK_MAIN();

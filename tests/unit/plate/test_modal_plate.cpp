@@ -193,9 +193,11 @@ TEST(ModalPlate, SubCycledStepIsTheExactStepUnderTheMeanLoad) {
         ASSERT_LE((sub_cycled.modal_coordinates() - reference.modal_coordinates()).norm(),
                   1e-13 * reference.modal_coordinates().norm())
             << "plate step " << plate_step;
+        // The step's end readout is the affine map's, free end plus gain times mean load:
+        // (T Phi) q to the rounding of that sum.
         ASSERT_NEAR(sub_cycled.kinematics().impact.displacement.z(),
                     reference.kinematics().impact.displacement.z(),
-                    1e-13 * std::abs(reference.kinematics().impact.displacement.z()));
+                    1e-12 * std::abs(reference.kinematics().impact.displacement.z()));
         ASSERT_NEAR(sub_cycled.sensors().center_velocity, reference.sensors().center_velocity,
                     1e-12 * std::abs(reference.sensors().center_velocity) + 1e-18);
     }

@@ -2,8 +2,6 @@
 
 #include <cmath>
 #include <string>
-#include <tuple>
-#include <utility>
 
 #include "pdamp/core/error.hpp"
 
@@ -11,31 +9,35 @@ namespace pdamp {
 
 namespace {
 
-/// The cubic Hermite interpolant on [0, h] through the values a0, a1 with the slopes b0, b1, at
-/// s = t / h: its value a0 w.a0 + b0 w.b0 + a1 w.a1 + b1 w.b1 and its slope
-/// (a0 - a1) w.slope_a + b0 w.slope_b0 + b1 w.slope_b1.
-struct HermiteWeights {
-    Real a0, b0, a1, b1;
-    Real slope_a, slope_b0, slope_b1;
-
-    HermiteWeights(Real h, Real s) {
+/// The cubic Hermite interpolant on [0, h] through the values a0, a1 with the slopes b0, b1,
+/// at s = t / h: its value and its slope there.
+class HermiteWeights {
+  public:
+    /// For the step h (and its reciprocal, so that no division waits in the sub-step).
+    HermiteWeights(Real h, Real inverse_h, Real s) {
         const Real s2 = s * s, s3 = s2 * s;
-        a0 = 2.0 * s3 - 3.0 * s2 + 1.0;
-        b0 = (s3 - 2.0 * s2 + s) * h;
-        a1 = 3.0 * s2 - 2.0 * s3;
-        b1 = (s3 - s2) * h;
-        slope_a = (6.0 * s2 - 6.0 * s) / h;
-        slope_b0 = 3.0 * s2 - 4.0 * s + 1.0;
-        slope_b1 = 3.0 * s2 - 2.0 * s;
+        m_value_a0 = 2.0 * s3 - 3.0 * s2 + 1.0;
+        m_value_b0 = (s3 - 2.0 * s2 + s) * h;
+        m_value_a1 = 3.0 * s2 - 2.0 * s3;
+        m_value_b1 = (s3 - s2) * h;
+        m_slope_a = (6.0 * s2 - 6.0 * s) * inverse_h;
+        m_slope_b0 = 3.0 * s2 - 4.0 * s + 1.0;
+        m_slope_b1 = 3.0 * s2 - 2.0 * s;
     }
-};
 
-template <class V>
-std::pair<V, V> hermite(const V& a0, const V& b0, const V& a1, const V& b1,
-                        const HermiteWeights& w) {
-    return {w.a0 * a0 + w.b0 * b0 + w.a1 * a1 + w.b1 * b1,
-            w.slope_a * (a0 - a1) + w.slope_b0 * b0 + w.slope_b1 * b1};
-}
+    template <class V>
+    [[nodiscard]] V value(const V& a0, const V& b0, const V& a1, const V& b1) const {
+        return a0 * m_value_a0 + b0 * m_value_b0 + a1 * m_value_a1 + b1 * m_value_b1;
+    }
+    template <class V>
+    [[nodiscard]] V slope(const V& a0, const V& b0, const V& a1, const V& b1) const {
+        return (a0 - a1) * m_slope_a + b0 * m_slope_b0 + b1 * m_slope_b1;
+    }
+
+  private:
+    Real m_value_a0, m_value_b0, m_value_a1, m_value_b1;
+    Real m_slope_a, m_slope_b0, m_slope_b1;
+};
 
 // An AVX2 clone of the sub-step's interpolation, chosen at load time: its 20-row columns are
 // five AVX lanes against ten SSE2 ones. It neither reassociates nor contracts (this file is
@@ -46,13 +48,13 @@ std::pair<V, V> hermite(const V& a0, const V& b0, const V& a1, const V& b1,
 #define PDAMP_PLATE_CLONES
 #endif
 
-/// The end motion free_end + gain mean_load (20 x 9 column-major) into `end`. Without an
+/// The end motion free_end + gain mean_load (24 x 9 column-major) into `end`. Without an
 /// impact load (most of a run) its three columns are skipped.
 [[gnu::always_inline]] inline void affine_end_motion(const Real* __restrict gain,
                                                      const Real* __restrict free_end,
                                                      const Real* __restrict mean_load,
                                                      Real* __restrict end) {
-    constexpr int rows = 20;
+    constexpr int rows = 24;
     const int columns = mean_load[6] == 0.0 && mean_load[7] == 0.0 && mean_load[8] == 0.0 ? 6 : 9;
     for (int r = 0; r < rows; ++r) {
         end[r] = free_end[r];
@@ -65,24 +67,47 @@ std::pair<V, V> hermite(const V& a0, const V& b0, const V& a1, const V& b1,
     }
 }
 
-/// The coupling points at a sub-step, on the Hermite interpolant from the step's start to its
-/// end under the predicted mean load, in one cloned function: plain loops each clone
-/// vectorises at its own width, and no value goes through memory between its stages (a
-/// sub-step is a chain of short dependent stages, and a store read back at another width
-/// stalls it).
-PDAMP_PLATE_CLONES void place_on_interpolant(
-    const Real* __restrict gain, const Real* __restrict free_end,
-    const Real* __restrict start_displacement, const Real* __restrict start_velocity,
-    const Real* __restrict mean_load, const HermiteWeights& w, const ModalPlateGeometry& geometry,
-    Real* __restrict patch_translation, PlateKinematics& kinematics) {
-    alignas(32) Real end[20];
-    affine_end_motion(gain, free_end, mean_load, end);
-    alignas(32) Real displacement[9], velocity[9];
+/// What a sub-step reads of the plate step: the end motion's affine map, the step's start and
+/// where the loads are taken (the patch point and the container origin now).
+struct SubstepInterpolant {
+    const Real* gain;
+    const Real* free_end;
+    const Real* start;  ///< the motion at the step's start, laid out as the end's
+    const ModalPlateGeometry* geometry;
+    Vec3 patch_point;
+    Vec3 container_origin;
+    int done;  ///< sub-steps done in the plate step, this one included
+    int substeps;
+    HermiteWeights weights;
+};
+
+/// A sub-step, from the DEM's loads to the placed coupling points, in one cloned function: the
+/// coupling load added to the step's sum, the predicted mean load, the end motion under it,
+/// and the coupling points on the Hermite interpolant from the step's start to that end. Plain
+/// loops each clone vectorises at its own width, and no value goes through memory between the
+/// stages: a sub-step is a chain of short dependent stages, and a store read back at another
+/// width stalls it.
+PDAMP_PLATE_CLONES void interpolate_substep(const SubstepInterpolant& step, const PlateLoads& loads,
+                                            Real* __restrict load_sum, Real* __restrict mean_load,
+                                            Real* __restrict patch_translation,
+                                            PlateKinematics& kinematics) {
+    const CouplingReadout load = coupling_load(loads, step.patch_point, step.container_origin);
     for (int r = 0; r < 9; ++r) {
-        std::tie(displacement[r], velocity[r]) =
-            hermite(start_displacement[r], start_velocity[r], end[r], end[9 + r], w);
+        load_sum[r] += load[r];
+        mean_load[r] = predicted_mean_load(load_sum[r], load[r], step.done, step.substeps);
     }
-    place_coupling_points(geometry, displacement, velocity, kinematics);
+    alignas(32) Real end[24];
+    affine_end_motion(step.gain, step.free_end, mean_load, end);
+    alignas(32) Real displacement[12], velocity[12];
+    const HermiteWeights& w = step.weights;
+    const Real* __restrict start = step.start;
+    for (int r = 0; r < 12; ++r) {
+        const Real a0 = start[r], b0 = start[12 + r];
+        const Real a1 = end[r], b1 = end[12 + r];
+        displacement[r] = w.value(a0, b0, a1, b1);
+        velocity[r] = w.slope(a0, b0, a1, b1);
+    }
+    place_coupling_points(*step.geometry, displacement, velocity, kinematics);
     for (int r = 0; r < 3; ++r) {
         patch_translation[r] = displacement[r];
     }
@@ -92,6 +117,56 @@ PDAMP_PLATE_CLONES void end_of_step_motion(const Real* __restrict gain,
                                            const Real* __restrict free_end,
                                            const Real* __restrict mean_load, Real* __restrict end) {
     affine_end_motion(gain, free_end, mean_load, end);
+}
+
+/// f = C^T load for the 9 x n coupling block C stored row-major: nine axpys of its rows, in a
+/// fixed order, vectorised across the modes at the clone's width.
+PDAMP_PLATE_CLONES void generalised_forces_of(Index n, const Real* __restrict coupling,
+                                              const Real* __restrict load, Real* __restrict force) {
+    for (Index i = 0; i < n; ++i) {
+        force[i] = coupling[i] * load[0];
+    }
+    for (int r = 1; r < 9; ++r) {
+        const Real* __restrict row = coupling + r * n;
+        const Real l = load[r];
+        for (Index i = 0; i < n; ++i) {
+            force[i] += row[i] * l;
+        }
+    }
+}
+
+/// The per-mode data of the exact step (modal_plate.hpp): 1 / w^2, w^2, exp(A H).
+struct ModalPropagator {
+    const Real *inv_omega2, *omega2, *e11, *e12, *e21, *e22;
+};
+
+/// The exact step of every mode under its generalised force f held over the step, about the
+/// static deflection f / w^2, and the energy it exchanged; vectorised across the modes.
+PDAMP_PLATE_CLONES void propagate_modes(Index n, const ModalPropagator& p,
+                                        const Real* __restrict force, Real* __restrict q,
+                                        Real* __restrict qdot, Real* __restrict dissipated,
+                                        Real* __restrict work) {
+    const Real* __restrict inv_omega2 = p.inv_omega2;
+    const Real* __restrict omega2 = p.omega2;
+    const Real* __restrict e11 = p.e11;
+    const Real* __restrict e12 = p.e12;
+    const Real* __restrict e21 = p.e21;
+    const Real* __restrict e22 = p.e22;
+    for (Index i = 0; i < n; ++i) {
+        const Real f = force[i];
+        const Real q_static = f * inv_omega2[i];
+        const Real x = q[i] - q_static, v = qdot[i];
+        const Real x_next = e11[i] * x + e12[i] * v;
+        const Real v_next = e21[i] * x + e22[i] * v;
+        // Rayleigh dissipation, exact: about the static deflection under the held force the
+        // mode is free, so what it loses over the step is the drop of its energy there. The
+        // work of a force held over the step is exact too: f (q_{n+1} - q_n).
+        dissipated[i] +=
+            0.5 * (v * v - v_next * v_next) + 0.5 * omega2[i] * (x * x - x_next * x_next);
+        work[i] += f * (x_next - x);
+        qdot[i] = v_next;
+        q[i] = x_next + q_static;
+    }
 }
 
 /// C a and C b (nine readouts each) for the 9 x n coupling block C stored column-major, twelve
@@ -185,9 +260,9 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
     }
     m_q = VecX::Zero(n);
     m_qdot = VecX::Zero(n);
-    m_force = VecX::Zero(n);
     m_dissipated_per_mode = VecX::Zero(n);
     m_work_per_mode = VecX::Zero(n);
+    m_force = VecX::Zero(n);
     m_x = VecX::Zero(n);
     m_x_next = VecX::Zero(n);
     update_kinematics();
@@ -195,6 +270,9 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
 
 void ModalPlate::prepare_propagator(Real plate_dt) {
     const Real dt = plate_dt;  // the propagator below is over one plate step
+    m_plate_dt = plate_dt;
+    m_inverse_plate_dt = 1.0 / plate_dt;
+    m_inverse_substeps = 1.0 / static_cast<Real>(m_substeps);
     const Index n = mode_count();
     m_e11.resize(n);
     m_e12.resize(n);
@@ -230,7 +308,7 @@ void ModalPlate::prepare_propagator(Real plate_dt) {
         m_end_gain.setZero();
         m_end_gain.topRows<9>().noalias() =
             m_coupling * m_gain_q.asDiagonal() * m_coupling.transpose();
-        m_end_gain.middleRows<9>(9).noalias() =
+        m_end_gain.middleRows<9>(velocity_row).noalias() =
             m_coupling * m_gain_v.asDiagonal() * m_coupling.transpose();
     }
 }
@@ -252,9 +330,8 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
         m_dt = dt;
     }
     m_time += dt;
-    const CouplingVector load = coupling_load(loads);
     if (m_substeps == 1) {
-        propagate(load);
+        propagate(coupling_load(loads));
         update_kinematics();
         return;
     }
@@ -263,42 +340,28 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
         m_load_sum.setZero();
     }
     ++m_substep;
-    m_load_sum += load;
     if (m_substep < m_substeps) {
-        interpolate_interface(m_substep,
-                              predicted_mean_load(m_load_sum, load, m_substep, m_substeps));
+        interpolate_interface(loads);
         return;
     }
+    m_load_sum += coupling_load(loads);
     const CouplingVector mean_load = m_load_sum * (1.0 / static_cast<Real>(m_substeps));
     propagate(mean_load);
     m_substep = 0;
     // The coupling points' motion at the step's end is the affine map's at the true mean: the
     // same as (T Phi) q to rounding, without two O(modes) products.
-    EndMotion end;
-    end_of_step_motion(m_end_gain.data(), m_free_end.data(), mean_load.data(), end.data());
-    m_start_displacement = end.head<9>();
-    m_start_velocity = end.segment<9>(9);
-    set_kinematics(m_start_displacement.data(), m_start_velocity.data());
+    end_of_step_motion(m_end_gain.data(), m_free_end.data(), mean_load.data(), m_start.data());
+    set_kinematics(m_start.data(), m_start.data() + velocity_row);
 }
 
 void ModalPlate::propagate(const CouplingVector& load) {
-    m_force.noalias() = m_coupling.transpose() * load;
-    const auto f = m_force.array();
-    const auto q_static = f * m_inv_omega2.array();
-    m_x = m_q - q_static.matrix();
-    const auto x = m_x.array();
-    const auto v = m_qdot.array();
-    m_x_next = (m_e11.array() * x + m_e12.array() * v).matrix();
-    const auto x_next = m_x_next.array();
-    // Rayleigh dissipation, exact: about the static deflection under the held force the mode
-    // is free, so what it loses over the step is the drop of its energy there. The work of a
-    // force held over the step is exact too: f (q_{n+1} - q_n). Both read v before it moves.
-    const auto v_next = m_e21.array() * x + m_e22.array() * v;
-    m_dissipated_per_mode.array() += 0.5 * (v.square() - v_next.square()) +
-                                     0.5 * m_omega2.array() * (x.square() - x_next.square());
-    m_work_per_mode.array() += f * (x_next - x);
-    m_qdot = v_next.matrix();
-    m_q = (x_next + q_static).matrix();
+    const Index n = mode_count();
+    generalised_forces_of(n, m_coupling.data(), load.data(), m_force.data());
+    propagate_modes(n,
+                    {m_inv_omega2.data(), m_omega2.data(), m_e11.data(), m_e12.data(), m_e21.data(),
+                     m_e22.data()},
+                    m_force.data(), m_q.data(), m_qdot.data(), m_dissipated_per_mode.data(),
+                    m_work_per_mode.data());
 }
 
 void ModalPlate::start_plate_step() {
@@ -306,28 +369,36 @@ void ModalPlate::start_plate_step() {
     m_x = m_e11.cwiseProduct(m_q) + m_e12.cwiseProduct(m_qdot);       // q at H, unloaded
     m_x_next = m_e21.cwiseProduct(m_q) + m_e22.cwiseProduct(m_qdot);  // q' at H, unloaded
     coupling_readouts(m_readout.data(), mode_count(), m_x.data(), m_x_next.data(),
-                      m_free_end.data(), m_free_end.data() + 9);
+                      m_free_end.data(), m_free_end.data() + velocity_row);
 }
 
-void ModalPlate::interpolate_interface(int k, const CouplingVector& mean_load) {
-    m_mean_load = mean_load;
-    place_on_interpolant(m_end_gain.data(), m_free_end.data(), m_start_displacement.data(),
-                         m_start_velocity.data(), mean_load.data(),
-                         HermiteWeights(static_cast<Real>(m_substeps) * m_dt,
-                                        static_cast<Real>(k) / static_cast<Real>(m_substeps)),
-                         m_geometry, m_patch_displacement.data(), m_kinematics);
+void ModalPlate::interpolate_interface(const PlateLoads& loads) {
+    const SubstepInterpolant step{
+        m_end_gain.data(),
+        m_free_end.data(),
+        m_start.data(),
+        &m_geometry,
+        m_geometry.container_patch_point + m_patch_displacement,
+        m_kinematics.container.position,
+        m_substep,
+        m_substeps,
+        HermiteWeights(m_plate_dt, m_inverse_plate_dt,
+                       static_cast<Real>(m_substep) * m_inverse_substeps)};
+    interpolate_substep(step, loads, m_load_sum.data(), m_mean_load.data(),
+                        m_patch_displacement.data(), m_kinematics);
 }
 
 PlateSensors ModalPlate::interpolated_sensors() const {
     const VecX force = m_coupling.transpose() * m_mean_load;
     const Real force_response = m_sensor_z.dot(force.cwiseProduct(m_gain_q));
     const Real force_response_velocity = m_sensor_z.dot(force.cwiseProduct(m_gain_v));
-    const auto [w, v] =
-        hermite(m_sensor_z.dot(m_q), m_sensor_z.dot(m_qdot), m_sensor_z.dot(m_x) + force_response,
-                m_sensor_z.dot(m_x_next) + force_response_velocity,
-                HermiteWeights(static_cast<Real>(m_substeps) * m_dt,
-                               static_cast<Real>(m_substep) / static_cast<Real>(m_substeps)));
-    return {w, v};
+    const HermiteWeights weights(m_plate_dt, m_inverse_plate_dt,
+                                 static_cast<Real>(m_substep) * m_inverse_substeps);
+    const Real start = m_sensor_z.dot(m_q), start_velocity = m_sensor_z.dot(m_qdot);
+    const Real end = m_sensor_z.dot(m_x) + force_response;
+    const Real end_velocity = m_sensor_z.dot(m_x_next) + force_response_velocity;
+    return {weights.value(start, start_velocity, end, end_velocity),
+            weights.slope(start, start_velocity, end, end_velocity)};
 }
 
 void ModalPlate::set_static_state(const PlateLoads& loads) {
@@ -345,9 +416,9 @@ void ModalPlate::set_static_state(const PlateLoads& loads) {
 }
 
 void ModalPlate::update_kinematics() {
-    coupling_readouts(m_readout.data(), mode_count(), m_q.data(), m_qdot.data(),
-                      m_start_displacement.data(), m_start_velocity.data());
-    set_kinematics(m_start_displacement.data(), m_start_velocity.data());
+    coupling_readouts(m_readout.data(), mode_count(), m_q.data(), m_qdot.data(), m_start.data(),
+                      m_start.data() + velocity_row);
+    set_kinematics(m_start.data(), m_start.data() + velocity_row);
 }
 
 void ModalPlate::set_kinematics(const Real* displacement, const Real* velocity) {

@@ -19,6 +19,7 @@
 #include "pdamp/plate/rigid_plate.hpp"
 #include "pdamp/sim/case_estimates.hpp"
 #include "pdamp/sim/settled_bed.hpp"
+#include "pdamp/sim/time_share.hpp"
 #include "pdamp/sim/time_step_choice.hpp"
 
 namespace pdamp {
@@ -374,9 +375,9 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     bool in_contact = false;
     Real last_separation = 0.0;
     const Real min_flight = 0.25 / result.f1_hz;
-    Real plate_seconds = 0.0;
-    Index timed_steps = 0;
-    const Real clock_interval_s = empty_clock_interval_s();
+    SampledTimeShare plate_share(empty_clock_interval_s());
+    Real window_plate_s = 0.0;
+    Clock::time_point window_start;
     PlateLoads previous_loads{world.container_wrench(), world.plate_force()};
     try {
         for (Index s = 1; s <= total_steps && result.status == RunStatus::completed; ++s) {
@@ -386,21 +387,29 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
             const PlateLoads current{world.container_wrench(), world.plate_force()};
             const PlateLoads held = midpoint_extrapolation(current, previous_loads);
             previous_loads = current;
-            // The plate's share of the time is sampled, over 64 consecutive steps in every
-            // 1024 (all phases of a sub-cycled plate step): a clock read costs some 20 ns,
-            // the plate's step 100 ns, so timing every step would double what it measures.
-            const bool timed = s % 1024 < 64;
+            // The plate's share of the time is sampled, over windows of 64 consecutive steps in
+            // every 1024 (all phases of a sub-cycled plate step): a clock read costs some
+            // 20 ns, the plate's step 100 ns, so timing every step would double what it
+            // measures (sim/time_share.hpp).
+            const Index window_step = s % 1024;
+            const bool timed = window_step < 64;
+            if (window_step == 0) {
+                window_start = Clock::now();
+                window_plate_s = 0.0;
+            }
             const auto plate_start_time = timed ? Clock::now() : Clock::time_point{};
             plate->advance(held, dt);
             const PlateKinematics& kinematics = plate->kinematics();
             if (timed) {
-                plate_seconds += seconds_since(plate_start_time);
-                ++timed_steps;
+                window_plate_s += seconds_since(plate_start_time);
             }
             world.set_container_motion(kinematics.container);
             world.set_plate_surface(kinematics.impact.point(), kinematics.impact.velocity);
             world.step(dt);
             result.steps = s;
+            if (window_step == 63) {
+                plate_share.add_window(window_plate_s, seconds_since(window_start), 64);
+            }
 
             // Contacts are grouped into impacts: the ball chatters on the plate within one
             // impact, and strikes anew only after a flight of a quarter period of mode 1.
@@ -440,10 +449,7 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     }
     const Real impact_seconds = seconds_since(phase_start);
     result.phase_times_s["impact"] = impact_seconds;
-    result.plate_time_s = timed_steps > 0
-                              ? std::max(0.0, plate_seconds - timed_steps * clock_interval_s) *
-                                    static_cast<Real>(result.steps) / timed_steps
-                              : 0.0;
+    result.plate_time_s = plate_share.share() * impact_seconds;
     if (const auto* full = dynamic_cast<const FullPlate*>(plate.get())) {
         const FullPlateStats& stats = full->stats();
         result.full_plate =

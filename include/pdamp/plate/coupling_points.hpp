@@ -23,8 +23,10 @@ using CouplingReadout = Eigen::Matrix<Real, 9, 1>;
 /// plates do this every DEM step: in place, the result is stored once and never copied).
 /// This and coupling_load are inline: a call returning through memory stalled the coupling
 /// loop on store forwarding.
-inline void place_coupling_points(const ModalPlateGeometry& geometry, const Real* displacement,
-                                  const Real* velocity, PlateKinematics& kinematics) {
+[[gnu::always_inline]] inline void place_coupling_points(const ModalPlateGeometry& geometry,
+                                                         const Real* displacement,
+                                                         const Real* velocity,
+                                                         PlateKinematics& kinematics) {
     const Eigen::Map<const Vec3> translation(displacement), theta(displacement + 3);
     const Eigen::Map<const Vec3> translation_velocity(velocity), omega(velocity + 3);
     // The rotation is used from a local: read back from `kinematics`, its entries would be
@@ -65,9 +67,10 @@ inline void place_coupling_points(const ModalPlateGeometry& geometry, const Real
 /// The sub-cycling predictor both plate models use (modal_plate.hpp, full_plate.hpp): the mean
 /// load of a plate step of `substeps` DEM steps after `done` of them, taking the loads so far
 /// (their sum) and the current one held for the rest of the step. Exact at done == substeps.
-[[nodiscard]] inline CouplingReadout predicted_mean_load(const CouplingReadout& sum_so_far,
-                                                         const CouplingReadout& current, int done,
-                                                         int substeps) {
+/// V: a CouplingReadout, or one of its components.
+template <class V>
+[[nodiscard]] inline V predicted_mean_load(const V& sum_so_far, const V& current, int done,
+                                           int substeps) {
     // The reciprocal does not wait for the loads: a division here would sit on the coupling
     // loop's critical path.
     const Real per_step = 1.0 / static_cast<Real>(substeps);

@@ -84,10 +84,12 @@ class ModalPlate final : public PlateModel {
 
   private:
     using CouplingVector = CouplingReadout;
-    /// A plate step's end motion, the nine displacements then the nine velocities, padded to
-    /// 20 so that a column is five whole AVX lanes; and its affine map on the mean load.
-    using EndMotion = Eigen::Matrix<Real, 20, 1>;
-    using EndMotionGain = Eigen::Matrix<Real, 20, 9>;
+    /// The coupling points' motion: the nine displacements in rows 0-8, the nine velocities in
+    /// rows 12-20, each block padded to three whole AVX lanes; and a plate step's end motion
+    /// as an affine map of its mean load.
+    using InterfaceMotion = Eigen::Matrix<Real, 24, 1>;
+    using EndMotionGain = Eigen::Matrix<Real, 24, 9>;
+    static constexpr int velocity_row = 12;
 
     /// (force, moment about the patch point, impact force): what (T Phi)^T multiplies.
     /// Inline: returned through memory, it stalled the sub-step on store forwarding.
@@ -102,8 +104,9 @@ class ModalPlate final : public PlateModel {
     /// At the start of a plate step: the coupling points' motion there and, without load,
     /// at its end.
     void start_plate_step();
-    /// The coupling points on the step's interpolant at sub-step k of n, for a mean load.
-    void interpolate_interface(int k, const CouplingVector& mean_load);
+    /// A sub-step before the plate step's last: its load added to the step's sum, and the
+    /// coupling points on the step's interpolant under the predicted mean load.
+    void interpolate_interface(const PlateLoads& loads);
     /// The sensor on the same interpolant (only when asked for: it costs O(modes)).
     [[nodiscard]] PlateSensors interpolated_sensors() const;
     void set_kinematics(const Real* displacement, const Real* velocity);
@@ -120,12 +123,12 @@ class ModalPlate final : public PlateModel {
     Eigen::Matrix<Real, 12, Eigen::Dynamic> m_readout;
     VecX m_sensor_z;  ///< n: the vertical displacement at the sensor per unit q
     VecX m_omega2, m_inv_omega2, m_zeta;
-    VecX m_force;  ///< the generalised forces of the current step
     ModalPlateGeometry m_geometry;
 
     // exp(A H) per mode for the current plate step H = substeps x dt, and the affine map
     // of a plate step's end motion on its mean load.
     Real m_dt = 0.0;  ///< the DEM step advance() is called with
+    Real m_plate_dt = 0.0, m_inverse_plate_dt = 0.0, m_inverse_substeps = 1.0;
     VecX m_e11, m_e12, m_e21, m_e22;
     EndMotionGain m_end_gain = EndMotionGain::Zero();
     VecX m_gain_q, m_gain_v;  ///< g_q, g_v per mode
@@ -138,16 +141,15 @@ class ModalPlate final : public PlateModel {
     CouplingVector m_mean_load = CouplingVector::Zero();  ///< the current sub-step's estimate
     // (T Phi) q and (T Phi) q' at the last whole plate step (the current step's start), and
     // without load at the current step's end.
-    CouplingVector m_start_displacement = CouplingVector::Zero();
-    CouplingVector m_start_velocity = CouplingVector::Zero();
-    EndMotion m_free_end = EndMotion::Zero();
+    InterfaceMotion m_start = InterfaceMotion::Zero();
+    InterfaceMotion m_free_end = InterfaceMotion::Zero();
 
     VecX m_q, m_qdot;
     // Per mode, so the step's update has no reduction across modes and vectorises; summed
     // when energy() is asked for.
     VecX m_dissipated_per_mode, m_work_per_mode;
-    /// Scratch of propagate (the step's q - f / w^2 before and after); within a sub-cycled
-    /// step, the unloaded q and q' at its end.
+    VecX m_force;  ///< scratch of propagate: the step's generalised forces
+    /// Within a sub-cycled step, the unloaded q and q' at its end.
     VecX m_x, m_x_next;
     Real m_time = 0.0;
     PlateKinematics m_kinematics;

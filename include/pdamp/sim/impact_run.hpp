@@ -103,8 +103,8 @@ struct RunResult {
 
     Real wall_time_s = 0.0;
     std::map<std::string, Real> phase_times_s;  ///< basis, settle (with the fill), preload, impact
-    /// Wall time inside the plate model (impact phase), estimated from the steps timed (one
-    /// window of 64 in every 1024) scaled to all.
+    /// Wall time inside the plate model (impact phase): the impact phase's time times the
+    /// plate's median share of the sampled windows (64 steps in every 1024, time_share.hpp).
     Real plate_time_s = 0.0;
     Real particle_steps_per_s = 0.0;  ///< particles x steps / impact wall time
 

@@ -1,6 +1,7 @@
 #include "pdamp/dem/world.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -21,16 +22,38 @@
 namespace pdamp {
 namespace {
 
-/// The quick test of the wall loop: most particles of a bed touch no wall.
-inline bool clear_of_walls(const ContainerGeometry& g, const Vec3& c, Real r) {
-    if (std::abs(c.z()) >= 0.5 * g.height - r) {
-        return false;
-    }
+/// A plane wall feature in the container frame: the face at x_axis = side * half, inward
+/// normal -side e_axis (container.hpp: the box's six faces, the cylinder's floor and lid).
+struct WallPlane {
+    int axis = 2;
+    Real side = 1.0;
+    Real half = 0.0;
+};
+
+/// The plane features by feature index (the cylinder's wall, feature 0, is not a plane).
+std::array<WallPlane, 6> wall_planes(const ContainerGeometry& g) {
+    std::array<WallPlane, 6> planes{};
     if (g.shape == ContainerShape::box) {
-        return std::abs(c.x()) < 0.5 * g.length - r && std::abs(c.y()) < 0.5 * g.width - r;
+        const Real half[3] = {0.5 * g.length, 0.5 * g.width, 0.5 * g.height};
+        for (int f = 0; f < 6; ++f) {
+            planes[static_cast<std::size_t>(f)] = {f / 2, f % 2 == 0 ? -1.0 : 1.0, half[f / 2]};
+        }
+    } else {
+        planes[1] = {2, -1.0, 0.5 * g.height};
+        planes[2] = {2, 1.0, 0.5 * g.height};
     }
-    const Real reach = 0.5 * g.diameter - r;
-    return c.x() * c.x() + c.y() * c.y() < reach * reach;
+    return planes;
+}
+
+/// The distance from a centre (container frame) to one wall feature, inward: the overlap of a
+/// sphere is its radius less this, the same operations as wall_contacts().
+inline Real wall_distance(const ContainerGeometry& g, const std::array<WallPlane, 6>& planes,
+                          const Vec3& c, std::int32_t feature) {
+    if (feature == 0 && g.shape == ContainerShape::cylinder) {
+        return 0.5 * g.diameter - std::hypot(c.x(), c.y());
+    }
+    const WallPlane& plane = planes[static_cast<std::size_t>(feature)];
+    return plane.half - plane.side * c[plane.axis];
 }
 
 // The scatter of contact results, component by component: a particle's force is updated by
@@ -82,55 +105,85 @@ PDAMP_VECTOR_CLONES void pair_normals(ContactBatch& batch, const Real* reach) {
     }
 }
 
-// The integrator's loops over the particles' x, y, z as flat arrays (Vec3 is three packed
-// doubles), which vectorise; the operations are those of the Vec3 form in the same order.
+/// In SIMD lanes, for the pair contacts of `batch` (unit normals in normal_*, lane b the pair
+/// pi[b], pj[b]): the contact points' relative velocity v = (v_i + w_i x arm_i) - (v_j + w_j x
+/// arm_j) with arm_i = -r_i n, arm_j = r_j n, and the correction u - v, u likewise from the
+/// predicted velocities. The particle arrays are flat x, y, z.
+PDAMP_VECTOR_CLONES void pair_velocities(ContactBatch& batch, const std::int32_t* __restrict pi,
+                                         const std::int32_t* __restrict pj,
+                                         const Real* __restrict r, const Real* __restrict v,
+                                         const Real* __restrict w, const Real* __restrict pv,
+                                         const Real* __restrict pw) {
+    for (std::size_t b = 0; b < batch.size; ++b) {
+        const std::int32_t i = pi[b];
+        const std::int32_t j = pj[b];
+        const std::size_t i3 = 3 * static_cast<std::size_t>(i);
+        const std::size_t j3 = 3 * static_cast<std::size_t>(j);
+        const Real nx = batch.normal_x[b];
+        const Real ny = batch.normal_y[b];
+        const Real nz = batch.normal_z[b];
+        const Real ri = -r[i];
+        const Real rj = r[j];
+        const Real aix = ri * nx, aiy = ri * ny, aiz = ri * nz;
+        const Real ajx = rj * nx, ajy = rj * ny, ajz = rj * nz;
+        const Cross ci = cross(w[i3], w[i3 + 1], w[i3 + 2], aix, aiy, aiz);
+        const Cross cj = cross(w[j3], w[j3 + 1], w[j3 + 2], ajx, ajy, ajz);
+        const Real vx = (v[i3] + ci.x) - (v[j3] + cj.x);
+        const Real vy = (v[i3 + 1] + ci.y) - (v[j3 + 1] + cj.y);
+        const Real vz = (v[i3 + 2] + ci.z) - (v[j3 + 2] + cj.z);
+        const Cross di = cross(pw[i3], pw[i3 + 1], pw[i3 + 2], aix, aiy, aiz);
+        const Cross dj = cross(pw[j3], pw[j3 + 1], pw[j3 + 2], ajx, ajy, ajz);
+        batch.velocity_x[b] = vx;
+        batch.velocity_y[b] = vy;
+        batch.velocity_z[b] = vz;
+        batch.correction_x[b] = ((pv[i3] + di.x) - (pv[j3] + dj.x)) - vx;
+        batch.correction_y[b] = ((pv[i3 + 1] + di.y) - (pv[j3 + 1] + dj.y)) - vy;
+        batch.correction_z[b] = ((pv[i3 + 2] + di.z) - (pv[j3 + 2] + dj.z)) - vz;
+    }
+}
+
+// The integrator's loops run over the 3N components of the particles' vectors as one flat
+// array, with the per-particle factors repeated for each component (DemWorld::sync_sizes):
+// plain element-wise loops that vectorise without shuffles. The operations are those of the
+// Vec3 form in the same order.
 
 /// v += dt/2 F/m, the predicted velocity u = v + dt/2 F/m, x += dt v (and the same for the
 /// spin), then the force and torque reset to gravity and zero for the next evaluation.
-PDAMP_VECTOR_CLONES void kick_and_drift(std::size_t n, Real dt, const Vec3& gravity,
-                                        Real* __restrict x, Real* __restrict v, Real* __restrict w,
-                                        Real* __restrict f, Real* __restrict t,
-                                        const Real* __restrict inv_m, const Real* __restrict inv_i,
-                                        const Real* __restrict mass, Real* __restrict pv,
-                                        Real* __restrict pw) {
+PDAMP_VECTOR_CLONES void kick_and_drift(std::size_t n3, Real dt, Real* __restrict x,
+                                        Real* __restrict v, Real* __restrict w, Real* __restrict f,
+                                        Real* __restrict t, const Real* __restrict inv_m,
+                                        const Real* __restrict inv_i, const Real* __restrict weight,
+                                        Real* __restrict pv, Real* __restrict pw) {
     const Real half = 0.5 * dt;
-    const Real g[3] = {gravity.x(), gravity.y(), gravity.z()};
-    for (std::size_t k = 0; k < n; ++k) {
-        const Real a = half * inv_m[k];
-        const Real b = half * inv_i[k];
-        for (std::size_t c = 0; c < 3; ++c) {
-            const std::size_t e = 3 * k + c;
-            const Real dv = a * f[e];
-            const Real dw = b * t[e];
-            v[e] += dv;
-            w[e] += dw;
-            pv[e] = v[e] + dv;
-            pw[e] = w[e] + dw;
-            x[e] += dt * v[e];
-            f[e] = mass[k] * g[c];
-            t[e] = 0.0;
-        }
+    for (std::size_t e = 0; e < n3; ++e) {
+        const Real dv = (half * inv_m[e]) * f[e];
+        const Real dw = (half * inv_i[e]) * t[e];
+        const Real ve = v[e] + dv;
+        const Real we = w[e] + dw;
+        v[e] = ve;
+        w[e] = we;
+        pv[e] = ve + dv;
+        pw[e] = we + dw;
+        x[e] += dt * ve;
+        f[e] = weight[e];
+        t[e] = 0.0;
     }
 }
 
 /// v += dt/2 F/m and the same for the spin; false if a position or velocity is not finite.
-PDAMP_VECTOR_CLONES bool kick(std::size_t n, Real dt, const Real* __restrict x, Real* __restrict v,
+PDAMP_VECTOR_CLONES bool kick(std::size_t n3, Real dt, const Real* __restrict x, Real* __restrict v,
                               Real* __restrict w, const Real* __restrict f,
                               const Real* __restrict t, const Real* __restrict inv_m,
                               const Real* __restrict inv_i) {
     const Real half = 0.5 * dt;
     const Real largest = std::numeric_limits<Real>::max();
     int finite = 1;
-    for (std::size_t k = 0; k < n; ++k) {
-        const Real a = half * inv_m[k];
-        const Real b = half * inv_i[k];
-        for (std::size_t c = 0; c < 3; ++c) {
-            const std::size_t e = 3 * k + c;
-            v[e] += a * f[e];
-            w[e] += b * t[e];
-            // false for NaN as for infinity
-            finite &= (std::abs(x[e]) <= largest) & (std::abs(v[e]) <= largest);
-        }
+    for (std::size_t e = 0; e < n3; ++e) {
+        const Real ve = v[e] + (half * inv_m[e]) * f[e];
+        v[e] = ve;
+        w[e] += (half * inv_i[e]) * t[e];
+        // false for NaN as for infinity
+        finite &= (std::abs(x[e]) <= largest) & (std::abs(ve) <= largest);
     }
     return finite != 0;
 }
@@ -247,9 +300,20 @@ void DemWorld::set_impactor(Real radius, std::string_view material, std::string_
 
 void DemWorld::sync_sizes() {
     const auto n = static_cast<std::size_t>(m_particles.size());
-    const auto features = static_cast<std::size_t>(m_container.feature_count());
-    m_wall_history.resize(n * features);
-    m_wall_mask.resize(n, 0);
+    if (n != m_sized_for || m_weight3.size() != 3 * n) {
+        // The integrator's per-component factors (kick_and_drift, kick).
+        m_inv_mass3.resize(3 * n);
+        m_inv_inertia3.resize(3 * n);
+        m_weight3.resize(3 * n);
+        for (std::size_t k = 0; k < n; ++k) {
+            for (std::size_t c = 0; c < 3; ++c) {
+                m_inv_mass3[3 * k + c] = m_particles.inv_mass[k];
+                m_inv_inertia3[3 * k + c] = m_particles.inv_inertia[k];
+                m_weight3[3 * k + c] =
+                    m_particles.mass[k] * m_options.gravity[static_cast<Index>(c)];
+            }
+        }
+    }
     m_predicted_velocity.resize(n, Vec3::Zero());
     m_predicted_spin.resize(n, Vec3::Zero());
     if (m_options.skin <= 0.0 && !m_particles.empty() && n != m_sized_for) {
@@ -262,9 +326,21 @@ void DemWorld::sync_sizes() {
 }
 
 void DemWorld::update_neighbours() {
+    // The wall candidates hold while no particle has moved more than skin/2 since the build
+    // (the neighbour list sees to that) and no point of the container within reach of a
+    // particle more than skin/4 (here): a gap then shrank by less than the skin. The body-frame
+    // centre moves by at most |x - x0| + |p - p0| + |R - R0|_F |x0 - p0|.
+    const RigidMotion& now = m_container_motion;
+    const RigidMotion& built = m_wall_built_motion;
+    const Real shift = (now.position - built.position).norm() +
+                       (now.rotation - built.rotation).norm() * m_wall_built_reach;
+    if (!(shift <= 0.25 * m_neighbours.skin())) {
+        m_neighbours.invalidate();
+    }
     if (!m_neighbours.update(m_particles)) {
         return;
     }
+    build_wall_candidates();
     // Carry each listed pair's history over to its place in the new list.
     const auto pairs = m_neighbours.pairs();
     const auto previous = m_neighbours.previous_index();
@@ -279,6 +355,49 @@ void DemWorld::update_neighbours() {
     }
     m_pair_history.swap(m_pair_history_swap);
     m_pair_active.swap(m_pair_active_swap);
+}
+
+void DemWorld::build_wall_candidates() {
+    const RigidMotion& motion = m_container_motion;
+    const std::array<WallPlane, 6> planes = wall_planes(m_container);
+    const int features = m_container.feature_count();
+    const Real skin = m_neighbours.skin();
+    m_wall_built_motion = motion;
+    // The old lists, (particle, feature)-ordered: a contact that touched keeps its history
+    // (and stays a candidate whatever its gap, so that its end is booked).
+    m_wall_candidates.swap(m_wall_candidates_swap);
+    m_wall_history.swap(m_wall_history_swap);
+    m_wall_active.swap(m_wall_active_swap);
+    m_wall_candidates.clear();
+    m_wall_history.clear();
+    m_wall_active.clear();
+    const std::size_t old_count = m_wall_candidates_swap.size();
+    std::size_t old = 0;
+    Real reach = 0.0;
+    const Index n = m_particles.size();
+    for (Index k = 0; k < n; ++k) {
+        const Vec3& x = m_particles.position[k];
+        reach = std::max(reach, (x - motion.position).norm());
+        const Vec3 xb = motion.to_body(x);
+        const Real r = m_particles.radius[k];
+        for (std::int32_t f = 0; f < features; ++f) {
+            const WallCandidate here{static_cast<std::int32_t>(k), f};
+            while (old < old_count && (m_wall_candidates_swap[old].particle < here.particle ||
+                                       (m_wall_candidates_swap[old].particle == here.particle &&
+                                        m_wall_candidates_swap[old].feature < f))) {
+                ++old;
+            }
+            const bool touched =
+                old < old_count && m_wall_candidates_swap[old].particle == here.particle &&
+                m_wall_candidates_swap[old].feature == f && m_wall_active_swap[old] != 0;
+            if (touched || wall_distance(m_container, planes, xb, f) < r + skin) {
+                m_wall_candidates.push_back(here);
+                m_wall_history.push_back(touched ? m_wall_history_swap[old] : ContactHistory{});
+                m_wall_active.push_back(touched ? 1 : 0);
+            }
+        }
+    }
+    m_wall_built_reach = reach;
 }
 
 PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
@@ -339,46 +458,13 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
     const ContactParameters* batch_params = nullptr;
     auto flush = [&]() {
         pair_normals(batch, m_batch_reach.data());
-        // Contact-point velocities, relative: v = (v_i + w_i x arm_i) - (v_j + w_j x arm_j) with
-        // arm_i = -r_i n, arm_j = r_j n, and u likewise from the predicted velocities.
-        for (std::size_t b = 0; b < batch.size; ++b) {
-            const std::size_t k = slot[b];
-            const std::int32_t i = pair[k].i;
-            const std::int32_t j = pair[k].j;
-            const Real nx = batch.normal_x[b];
-            const Real ny = batch.normal_y[b];
-            const Real nz = batch.normal_z[b];
-            const Real ri = -r[i];
-            const Real rj = r[j];
-            const Real aix = ri * nx, aiy = ri * ny, aiz = ri * nz;
-            const Real ajx = rj * nx, ajy = rj * ny, ajz = rj * nz;
-            const Real* vi = v[i].data();
-            const Real* vj = v[j].data();
-            const Real* wi = w[i].data();
-            const Real* wj = w[j].data();
-            const Cross ci = cross(wi[0], wi[1], wi[2], aix, aiy, aiz);
-            const Cross cj = cross(wj[0], wj[1], wj[2], ajx, ajy, ajz);
-            const Real vx = (vi[0] + ci.x) - (vj[0] + cj.x);
-            const Real vy = (vi[1] + ci.y) - (vj[1] + cj.y);
-            const Real vz = (vi[2] + ci.z) - (vj[2] + cj.z);
-            const Real* ui = pv[i].data();
-            const Real* uj = pv[j].data();
-            const Real* qi = pw[i].data();
-            const Real* qj = pw[j].data();
-            const Cross di = cross(qi[0], qi[1], qi[2], aix, aiy, aiz);
-            const Cross dj = cross(qj[0], qj[1], qj[2], ajx, ajy, ajz);
-            batch.velocity_x[b] = vx;
-            batch.velocity_y[b] = vy;
-            batch.velocity_z[b] = vz;
-            batch.correction_x[b] = ((ui[0] + di.x) - (uj[0] + dj.x)) - vx;
-            batch.correction_y[b] = ((ui[1] + di.y) - (uj[1] + dj.y)) - vy;
-            batch.correction_z[b] = ((ui[2] + di.z) - (uj[2] + dj.z)) - vz;
-        }
+        pair_velocities(batch, m_batch_i.data(), m_batch_j.data(), r, v[0].data(), w[0].data(),
+                        pv[0].data(), pw[0].data());
         contact_forces(*batch_params, batch, dt);
         for (std::size_t b = 0; b < batch.size; ++b) {
             const std::size_t k = slot[b];
-            const std::int32_t i = pair[k].i;
-            const std::int32_t j = pair[k].j;
+            const std::int32_t i = m_batch_i[b];
+            const std::int32_t j = m_batch_j[b];
             const Real nx = batch.normal_x[b];
             const Real ny = batch.normal_y[b];
             const Real nz = batch.normal_z[b];
@@ -424,6 +510,8 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
         const Real dy = xi[1] - xj[1];
         const Real dz = xi[2] - xj[2];
         slot[b] = k;
+        m_batch_i[b] = i;
+        m_batch_j[b] = j;
         m_batch_reach[b] = r[i] + r[j];
         batch.overlap[b] = (dx * dx + dy * dy) + dz * dz;
         batch.normal_x[b] = dx;
@@ -453,8 +541,6 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
 }
 
 PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
-    const Index n = m_particles.size();
-    const int features = m_container.feature_count();
     const RigidMotion& motion = m_container_motion;
     const Mat3& rot = motion.rotation;
     // A container at rest now and over the step (settling, the rigid plate) skips the wall
@@ -462,6 +548,28 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     const RigidMotion& before = m_previous_container_motion;
     const bool moving = !(motion.velocity.isZero(0.0) && motion.angular_velocity.isZero(0.0) &&
                           before.velocity.isZero(0.0) && before.angular_velocity.isZero(0.0));
+    const bool cylinder = m_container.shape == ContainerShape::cylinder;
+    // The planes' inward normals in world axes, once a step rather than once a contact.
+    const std::array<WallPlane, 6> planes = wall_planes(m_container);
+    std::array<Vec3, 6> plane_normal{};
+    for (std::size_t f = 0; f < planes.size(); ++f) {
+        Vec3 body = Vec3::Zero();
+        body[planes[f].axis] = -planes[f].side;
+        plane_normal[f] = rot * body;
+    }
+    const Vec3* x = m_particles.position.data();
+    const Vec3* v = m_particles.velocity.data();
+    const Vec3* w = m_particles.angular_velocity.data();
+    const Vec3* pv = m_predicted_velocity.data();
+    const Vec3* pw = m_predicted_spin.data();
+    const Real* radius = m_particles.radius.data();
+    Vec3* force = m_particles.force.data();
+    Vec3* torque = m_particles.torque.data();
+    const std::int32_t* species = m_species_of.data();
+    const WallCandidate* candidate = m_wall_candidates.data();
+    ContactHistory* history = m_wall_history.data();
+    std::uint8_t* active = m_wall_active.data();
+    const std::size_t count = m_wall_candidates.size();
     // The wrench's sums in scalars (kept in registers, not in memory).
     Real wrench_fx = 0.0, wrench_fy = 0.0, wrench_fz = 0.0;
     Real wrench_mx = 0.0, wrench_my = 0.0, wrench_mz = 0.0;
@@ -479,92 +587,95 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     auto flush = [&]() {
         contact_forces(*batch_params, batch, dt);
         for (std::size_t b = 0; b < batch.size; ++b) {
-            const WallSlot& w = slot[b];
-            const Index k = w.particle;
+            const WallSlot& ws = slot[b];
+            const std::int32_t k = ws.particle;
             const Real nx = batch.normal_x[b];
             const Real ny = batch.normal_y[b];
             const Real nz = batch.normal_z[b];
             const Real fx = batch.force_x[b];
             const Real fy = batch.force_y[b];
             const Real fz = batch.force_z[b];
-            const Real arm = -m_particles.radius[k];  // arm = -r n
-            add_to(m_particles.force[k].data(), fx, fy, fz);
-            const Cross torque = cross(arm * nx, arm * ny, arm * nz, batch.tangential_x[b],
-                                       batch.tangential_y[b], batch.tangential_z[b]);
-            add_to(m_particles.torque[k].data(), torque.x, torque.y, torque.z);
+            const Real arm = -radius[k];  // arm = -r n
+            add_to(force[k].data(), fx, fy, fz);
+            const Cross t = cross(arm * nx, arm * ny, arm * nz, batch.tangential_x[b],
+                                  batch.tangential_y[b], batch.tangential_z[b]);
+            add_to(torque[k].data(), t.x, t.y, t.z);
             wrench_fx -= fx;
             wrench_fy -= fy;
             wrench_fz -= fz;
             const Cross moment =
-                cross(w.point.x() - motion.position.x(), w.point.y() - motion.position.y(),
-                      w.point.z() - motion.position.z(), -fx, -fy, -fz);
+                cross(ws.point.x() - motion.position.x(), ws.point.y() - motion.position.y(),
+                      ws.point.z() - motion.position.z(), -fx, -fy, -fz);
             wrench_mx += moment.x;
             wrench_my += moment.y;
             wrench_mz += moment.z;
             if (moving) {
-                work += dot(fx, fy, fz, w.wall_velocity) * dt;
+                work += dot(fx, fy, fz, ws.wall_velocity) * dt;
             }
-            m_wall_history[static_cast<std::size_t>(k * features + w.feature)] = batch.history(b);
+            history[ws.candidate] = batch.history(b);
+            active[ws.candidate] = 1;
             energy += batch.energy(b);
-            worst = std::max(worst, batch.overlap[b] / m_particles.radius[k]);
+            worst = std::max(worst, batch.overlap[b] / radius[k]);
         }
         contacts += static_cast<Index>(batch.size);
         batch.size = 0;
     };
-    for (Index k = 0; k < n; ++k) {
-        const Real r = m_particles.radius[k];
-        const Vec3 x = m_particles.position[k];
-        const Vec3 xb = motion.to_body(x);
-        const std::uint8_t old_mask = m_wall_mask[k];
-        if (old_mask == 0 && clear_of_walls(m_container, xb, r)) {
+    for (std::size_t c = 0; c < count; ++c) {
+        const std::int32_t k = candidate[c].particle;
+        const std::int32_t feature = candidate[c].feature;
+        const Real r = radius[k];
+        const Vec3 xb = motion.to_body(x[k]);
+        const Real overlap = r - wall_distance(m_container, planes, xb, feature);
+        const ContactParameters* p = &m_wall_params[static_cast<std::size_t>(species[k])];
+        if (!(overlap > 0.0)) {
+            // A contact that ended loses what its springs held at its last step.
+            if (active[c] != 0) {
+                separation += elastic_energy_of(*p, history[c]);
+                history[c] = ContactHistory{};
+                active[c] = 0;
+            }
             continue;
         }
-        const WallHits hits = wall_contacts(m_container, xb, r);
-        std::uint8_t new_mask = 0;
-        ContactHistory* history = &m_wall_history[static_cast<std::size_t>(k * features)];
-        const ContactParameters* p = &m_wall_params[static_cast<std::size_t>(m_species_of[k])];
-        if (hits.count > 0 && p != batch_params) {
+        if (p != batch_params) {
             if (batch.size > 0) {
                 flush();
             }
             batch_params = p;
         }
-        for (int h = 0; h < hits.count; ++h) {
-            const WallHit& hit = hits.hit[static_cast<std::size_t>(h)];
-            const Vec3 normal = rot * hit.normal;
-            const Vec3 point = motion.to_world(hit.point);
-            // The wall point's velocity at the end of the step (for the dashpots and the work)
-            // and over the step (for the spring's drift).
-            Vec3 wall_velocity = Vec3::Zero();
-            Vec3 wall_drift = Vec3::Zero();
-            if (moving) {
-                wall_velocity = motion.velocity_at(point);
-                wall_drift = 0.5 * (wall_velocity + m_previous_container_motion.velocity_at(point));
-            }
-            // A new contact starts from no spring (which the batch's rotation keeps zero).
-            const ContactHistory state =
-                ((old_mask >> hit.feature) & 1U) ? history[hit.feature] : ContactHistory{};
-            const Vec3 arm = -r * normal;
-            const Vec3 vrel =
-                m_particles.velocity[k] + m_particles.angular_velocity[k].cross(arm) - wall_drift;
-            const Vec3 urel =
-                m_predicted_velocity[k] + m_predicted_spin[k].cross(arm) - wall_velocity;
-            slot[batch.size] = {k, hit.feature, point, wall_velocity};
-            batch.push({hit.overlap, normal, vrel, urel - vrel}, state);
-            new_mask = static_cast<std::uint8_t>(new_mask | (1U << hit.feature));
-            if (batch.full()) {
-                flush();
-            }
+        // The normal and the wall point closest to the centre, as wall_contacts() has them.
+        Vec3 normal;
+        Vec3 point_body = xb;
+        if (feature == 0 && cylinder) {
+            const Real wall = 0.5 * m_container.diameter;
+            const Real rho = std::hypot(xb.x(), xb.y());
+            const Vec3 body =
+                rho > 0.0 ? Vec3(-xb.x() / rho, -xb.y() / rho, 0.0) : Vec3(-1.0, 0.0, 0.0);
+            normal = rot * body;
+            point_body = Vec3(-wall * body.x(), -wall * body.y(), xb.z());
+        } else {
+            const WallPlane& plane = planes[static_cast<std::size_t>(feature)];
+            normal = plane_normal[static_cast<std::size_t>(feature)];
+            point_body[plane.axis] = plane.side * plane.half;
         }
-        // The features this particle left: their histories are not in the batch.
-        const auto ended = static_cast<std::uint8_t>(old_mask & ~new_mask);
-        for (int feature = 0; feature < features; ++feature) {
-            if ((ended >> feature) & 1U) {
-                separation += elastic_energy_of(*p, history[feature]);
-                history[feature] = ContactHistory{};
-            }
+        const Vec3 point = motion.to_world(point_body);
+        // The wall point's velocity at the end of the step (for the dashpots and the work) and
+        // over the step (for the spring's drift).
+        Vec3 wall_velocity = Vec3::Zero();
+        Vec3 wall_drift = Vec3::Zero();
+        if (moving) {
+            wall_velocity = motion.velocity_at(point);
+            wall_drift = 0.5 * (wall_velocity + before.velocity_at(point));
         }
-        m_wall_mask[k] = new_mask;
+        // An inactive candidate's history is the empty one (a new contact starts from no
+        // spring, which the batch's rotation keeps zero).
+        const Vec3 arm = -r * normal;
+        const Vec3 vrel = v[k] + w[k].cross(arm) - wall_drift;
+        const Vec3 urel = pv[k] + pw[k].cross(arm) - wall_velocity;
+        slot[batch.size] = {k, static_cast<std::int32_t>(c), point, wall_velocity};
+        batch.push({overlap, normal, vrel, urel - vrel}, history[c]);
+        if (batch.full()) {
+            flush();
+        }
     }
     if (batch.size > 0) {
         flush();
@@ -678,10 +789,11 @@ void DemWorld::step(Real dt) {
     Real* w = flat(m_particles.angular_velocity);
     Real* f = flat(m_particles.force);
     Real* t = flat(m_particles.torque);
-    const Real* inv_m = m_particles.inv_mass.data();
-    const Real* inv_i = m_particles.inv_inertia.data();
-    kick_and_drift(static_cast<std::size_t>(n), dt, m_options.gravity, x, v, w, f, t, inv_m, inv_i,
-                   m_particles.mass.data(), flat(m_predicted_velocity), flat(m_predicted_spin));
+    const Real* inv_m = m_inv_mass3.data();
+    const Real* inv_i = m_inv_inertia3.data();
+    const std::size_t n3 = 3 * static_cast<std::size_t>(n);
+    kick_and_drift(n3, dt, x, v, w, f, t, inv_m, inv_i, m_weight3.data(),
+                   flat(m_predicted_velocity), flat(m_predicted_spin));
     if (m_impactor) {
         Impactor& imp = *m_impactor;
         imp.velocity += (half / imp.mass) * imp.force;
@@ -689,7 +801,7 @@ void DemWorld::step(Real dt) {
         imp.position += dt * imp.velocity;
     }
     compute_forces(dt, false);
-    const bool finite = kick(static_cast<std::size_t>(n), dt, x, v, w, f, t, inv_m, inv_i);
+    const bool finite = kick(n3, dt, x, v, w, f, t, inv_m, inv_i);
     if (m_impactor) {
         Impactor& imp = *m_impactor;
         imp.velocity += (half / imp.mass) * imp.force;
@@ -722,13 +834,11 @@ Real DemWorld::elastic_energy() const {
             u += elastic_energy_of(p, m_pair_history[k]);
         }
     }
-    const auto features = static_cast<std::size_t>(m_container.feature_count());
-    for (std::size_t k = 0; k < m_wall_mask.size(); ++k) {
-        for (std::size_t f = 0; f < features; ++f) {
-            if ((m_wall_mask[k] >> f) & 1U) {
-                u += elastic_energy_of(m_wall_params[static_cast<std::size_t>(m_species_of[k])],
-                                       m_wall_history[k * features + f]);
-            }
+    for (std::size_t c = 0; c < m_wall_candidates.size(); ++c) {
+        if (m_wall_active[c] != 0) {
+            const auto k = static_cast<std::size_t>(m_wall_candidates[c].particle);
+            u += elastic_energy_of(m_wall_params[static_cast<std::size_t>(m_species_of[k])],
+                                   m_wall_history[c]);
         }
     }
     if (m_impactor && m_plate_active) {

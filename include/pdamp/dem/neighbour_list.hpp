@@ -51,6 +51,9 @@ class NeighbourList {
     /// Changes the skin (> 0); the next update() rebuilds.
     void set_skin(Real skin);
 
+    /// The next update() rebuilds.
+    void invalidate() { m_stale = true; }
+
     [[nodiscard]] Real skin() const { return m_skin; }
     [[nodiscard]] Index builds() const { return m_builds; }
 

@@ -161,6 +161,7 @@ class DemWorld {
     void rebuild_parameters();
     void sync_sizes();
     void update_neighbours();
+    void build_wall_candidates();
     /// reset = false: the forces and torques already hold gravity and zero (step() resets them
     /// in its first kick).
     void compute_forces(Real dt, bool reset = true);
@@ -195,19 +196,32 @@ class DemWorld {
     // Scratch of the contact passes: a batch for the law and, per lane, what the scatter needs.
     ContactBatch m_batch;
     std::array<std::size_t, ContactBatch::capacity> m_batch_slot{};
+    std::array<std::int32_t, ContactBatch::capacity> m_batch_i{}, m_batch_j{};
     std::array<Real, ContactBatch::capacity> m_batch_reach{};
     struct WallSlot {
-        Index particle;
-        std::int32_t feature;
-        Vec3 point;          // the contact point, world frame
-        Vec3 wall_velocity;  // of the wall there, at the end of the step
+        std::int32_t particle;
+        std::int32_t candidate;  // index into m_wall_candidates
+        Vec3 point;              // the contact point, world frame
+        Vec3 wall_velocity;      // of the wall there, at the end of the step
     };
     std::array<WallSlot, ContactBatch::capacity> m_wall_slot{};
-    std::vector<ContactHistory> m_wall_history;  // particle x feature
-    std::vector<std::uint8_t> m_wall_mask;       // per particle, bit per feature
+    // Wall candidates: the (particle, feature) pairs, in that order, whose gap was under the
+    // skin when the neighbour list was last built, with the container where it was then
+    // (build_wall_candidates); each one's contact history and whether it touched last step.
+    struct WallCandidate {
+        std::int32_t particle;
+        std::int32_t feature;
+    };
+    std::vector<WallCandidate> m_wall_candidates, m_wall_candidates_swap;
+    std::vector<ContactHistory> m_wall_history, m_wall_history_swap;
+    std::vector<std::uint8_t> m_wall_active, m_wall_active_swap;
+    RigidMotion m_wall_built_motion;  // the container at the candidates' build
+    Real m_wall_built_reach = 0.0;    // largest distance of a particle from its origin then
     // Velocities predicted a half kick on under the previous forces (v_{n+1/2} + dt/2 F_n/m):
     // what the dashpots see (contact_law.hpp, "Which velocity").
     std::vector<Vec3> m_predicted_velocity, m_predicted_spin;
+    // Per component of the particles' vectors (3 per particle): 1/m, 1/I and the weight m g.
+    std::vector<Real> m_inv_mass3, m_inv_inertia3, m_weight3;
     RigidMotion m_previous_container_motion;
     Vec3 m_previous_plate_velocity = Vec3::Zero();
 

@@ -304,6 +304,43 @@ TEST(DemWorld, HardShakingLosesNoParticle) {
     EXPECT_GT(worst, 0.0);
 }
 
+TEST(DemWorld, WallCandidatesFindEveryWallContact) {
+    // The wall pass tests only the (particle, feature) candidates listed at the last
+    // neighbour-list build; in a shaken, tilting box and cylinder, with a thin skin so that
+    // the container's own motion forces rebuilds, every step's wall contacts must be those
+    // wall_contacts() finds for every particle and feature.
+    for (const ContainerGeometry& g : {ContainerGeometry::box(0.016, 0.016, 0.0085),
+                                       ContainerGeometry::cylinder(0.02, 0.0085)}) {
+        DemWorld world(materials(0.8, 0.3, 0.25), g, "aluminium", {.skin = 5e-5});
+        world.fill(fill_capacity(g, radius) - 2, radius, "steel", 6);
+        const Real dt = 1e-6;
+        RigidMotion m;
+        Index mismatches = 0;
+        Index total = 0;
+        for (int s = 0; s < 8000; ++s) {
+            const Real t = (s + 1) * dt;
+            m.position = Vec3(8e-4 * std::sin(700.0 * t), 5e-4 * std::sin(900.0 * t),
+                              6e-4 * std::sin(1100.0 * t));
+            m.velocity = Vec3(0.56 * std::cos(700.0 * t), 0.45 * std::cos(900.0 * t),
+                              0.66 * std::cos(1100.0 * t));
+            m.rotation = rotation_from_vector(Vec3(0.04 * std::sin(300.0 * t), 0.0, 0.0));
+            m.angular_velocity = Vec3(12.0 * std::cos(300.0 * t), 0.0, 0.0);
+            world.set_container_motion(m);
+            world.step(dt);
+            Index expected = 0;
+            const Particles& p = world.particles();
+            for (Index k = 0; k < p.size(); ++k) {
+                expected += wall_contacts(g, m.to_body(p.position[k]), p.radius[k]).count;
+            }
+            mismatches += expected != world.wall_contacts_now() ? 1 : 0;
+            total += expected;
+        }
+        EXPECT_EQ(mismatches, 0);
+        EXPECT_GT(total, 2000);  // the falling bed lands and is thrown at the walls
+        EXPECT_GT(world.neighbours().builds(), 10);
+    }
+}
+
 TEST(DemWorld, ImpactorReboundsFromTheRigidPlateWithThePairsRestitution) {
     const Real e = 0.8;
     DemWorld world(materials(e, 0.4, 0.4), ContainerGeometry::box(0.02, 0.02, 0.01), "aluminium",

@@ -69,21 +69,18 @@ bool same_pattern(const SpMat& a, const SpMat& b) {
 
 FullPlate::FullPlate(PlateSystem system, const RayleighDamping& damping,
                      const ModalPlateGeometry& geometry, const FullPlateOptions& options)
-    : m_damping(damping)
-    , m_geometry(geometry)
-    , m_dt(options.dt)
-    , m_substeps(options.substeps)
-    , m_woodbury(options.woodbury) {
+    : m_damping(damping), m_geometry(geometry), m_dt(options.dt), m_woodbury(options.woodbury) {
     const auto start = Clock::now();
     if (!(options.dt > 0.0)) {
         throw InputError("full plate: the DEM step " + std::to_string(options.dt) +
                          " s is not positive");
     }
-    if (options.substeps < 1) {
-        throw InputError("full plate: " + std::to_string(options.substeps) +
-                         " DEM steps a FEM step; expected at least 1");
+    if (options.substeps < 1 || options.impact_substeps < 0 ||
+        (options.impact_substeps > 0 && options.substeps % options.impact_substeps != 0)) {
+        throw InputError("full plate: " + std::to_string(options.substeps) + " (impact " +
+                         std::to_string(options.impact_substeps) +
+                         ") DEM steps a FEM step; expected at least 1, the impact's a divisor");
     }
-    m_fem_dt = m_substeps * m_dt;
     m_stiffness = std::move(system.stiffness);
     m_mass = std::move(system.mass);
     m_stiffness.makeCompressed();
@@ -101,45 +98,14 @@ FullPlate::FullPlate(PlateSystem system, const RayleighDamping& damping,
     m_coupling = stack_rows({&container_rows, &system.io.impact.operator_matrix}, n);
     m_readout = stack_rows({&container_rows, &system.io.impact.operator_matrix, &sensor_z}, n);
 
-    // K_eff = (1 + 2 beta / H) K + (4 / H^2 + 2 alpha / H) M.
-    const Real h = m_fem_dt;
-    const Real k_coefficient = 1.0 + 2.0 * damping.beta / h;
-    const Real m_coefficient = 4.0 / (h * h) + 2.0 * damping.alpha / h;
-    if (!(k_coefficient > 0.0 && m_coefficient > 0.0)) {
-        throw InputError("full plate: Rayleigh damping alpha = " + std::to_string(damping.alpha) +
-                         ", beta = " + std::to_string(damping.beta) +
-                         " makes the effective stiffness indefinite");
-    }
-    SpMat effective = k_coefficient * m_stiffness + m_coefficient * m_mass;
-    if (m_has_container && !m_woodbury) {
-        effective =
-            add_rigid_body_mass(effective, m_container_patch, m_coefficient * m_container_mass);
-    }
-    effective.makeCompressed();
-    m_factor = std::make_unique<SparseCholesky>(options.ordering);
-    m_factor->compute(effective);
+    build_stepper(m_coarse, options.substeps, options.ordering);
     m_stats.dofs = n;
-    m_stats.nnz_factor = m_factor->stats().nnz_factor;
-    m_stats.factorise_s = m_factor->stats().analyse_s + m_factor->stats().factorise_s;
-    effective = SpMat();
-
-    if (m_has_container && m_woodbury) {
-        // (A + U C U^T)^-1 = A^-1 - Z (C^-1 + U^T Z)^-1 Z^T, Z = A^-1 U, U = T_c^T,
-        // C = m_coefficient M_c (Woodbury; Golub & Van Loan 2.1.4).
-        m_woodbury_z = m_factor->solve_many(MatX(m_container_patch.transpose()));
-        const Mat6 capacitance =
-            (m_coefficient * m_container_mass).inverse() + Mat6(m_container_patch * m_woodbury_z);
-        m_woodbury_w = capacitance.inverse();
+    m_stats.nnz_factor = m_coarse.factor->stats().nnz_factor;
+    if (options.impact_substeps > 0 && options.impact_substeps != options.substeps) {
+        m_fine = std::make_unique<Stepper>();
+        build_stepper(*m_fine, options.impact_substeps, options.ordering);
     }
-    const MatX loads = 2.0 * MatX(m_coupling.transpose());
-    m_gain.resize(n, 9);
-    VecX column(n);
-    for (Index j = 0; j < 9; ++j) {
-        solve_effective(loads.col(j), column);
-        m_gain.col(j) = column;
-    }
-    m_readout_gain = m_readout * m_gain;
-    // From here on the factor only does one-vector triangular solves, faster on one BLAS
+    // From here on the factors only do one-vector triangular solves, faster on one BLAS
     // thread (sparse_cholesky.hpp, BlasThreadLimit): the limit holds while the plate lives.
     m_one_blas_thread = std::make_unique<BlasThreadLimit>(1);
 
@@ -155,6 +121,48 @@ FullPlate::FullPlate(PlateSystem system, const RayleighDamping& damping,
     m_stats.setup_s = seconds_since(start);
 }
 
+void FullPlate::build_stepper(Stepper& stepper, int substeps, CholeskyOrdering ordering) {
+    stepper.substeps = substeps;
+    stepper.h = substeps * m_dt;
+    // K_eff = (1 + 2 beta / H) K + (4 / H^2 + 2 alpha / H) M.
+    const Real h = stepper.h;
+    const Real k_coefficient = 1.0 + 2.0 * m_damping.beta / h;
+    const Real m_coefficient = 4.0 / (h * h) + 2.0 * m_damping.alpha / h;
+    if (!(k_coefficient > 0.0 && m_coefficient > 0.0)) {
+        throw InputError("full plate: Rayleigh damping alpha = " + std::to_string(m_damping.alpha) +
+                         ", beta = " + std::to_string(m_damping.beta) +
+                         " makes the effective stiffness indefinite");
+    }
+    SpMat effective = k_coefficient * m_stiffness + m_coefficient * m_mass;
+    if (m_has_container && !m_woodbury) {
+        effective =
+            add_rigid_body_mass(effective, m_container_patch, m_coefficient * m_container_mass);
+    }
+    effective.makeCompressed();
+    stepper.factor = std::make_unique<SparseCholesky>(ordering);
+    stepper.factor->compute(effective);
+    m_stats.factorise_s += stepper.factor->stats().analyse_s + stepper.factor->stats().factorise_s;
+    effective = SpMat();
+
+    if (m_has_container && m_woodbury) {
+        // (A + U C U^T)^-1 = A^-1 - Z (C^-1 + U^T Z)^-1 Z^T, Z = A^-1 U, U = T_c^T,
+        // C = m_coefficient M_c (Woodbury; Golub & Van Loan 2.1.4).
+        stepper.woodbury_z = stepper.factor->solve_many(MatX(m_container_patch.transpose()));
+        const Mat6 capacitance = (m_coefficient * m_container_mass).inverse() +
+                                 Mat6(m_container_patch * stepper.woodbury_z);
+        stepper.woodbury_w = capacitance.inverse();
+    }
+    const MatX loads = 2.0 * MatX(m_coupling.transpose());
+    const Index n = m_stiffness.rows();
+    stepper.gain.resize(n, 9);
+    VecX column(n);
+    for (Index j = 0; j < 9; ++j) {
+        solve_effective(stepper, loads.col(j), column);
+        stepper.gain.col(j) = column;
+    }
+    stepper.readout_gain = m_readout * stepper.gain;
+}
+
 FullPlate::~FullPlate() = default;
 
 VecX FullPlate::mass_times(const VecX& x) const {
@@ -165,11 +173,11 @@ VecX FullPlate::mass_times(const VecX& x) const {
     return y;
 }
 
-void FullPlate::solve_effective(const VecX& b, VecX& x) const {
-    m_factor->solve(b.data(), x.data());
-    if (m_has_container && m_woodbury && m_woodbury_z.size() > 0) {
-        const Vec6 correction = m_woodbury_w * (m_container_patch * x);
-        x.noalias() -= m_woodbury_z * correction;
+void FullPlate::solve_effective(const Stepper& stepper, const VecX& b, VecX& x) const {
+    stepper.factor->solve(b.data(), x.data());
+    if (m_has_container && m_woodbury && stepper.woodbury_z.size() > 0) {
+        const Vec6 correction = stepper.woodbury_w * (m_container_patch * x);
+        x.noalias() -= stepper.woodbury_z * correction;
     }
 }
 
@@ -185,19 +193,21 @@ FullPlate::CouplingVector FullPlate::coupling_load(const PlateLoads& loads) cons
 
 void FullPlate::begin_fem_step() {
     const auto start = Clock::now();
-    const Real h = m_fem_dt;
+    const bool on_usual_grid = m_dem_steps % m_coarse.substeps == 0;
+    m_step = m_fine && (m_impact_imminent || !on_usual_grid) ? m_fine.get() : &m_coarse;
+    const Real h = m_step->h;
     VecX rhs = -2.0 * m_ku + (4.0 / h) * m_mv;
-    solve_effective(rhs, m_du_free);
+    solve_effective(*m_step, rhs, m_du_free);
     m_stats.solve_s += seconds_since(start);
     m_r_free = m_readout * m_du_free;
     m_load_sum.setZero();
 }
 
 void FullPlate::end_fem_step() {
-    const Real h = m_fem_dt;
-    const CouplingVector mean_load = m_load_sum / static_cast<Real>(m_substeps);
+    const Real h = m_step->h;
+    const CouplingVector mean_load = m_load_sum / static_cast<Real>(m_step->substeps);
     VecX du = m_du_free;
-    du.noalias() += m_gain * mean_load;
+    du.noalias() += m_step->gain * mean_load;
     const auto start = Clock::now();
     VecX k_du, m_du;
     if (m_shared_pattern) {
@@ -220,6 +230,9 @@ void FullPlate::end_fem_step() {
     m_ku += k_du;
     m_mv = (2.0 / h) * m_du - m_mv;
     ++m_stats.fem_steps;
+    if (m_step != &m_coarse) {
+        ++m_stats.impact_fem_steps;
+    }
     m_r0 = m_readout * m_u;
     m_rd0 = m_readout * m_v;
     set_readouts(m_r0, m_rd0);
@@ -238,7 +251,9 @@ void FullPlate::advance(const PlateLoads& loads, Real dt) {
     m_load_sum += load;
     const int k = m_substep;
     m_time += dt;
-    if (k + 1 == m_substeps) {
+    ++m_dem_steps;
+    const int substeps = m_step->substeps;
+    if (k + 1 == substeps) {
         m_substep = 0;
         end_fem_step();
         return;
@@ -246,11 +261,11 @@ void FullPlate::advance(const PlateLoads& loads, Real dt) {
     ++m_substep;
     // The rest of the step under the current load held: the end state it gives, and the
     // trapezoidal interpolant to the current time.
-    const Real h = m_fem_dt;
-    const CouplingVector predicted = predicted_mean_load(m_load_sum, load, k + 1, m_substeps);
-    const Readout dr = m_r_free + m_readout_gain * predicted;
+    const Real h = m_step->h;
+    const CouplingVector predicted = predicted_mean_load(m_load_sum, load, k + 1, substeps);
+    const Readout dr = m_r_free + m_step->readout_gain * predicted;
     const Readout rd1 = (2.0 / h) * dr - m_rd0;
-    const Real tau = static_cast<Real>(k + 1) / static_cast<Real>(m_substeps);
+    const Real tau = static_cast<Real>(k + 1) / static_cast<Real>(substeps);
     const Readout r = m_r0 + h * (tau * m_rd0 + 0.5 * tau * tau * (rd1 - m_rd0));
     const Readout rd = m_rd0 + tau * (rd1 - m_rd0);
     set_readouts(r, rd);

@@ -161,6 +161,21 @@ Real empty_clock_interval_s() {
     return intervals[127];
 }
 
+/// Whether the impactor is on the plate, or reaches it within `horizon_s` at the speeds now.
+bool impact_imminent(const DemWorld& world, const PlateModel& plate, Real horizon_s) {
+    const std::optional<Impactor>& ball = world.impactor();
+    if (!ball) {
+        return false;
+    }
+    if (world.plate_force().squaredNorm() > 0.0) {
+        return true;
+    }
+    const ImpactPatch& patch = plate.kinematics().impact;
+    const Real gap = ball->position.z() - ball->radius - patch.point().z();
+    const Real closing_speed = patch.velocity.z() - ball->velocity.z();
+    return closing_speed > 0.0 && gap <= closing_speed * horizon_s;
+}
+
 /// DEM steps a plate step of about plate_dt (0: one); at least one.
 int substeps_of(Real plate_dt, Real dt) {
     return std::max(1, static_cast<int>(std::llround(plate_dt / dt)));
@@ -262,6 +277,7 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
 
     phase_start = Clock::now();
     std::unique_ptr<PlateModel> plate;
+    Real impact_horizon_s = 0.0;  ///< how far ahead the plate wants to know of an impact
     if (kind == PlateModelKind::modal) {
         result.plate_substeps = substeps_of(config.time.modal_dt, dt);
         // The Hermite interpolant within a plate step follows a vector to (w H)^4 / 384 of its
@@ -282,13 +298,41 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
         // The full mesh the basis was computed on; the FEM step a whole number of DEM steps.
         report("plate setup", 0.0);
         const auto setup_start = Clock::now();
-        const int substeps = substeps_of(config.time.full_dt, dt);
+        // A FEM step of one DEM step holds the load of the step's start over it, with no
+        // in-step response to the current load: an explicit coupling, which the stiff local
+        // response of the impact patch under the ball makes unstable. From two on, each
+        // sub-step's predicted end responds to its own load.
+        const auto fem_substeps = [&](Real fem_dt, const char* key) {
+            const int n = substeps_of(fem_dt, dt);
+            if (n < 2) {
+                throw InputError(config.location_of(std::string("time.") + key),
+                                 std::string("time.") + key,
+                                 "a FEM step of one DEM step is unstable at the impact patch; "
+                                 "expected at least two DEM steps, " +
+                                     std::to_string(1.5 * dt * 1e6) + " us");
+            }
+            return n;
+        };
+        // With impact steps, the usual step is a whole number of them (full_plate.hpp).
+        int substeps = fem_substeps(config.time.full_dt, "full_dt");
+        int impact_substeps = 0;
+        if (config.time.full_impact_dt > 0.0) {
+            impact_substeps = fem_substeps(config.time.full_impact_dt, "full_impact_dt");
+            substeps = std::max(1, static_cast<int>(std::llround(static_cast<Real>(substeps) /
+                                                                 impact_substeps))) *
+                       impact_substeps;
+        }
         result.plate_substeps = substeps;
-        auto full = std::make_unique<FullPlate>(assemble_plate_system(config), damping, geometry,
-                                                FullPlateOptions{.dt = dt, .substeps = substeps});
+        auto full = std::make_unique<FullPlate>(
+            assemble_plate_system(config), damping, geometry,
+            FullPlateOptions{.dt = dt, .substeps = substeps, .impact_substeps = impact_substeps});
         full->set_static_state({preload, Vec3::Zero()});
         result.phase_times_s["plate_setup"] = seconds_since(setup_start);
         result.fem_dt_s = full->fem_dt();
+        result.impact_fem_dt_s = full->impact_fem_dt();
+        // The look-ahead: two of its usual steps, so that the step during which the ball
+        // lands is already the impact's.
+        impact_horizon_s = 2.0 * full->fem_dt();
         result.fem_substeps = substeps;
         plate = std::move(full);
     } else {
@@ -397,6 +441,9 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
                 window_start = Clock::now();
                 window_plate_s = 0.0;
             }
+            if (impact_horizon_s > 0.0) {
+                plate->set_impact_imminent(impact_imminent(world, *plate, impact_horizon_s));
+            }
             const auto plate_start_time = timed ? Clock::now() : Clock::time_point{};
             plate->advance(held, dt);
             const PlateKinematics& kinematics = plate->kinematics();
@@ -452,9 +499,9 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
     result.plate_time_s = plate_share.share() * impact_seconds;
     if (const auto* full = dynamic_cast<const FullPlate*>(plate.get())) {
         const FullPlateStats& stats = full->stats();
-        result.full_plate =
-            RunFullPlateStats{stats.dofs,        stats.nnz_factor, stats.fem_steps,
-                              stats.factorise_s, stats.solve_s,    stats.matrix_vector_s};
+        result.full_plate = RunFullPlateStats{
+            stats.dofs,        stats.nnz_factor, stats.fem_steps,      stats.impact_fem_steps,
+            stats.factorise_s, stats.solve_s,    stats.matrix_vector_s};
     }
     if (impact_seconds > 0.0 && load.count > 0) {
         result.particle_steps_per_s =

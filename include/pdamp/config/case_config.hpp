@@ -110,6 +110,10 @@ struct TimeConfig {
     /// The full plate model's FEM step, s, rounded to a whole number (at least one) of DEM
     /// steps: the plate is sub-cycled (plate/full_plate.hpp). Unused by the other models.
     Real full_dt = 0.0;
+    /// Its FEM step while the impactor is on the plate or about to strike, rounded likewise
+    /// (full_dt is then rounded to a whole number of these); 0: full_dt throughout
+    /// (plate/full_plate.hpp, "The impact").
+    Real full_impact_dt = 5e-6;
     /// The modal plate's step, s, rounded likewise; 0: the DEM step (no sub-cycling;
     /// plate/modal_plate.hpp, "Sub-cycling").
     Real modal_dt = 2e-6;

@@ -26,6 +26,16 @@
 // end of the last whole FEM step. While a FullPlate lives, OpenBLAS runs on one thread (its
 // one-vector solves are faster so: sparse_cholesky.hpp).
 //
+// The impact. A ball's Hertz contact lasts some 60 us, two or three FEM steps of 25 us: the
+// load the plate holds over a step then varies within it from nothing to its peak, and the work
+// the DEM does on the moving patch (its load times the interpolant's velocity, sub-step by
+// sub-step) is not the work of the step's mean load, by their covariance within the step. It
+// is second order in H, and 2 % of the input at 25 us. So while the coupling loop says the
+// ball is on the plate or about to strike (set_impact_imminent), the FEM steps are
+// impact_substeps DEM steps (a second factor of K_eff for that step), until the next whole step
+// of the usual length: the plate's own energy identity holds for each step whatever its
+// length, and a run of whole usual steps still ends on a whole FEM step.
+//
 //     PlateSystem system = assemble_plate_system(config);
 //     FullPlate plate(std::move(system), {alpha, beta}, geometry, {.dt = dt, .substeps = 40});
 //     plate.set_static_state(preload);  // u0 = K^-1 T^T W: no ringing
@@ -44,6 +54,9 @@ namespace pdamp {
 struct FullPlateOptions {
     Real dt = 0.0;     ///< the DEM step advance() is called with, s
     int substeps = 1;  ///< DEM steps a FEM step: H = substeps x dt
+    /// DEM steps a FEM step while an impact is imminent (0 or substeps: one step throughout);
+    /// a divisor of substeps, so that the impact's steps end on the usual steps' grid.
+    int impact_substeps = 0;
     /// Keep the container's rank-6 mass out of the factor (Woodbury) rather than factorise
     /// the dense block it makes over the patch's DOFs.
     bool woodbury = true;
@@ -59,6 +72,7 @@ struct FullPlateStats {
     Real setup_s = 0.0;          ///< all of the constructor
     Real static_s = 0.0;         ///< set_static_state (its own factorisation of K)
     Index fem_steps = 0;         ///< Newmark steps taken
+    Index impact_fem_steps = 0;  ///< of which at the impact's shorter step
     Real solve_s = 0.0;          ///< in the one solve a FEM step
     Real matrix_vector_s = 0.0;  ///< in the K du, M du products a FEM step
 };
@@ -91,10 +105,15 @@ class FullPlate final : public PlateModel {
     [[nodiscard]] const VecX& displacement() const { return m_u; }
     [[nodiscard]] const VecX& velocity() const { return m_v; }
     [[nodiscard]] Index dof_count() const { return m_u.size(); }
-    [[nodiscard]] Real fem_dt() const { return m_fem_dt; }
-    [[nodiscard]] int substeps() const { return m_substeps; }
+    /// The FEM step away from impacts, and during them (the same without impact steps).
+    [[nodiscard]] Real fem_dt() const { return m_coarse.h; }
+    [[nodiscard]] Real impact_fem_dt() const { return m_fine ? m_fine->h : m_coarse.h; }
+    [[nodiscard]] int substeps() const { return m_coarse.substeps; }
     /// True between whole FEM steps (the state and energy() are the Newmark step's).
     [[nodiscard]] bool at_fem_step() const { return m_substep == 0; }
+
+    /// From the next FEM step on, the impact's step (when there is one) or the usual one.
+    void set_impact_imminent(bool imminent) override { m_impact_imminent = imminent; }
     [[nodiscard]] const FullPlateStats& stats() const { return m_stats; }
 
   private:
@@ -103,10 +122,24 @@ class FullPlate final : public PlateModel {
     using Readout = Eigen::Matrix<Real, 10, 1>;
     using CouplingVector = CouplingReadout;
 
+    /// What a FEM step of one length needs: K_eff's factor, its Woodbury correction for the
+    /// container's mass, and the end motion's gains.
+    struct Stepper {
+        Real h = 0.0;
+        int substeps = 1;
+        std::unique_ptr<SparseCholesky> factor;
+        MatX woodbury_z;                          ///< A^-1 T_c^T, n x 6
+        Mat6 woodbury_w = Mat6::Zero();           ///< (C^-1 + T_c A^-1 T_c^T)^-1
+        MatX gain;                                ///< G = K_eff^-1 2 T^T, n x 9
+        Eigen::Matrix<Real, 10, 9> readout_gain;  ///< R G
+    };
+
     [[nodiscard]] CouplingVector coupling_load(const PlateLoads& loads) const;
     [[nodiscard]] VecX mass_times(const VecX& x) const;
+    /// Factorises K_eff for a step of `substeps` DEM steps, and its gains.
+    void build_stepper(Stepper& stepper, int substeps, CholeskyOrdering ordering);
     /// x = K_eff^-1 b (with the Woodbury correction when the container term is kept apart).
-    void solve_effective(const VecX& b, VecX& x) const;
+    void solve_effective(const Stepper& stepper, const VecX& b, VecX& x) const;
     void begin_fem_step();
     void end_fem_step();
     /// The kinematics and sensors of given readouts.
@@ -122,15 +155,14 @@ class FullPlate final : public PlateModel {
     bool m_has_container = false;
     bool m_shared_pattern = false;  ///< K and M share one pattern: one pass for both products
 
-    Real m_dt = 0.0, m_fem_dt = 0.0;
-    int m_substeps = 1;
+    Real m_dt = 0.0;
     bool m_woodbury = true;
-    std::unique_ptr<SparseCholesky> m_factor;
+    Stepper m_coarse;
+    std::unique_ptr<Stepper> m_fine;    ///< the impact's step, when it differs
+    const Stepper* m_step = &m_coarse;  ///< the FEM step in progress (or the next)
+    bool m_impact_imminent = false;
+    Index m_dem_steps = 0;  ///< advance() calls, so that impact steps end on the usual grid
     std::unique_ptr<BlasThreadLimit> m_one_blas_thread;
-    MatX m_woodbury_z;                          ///< A^-1 T_c^T, n x 6
-    Mat6 m_woodbury_w;                          ///< (C^-1 + T_c A^-1 T_c^T)^-1
-    MatX m_gain;                                ///< G = K_eff^-1 2 T^T, n x 9
-    Eigen::Matrix<Real, 10, 9> m_readout_gain;  ///< R G
 
     VecX m_u, m_v, m_ku, m_mv;  ///< the state at the last whole FEM step, and K u, M v
     // The FEM step in progress.

@@ -89,6 +89,11 @@ class PlateModel {
     /// Advances from time() to time() + dt with `loads` held constant over the step.
     virtual void advance(const PlateLoads& loads, Real dt) = 0;
 
+    /// The coupling loop's look-ahead: the impactor is on the plate or strikes it soon. A model
+    /// whose own step is long next to a contact may shorten it then (full_plate.hpp); by
+    /// default it is ignored.
+    virtual void set_impact_imminent(bool imminent) { static_cast<void>(imminent); }
+
   protected:
     PlateModel() = default;
     PlateModel(const PlateModel&) = default;

@@ -64,6 +64,7 @@ struct RunFullPlateStats {
     Index dofs = 0;
     Index nnz_factor = 0;  ///< nnz(L) of the effective stiffness
     Index fem_steps = 0;
+    Index impact_fem_steps = 0;  ///< of which at the impact's step
     Real factorise_s = 0.0;
     Real solve_s = 0.0;          ///< the one solve a FEM step, all steps
     Real matrix_vector_s = 0.0;  ///< the K du, M du products, all steps
@@ -80,8 +81,9 @@ struct RunResult {
     Real rayleigh_alpha = 0.0;
     Real rayleigh_beta = 0.0;
     Real dt_s = 0.0;
-    Real fem_dt_s = 0.0;   ///< the full model's FEM step (0 for the others)
-    int fem_substeps = 0;  ///< DEM steps a FEM step (full model)
+    Real fem_dt_s = 0.0;         ///< the full model's FEM step (0 for the others)
+    int fem_substeps = 0;        ///< DEM steps a FEM step (full model)
+    Real impact_fem_dt_s = 0.0;  ///< its FEM step during impacts
     /// DEM steps a plate step, whatever the model (1: the plate steps with the DEM).
     int plate_substeps = 1;
     std::optional<RunFullPlateStats> full_plate;

@@ -182,6 +182,46 @@ TEST_P(EnergyBalance, InputWorkIsStoredOrDissipatedToRoundOff) {
 INSTANTIATE_TEST_SUITE_P(StepsAndDamping, EnergyBalance,
                          ::testing::Combine(::testing::Values(1, 7), ::testing::Values(0.0, 2e-6)));
 
+TEST(FullPlate, ShorterStepsDuringTheImpactFollowItAndKeepTheEnergyIdentity) {
+    // The 200 us pulse of pulse() under FEM steps of 40 us, of 40 us with 4 us steps while it
+    // lasts (set_impact_imminent, as the coupling loop's look-ahead sets it), and of one DEM
+    // step throughout (the reference): the shorter steps follow the pulse as the reference
+    // does, and each step, whatever its length, keeps the trapezoidal rule's energy identity.
+    const CaseConfig config = small_plate();
+    const PlateSystem system = assemble_plate_system(config);
+    const ModalPlateGeometry geometry = geometry_of(system, config);
+    const Real dt = 1e-6;
+    const RayleighDamping damping{5.0, 2e-6};
+    FullPlate reference(system, damping, geometry, {.dt = dt, .substeps = 1});
+    FullPlate coarse(system, damping, geometry, {.dt = dt, .substeps = 40});
+    FullPlate refined(system, damping, geometry, {.dt = dt, .substeps = 40, .impact_substeps = 4});
+    // The impact's steps for the first 240 DEM steps, the pulse and a margin; the responses
+    // compared while it lasts, every 8 us.
+    std::vector<Real> w_reference, w_coarse, w_refined;
+    for (Index s = 0; s < 1200; ++s) {
+        const Real t = static_cast<Real>(s) * dt;
+        refined.set_impact_imminent(s < 240);
+        for (FullPlate* plate : {&reference, &coarse, &refined}) {
+            plate->advance(pulse(t), dt);
+        }
+        if ((s + 1) % 8 == 0 && s < 240) {
+            w_reference.push_back(reference.sensors().center_displacement);
+            w_coarse.push_back(coarse.sensors().center_displacement);
+            w_refined.push_back(refined.sensors().center_displacement);
+        }
+    }
+    EXPECT_EQ(refined.impact_fem_dt(), 4 * dt);
+    EXPECT_EQ(refined.stats().impact_fem_steps, 60);  // 240 us of 4 us steps
+    EXPECT_EQ(refined.stats().fem_steps, 60 + (1200 - 240) / 40);
+    const Real coarse_error = nrmse(w_coarse, w_reference);
+    const Real refined_error = nrmse(w_refined, w_reference);
+    EXPECT_GT(coarse_error, 1e-3);
+    EXPECT_LT(refined_error, coarse_error / 5.0) << "coarse " << coarse_error;
+    ASSERT_TRUE(refined.at_fem_step());
+    const PlateEnergy e = refined.energy();
+    EXPECT_NEAR(e.kinetic + e.strain + e.dissipated_rayleigh, e.input_work, 1e-10 * e.input_work);
+}
+
 TEST(FullPlate, SubCyclingEndsEachFemStepOnTheNewmarkStepOfTheMeanLoad) {
     const CaseConfig config = small_plate();
     const PlateSystem system = assemble_plate_system(config);

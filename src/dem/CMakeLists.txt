@@ -13,3 +13,6 @@ set_source_files_properties(world.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errn
 # contraction into FMA: the batch equals contact_force() bit for bit).
 set_source_files_properties(contact_law.cpp PROPERTIES COMPILE_OPTIONS
                             "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+# neighbour_list.cpp's displacement check is cloned like world.cpp's loops: no contraction, so
+# that the list is rebuilt at the same steps on every processor.
+set_source_files_properties(neighbour_list.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -20,18 +20,42 @@ void NeighbourList::set_skin(Real skin) {
     m_stale = true;
 }
 
+namespace {
+
+// One clone per vector width (the widest the processor has is chosen at load time).
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__ELF__)
+#define PDAMP_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define PDAMP_VECTOR_CLONES
+#endif
+
+/// Whether some particle moved more than sqrt(limit2) from where it was (x, x0: flat x, y, z of
+/// n particles). All of them are checked, without an early exit, so that the loop runs in SIMD
+/// lanes: the check runs every step and almost always finds none.
+PDAMP_VECTOR_CLONES bool moved_beyond(std::size_t n, const Real* __restrict x,
+                                      const Real* __restrict x0, Real limit2) {
+    int beyond = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const Real dx = x[3 * k] - x0[3 * k];
+        const Real dy = x[3 * k + 1] - x0[3 * k + 1];
+        const Real dz = x[3 * k + 2] - x0[3 * k + 2];
+        beyond |= ((dx * dx + dy * dy) + dz * dz) > limit2 ? 1 : 0;
+    }
+    return beyond != 0;
+}
+
+}  // namespace
+
 bool NeighbourList::update(const Particles& particles) {
     const Index n = particles.size();
     if (m_stale || static_cast<Index>(m_built_position.size()) != n) {
         build(particles);
         return true;
     }
-    const Real limit2 = 0.25 * m_skin * m_skin;
-    for (Index k = 0; k < n; ++k) {
-        if ((particles.position[k] - m_built_position[k]).squaredNorm() > limit2) {
-            build(particles);
-            return true;
-        }
+    if (n > 0 && moved_beyond(static_cast<std::size_t>(n), particles.position.front().data(),
+                              m_built_position.front().data(), 0.25 * m_skin * m_skin)) {
+        build(particles);
+        return true;
     }
     return false;
 }

@@ -3,7 +3,7 @@
 
 Usage (the `validate` target runs the first; CTest runs the second):
     /usr/bin/python3 validation/validate.py --pdamp build/release/bin/pdamp \\
-        --configs configs --out build/release/validation
+        --configs configs --out build/release/validation [--seeds K] [--modal-seeds M]
     /usr/bin/python3 validation/validate.py --pdamp ... --configs configs --out DIR --short
 
 Runs the study's cases (fig8a_empty, fig8b, fig4_box) with both plate models on the same DEM
@@ -17,6 +17,14 @@ peak within 3 %, fitted damping ratio within 10 %, envelope NRMSE < 5 %; speed-u
 reduced model >= 50x; halving the FEM step changes the full model's centre displacement by
 < 0.5 % NRMSE. `--short` runs every study on a coarse mesh over a short window and asserts
 looser thresholds of its own (what a coarse mesh and 12 modes can promise).
+
+With particles one run is one draw of a chaotic process (two seeds of one model differ by
+more than the thresholds), so fig8b and fig4_box run over seed ensembles, --seeds of the full
+model and --modal-seeds of the reduced one (particles.seed = the config's, +1, ...), and the
+damping ratio and the envelope NRMSE are asserted on the ensembles' means (`pdamp compare
+--ensemble-a/-b`); the report gives each ensemble's seed-to-seed scatter and the difference of
+the means that the scatter alone would give. The first peak, which the bed has not yet
+scrambled, is asserted on the config's seed.
 
 Each study is one function taking the Context and adding rows, checks and figures to it;
 STUDIES lists them in report order, so another study is one function and one list entry.
@@ -32,6 +40,7 @@ import resource
 import subprocess
 import sys
 import time
+import tomllib
 
 import matplotlib
 
@@ -43,15 +52,20 @@ import matplotlib.pyplot as plt  # noqa: E402
 # first milliseconds where the plate rings in its lowest modes.
 SHORT = {
     "overrides": ["mesh.nx=10", "mesh.ny=10", "mesh.nz=1", "modes.count=12"],
-    "duration": {"fig8a_empty": 0.02, "fig8b": 0.02, "fig4_box": 0.02},
-    "window": 0.02,
+    # Two whole cycles of envelope in the cases with particles (the comparison's cycle
+    # envelope needs a dominant period about each peak).
+    "duration": {"fig8a_empty": 0.02, "fig8b": 0.04, "fig4_box": 0.04},
+    "ensemble_duration": {"fig8b": 0.04, "fig4_box": 0.04},
+    "window": 0.04,
     "mode_counts": [4, 8, 16, 32],
     "halving_duration": 0.02,
+    "seeds": 2,
+    "modal_seeds": 2,
     "limits": {
         "empty_nrmse": 0.15,
         "empty_peak": 0.15,
         "particles_peak": 0.15,
-        "particles_envelope": 0.25,
+        "particles_envelope": 0.20,
         "particles_zeta": None,  # no decay to fit in 20 ms
         "speed_up": None,  # a 3k-DOF plate costs about what the DEM does: nothing to promise
         "halving_nrmse": 0.015,
@@ -60,9 +74,15 @@ SHORT = {
 LONG = {
     "overrides": [],
     "duration": {"fig8a_empty": 0.2, "fig8b": 0.5, "fig4_box": 0.2},
+    # The seeds' realisations cover the comparison window; the damping fit ends at 5 % of the
+    # first peak, 0.13-0.18 s into fig8b's decay, so it is the fit of 0.5 s (of 24 reduced
+    # seeds, one reaches 5 % only after 0.2 s: zeta 0.0293 against 0.0297 over 0.5 s).
+    "ensemble_duration": {"fig8b": 0.2, "fig4_box": 0.2},
     "window": 0.2,
     "mode_counts": [5, 10, 20, 40, 100],
     "halving_duration": 0.05,
+    "seeds": 6,
+    "modal_seeds": 24,
     "limits": {
         "empty_nrmse": 0.01,
         "empty_peak": 0.01,
@@ -84,6 +104,8 @@ class Context:
         self.short = args.short
         self.reuse = args.reuse
         self.mode = SHORT if args.short else LONG
+        self.full_seeds = args.seeds or self.mode["seeds"]
+        self.modal_seeds = max(args.modal_seeds or self.mode["modal_seeds"], self.full_seeds)
         self.limits = self.mode["limits"]
         self.env = dict(os.environ)
         self.env.setdefault("PDAMP_CACHE_DIR", str(self.out / "cache"))
@@ -91,6 +113,8 @@ class Context:
         self.checks = []  # (name, value, limit, passed)
         self.full_runs = {}  # case -> results folder of its full run
         self.modal_runs = {}
+        self.ensembles = []  # the ensemble comparisons of the cases with particles
+        self.done = set()  # the runs made by this invocation
         (self.out / "figures").mkdir(parents=True, exist_ok=True)
         (self.out / "runs").mkdir(parents=True, exist_ok=True)
 
@@ -127,7 +151,7 @@ class Context:
         """pdamp run CASE --model MODEL into runs/NAME; reused when --reuse and finished."""
         folder = self.out / "runs" / name
         summary = folder / "summary.json"
-        if self.reuse and summary.exists():
+        if (self.reuse and summary.exists()) or name in self.done:
             return folder
         config = config or self.config(case)
         command = [str(self.pdamp), "run", str(config), "--model", model,
@@ -147,13 +171,39 @@ class Context:
         (folder / "cpu.json").write_text(json.dumps({"cpu_s": cpu}) + "\n")
         print("ran %-28s %7.1f s wall, %7.1f s CPU" % (name, time.time() - started, cpu),
               flush=True)
+        self.done.add(name)
         return folder
 
-    def compare(self, judged, reference, window):
-        """pdamp compare JUDGED REFERENCE over [0, window]: compare.json as a dict."""
-        out = self.out / "runs" / ("compare-%s-%s" % (judged.name, reference.name))
+    def seeds(self, case, count):
+        """The first COUNT particle seeds of CASE: its config's seed and the next ones."""
+        with open(self.config(case), "rb") as handle:
+            first = tomllib.load(handle).get("particles", {}).get("seed", 1)
+        return list(range(first, first + count))
+
+    def seed_run(self, case, model, seed):
+        """One realisation of CASE with particles.seed = SEED over the ensemble duration: the
+        case's own run (runs/CASE-MODEL) for its config's seed when that covers the same
+        duration, runs/CASE-MODEL-seedN otherwise."""
+        duration = self.mode["ensemble_duration"][case]
+        if seed == self.seeds(case, 1)[0] and duration == self.mode["duration"][case]:
+            return self.run(case, model, "%s-%s" % (case, model), duration)
+        return self.run(case, model, "%s-%s-seed%d" % (case, model, seed), duration,
+                        extra=["particles.seed=%d" % seed])
+
+    def compare(self, judged, reference, window, more_judged=(), more_reference=(), out=None,
+                paired=False):
+        """pdamp compare JUDGED REFERENCE over [0, window]: compare.json as a dict; with more
+        realisations of either, its "ensemble" object compares the ensembles' means (paired:
+        member i of each shares a seed)."""
+        out = out or self.out / "runs" / ("compare-%s-%s" % (judged.name, reference.name))
         command = [str(self.pdamp), "compare", str(judged), str(reference), "--window",
                    "%g" % window, "--out", str(out)]
+        if more_judged:
+            command += ["--ensemble-a"] + [str(f) for f in more_judged]
+        if more_reference:
+            command += ["--ensemble-b"] + [str(f) for f in more_reference]
+        if paired:
+            command.append("--paired")
         result = subprocess.run(command, env=self.env, capture_output=True, text=True)
         if result.returncode != 0:
             raise RuntimeError("%s failed (exit %d):\n%s" %
@@ -204,6 +254,11 @@ def pct(value):
     return "n/a" if value is None or not math.isfinite(value) else "%+.3f %%" % (100 * value)
 
 
+def pct_size(value):
+    """A scatter or standard error: no sign."""
+    return "n/a" if value is None or not math.isfinite(value) else "%.3f %%" % (100 * value)
+
+
 def study_cases(ctx):
     """The study's cases with both models, same DEM step; reduced judged against full."""
     rows = ["| case | modes | NRMSE w | NRMSE envelope | first peak | zeta_eq | frequency | "
@@ -236,10 +291,15 @@ def study_cases(ctx):
             ctx.check("%s NRMSE over %g s" % (case, window), c["nrmse"], ctx.limits["empty_nrmse"])
             ctx.check("%s first peak" % case, c["peak_rel_diff"], ctx.limits["empty_peak"])
         else:
+            # The first peak comes before the bed has rattled: one realisation tells it (the
+            # seed moves it by parts per million). The envelope and the damping ratio are
+            # chaotic, and are judged on the means of the seed ensembles.
             ctx.check("%s first peak" % case, c["peak_rel_diff"], ctx.limits["particles_peak"])
-            ctx.check("%s envelope NRMSE" % case, c["envelope_nrmse"],
-                      ctx.limits["particles_envelope"])
-            ctx.check("%s zeta_eq" % case, c["zeta_rel_diff"], ctx.limits["particles_zeta"])
+            e = study_ensemble(ctx, case, window)
+            ctx.check("%s envelope NRMSE, means over %d seeds (each model)" % (
+                case, e["size_b"]), e["envelope_nrmse"], ctx.limits["particles_envelope"])
+            ctx.check("%s zeta_eq, means over %d seeds" % (case, e["size_b"]),
+                      e["zeta_rel_diff"], ctx.limits["particles_zeta"])
         # On a shared machine the wall time measures the neighbours as much as pdamp: the
         # speed-up is checked on CPU seconds when they were measured.
         if math.isfinite(cpu_ratio):
@@ -286,9 +346,154 @@ def study_cases(ctx):
              "time, and the whole run's CPU seconds (what the check uses when measured; the "
              "modal run's include its basis when not cached, the full run's its assembly and "
              "factorisation).\n\n")
+    text += ("The envelope and zeta_eq columns are of one realisation (each case's config "
+             "seed); with particles they are judged on the seed ensembles below.\n\n")
     text += "".join("![](%s)\n\n" % i for i in images)
     text += full_plate_costs(ctx)
     ctx.sections.append(("Full against reduced, the study's cases", text))
+    ctx.sections.append(("Full against reduced with particles: seed ensembles",
+                         ensemble_text(ctx)))
+
+
+def study_ensemble(ctx, case, window):
+    """CASE over seed ensembles: the full model's seeds against the reduced model's same seeds,
+    paired (each pair starts from one settled bed), which is what is asserted; and the reduced
+    model's larger ensemble against the same full runs, unpaired, for the reduced model's own
+    scatter. Returns the paired comparison, with the members' summaries for the report."""
+    modal_seeds, full_seeds = ctx.seeds(case, ctx.modal_seeds), ctx.seeds(case, ctx.full_seeds)
+    modal = [ctx.seed_run(case, "modal", seed) for seed in modal_seeds]
+    full = [ctx.seed_run(case, "full", seed) for seed in full_seeds]
+    window = min(window, ctx.mode["ensemble_duration"][case])
+    out = ctx.out / "runs" / ("compare-%s-ensembles" % case)
+    k = len(full)
+    e = ctx.compare(modal[0], full[0], window, modal[1:k], full[1:], out=out,
+                    paired=True)["ensemble"]
+    e["case"] = case
+    e["envelopes_csv"] = out / "ensemble_envelopes.csv"
+    e["members"] = {"modal": [(seed, summary(f)) for seed, f in zip(modal_seeds, modal)],
+                    "full": [(seed, summary(f)) for seed, f in zip(full_seeds, full)]}
+    e["pairs"] = [ctx.compare(m, f, window) for m, f in zip(modal[:k], full)]
+    e["unpaired"] = None
+    if len(modal) > k:
+        wide = ctx.out / "runs" / ("compare-%s-ensembles-unpaired" % case)
+        e["unpaired"] = ctx.compare(modal[0], full[0], window, modal[1:], full[1:],
+                                    out=wide)["ensemble"]
+    ctx.ensembles.append(e)
+    return e
+
+
+def ensemble_text(ctx):
+    """The ensembles' table, the per-seed figures and the envelope figure."""
+    text = ("**What is compared, and why.** With particles, one run is one draw of a chaotic "
+            "process: two reduced runs that differ only in `particles.seed` decay differently "
+            "(their damping ratios differ by tens of per cent), so one reduced run against one "
+            "full run measures the draw as much as the plate model. The checks compare the "
+            "means over seed ensembles instead. Each run's envelope is its *cycle envelope*: "
+            "about each envelope peak of the centre displacement, sqrt(2) x the RMS of w over "
+            "one dominant period (the cycle amplitude the damping fit uses, "
+            "`analysis/decay_fit.hpp`), linear between the peaks. A raw peak is mode 1 plus or "
+            "minus whatever higher mode is in phase there; the cycle amplitude sees those only "
+            "in quadrature. `envelope_nrmse` is rms(E_modal - E_full) / rms(E_full) of the "
+            "ensemble-mean cycle envelopes E over the part of the window every member's "
+            "envelope spans (first to last cycle centre whose whole period lies in the "
+            "record). The asserted comparison is *paired*: the full runs' seeds against the "
+            "reduced runs of the same seeds, each pair starting from one settled bed (the bed "
+            "is cached by seed), so the bed-to-bed part of the scatter, common to both models, "
+            "cancels. *Scatter* is one member's envelope about its ensemble mean, "
+            "sqrt(sum_i rms(e_i - E)^2 / (K - 1)) / rms(E); *chance alone* is the standard "
+            "error of E_modal - E_full, from the pairs' own differences d_i: "
+            "sqrt(sum_i rms(d_i - D)^2 / (K (K - 1))) / rms(E_full) (unpaired: "
+            "sqrt(s_m^2 / K_m + s_f^2 / K_f)). A difference of the means well outside it is "
+            "systematic. Likewise for the first peak and zeta_eq (sample standard deviations "
+            "over the mean).\n\n")
+    rows = ["| case | seeds modal / full | window (s) | envelope NRMSE of means | chance alone "
+            "| scatter modal | scatter full | first peak of means | chance alone | zeta_eq of "
+            "means | chance alone | zeta scatter modal | zeta scatter full |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+
+    def row(e, label):
+        return ("| %s | %d / %d%s | %.3f-%.3f | %s | %s | %s | %s | %s | %s | %s | %s | %s | "
+                "%s |" % (label, e["size_a"], e["size_b"], ", paired" if e["paired"] else "",
+                          e["window_s"][0], e["window_s"][1], pct_size(e["envelope_nrmse"]),
+                          pct_size(e["envelope_noise"]), pct_size(e["envelope_scatter_a"]),
+                          pct_size(e["envelope_scatter_b"]), pct(e["peak_rel_diff"]),
+                          pct_size(e["peak_noise"]), pct(e["zeta_rel_diff"]),
+                          pct_size(e["zeta_noise"]), pct_size(e["zeta_scatter_a"]),
+                          pct_size(e["zeta_scatter_b"])))
+    for e in ctx.ensembles:
+        rows.append(row(e, e["case"] + " (asserted)"))
+        if e["unpaired"]:
+            rows.append(row(e["unpaired"], e["case"] + ", all reduced seeds"))
+    text += "\n".join(rows) + "\n\n"
+
+    curves = {}
+    for e in ctx.ensembles:
+        with open(e["envelopes_csv"], newline="") as handle:
+            lines = list(csv.reader(handle))
+        header, data = lines[0], [[float(x) for x in r] for r in lines[1:]]
+        curves[e["case"]] = (header, data)
+
+    # Whether the difference is systematic: the same sign seed by seed, in the first peak, the
+    # damping ratio and the envelope (its mean difference over the window, over the full run's
+    # mean).
+    for e in ctx.ensembles:
+        header, data = curves[e["case"]]
+        modal = dict(e["members"]["modal"])
+        lines = ["| seed | first peak full (mm) | first peak modal (mm) | difference | zeta_eq "
+                 "full | zeta_eq modal | difference | envelope NRMSE | mean envelope "
+                 "difference |",
+                 "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+        signs = {"peak": [], "zeta": [], "envelope": []}
+        for i, ((seed, f), c) in enumerate(zip(e["members"]["full"], e["pairs"])):
+            m = modal[seed]
+            dp = m["peak_displacement_m"] / f["peak_displacement_m"] - 1
+            dz = m["equivalent_damping_ratio"] / f["equivalent_damping_ratio"] - 1
+            ia, ib = header.index("a_%d_m" % (i + 1)), header.index("b_%d_m" % (i + 1))
+            de = sum(r[ia] - r[ib] for r in data) / sum(r[ib] for r in data)
+            for key, value in (("peak", dp), ("zeta", dz), ("envelope", de)):
+                signs[key].append(value > 0)
+            lines.append("| %d | %.5f | %.5f | %s | %.4f | %.4f | %s | %s | %s |" % (
+                seed, 1e3 * f["peak_displacement_m"], 1e3 * m["peak_displacement_m"], pct(dp),
+                f["equivalent_damping_ratio"], m["equivalent_damping_ratio"], pct(dz),
+                pct_size(c["envelope_nrmse"]), pct(de)))
+        n = len(signs["peak"])
+        text += ("%s, seed by seed (differences: modal over full less one): the reduced run "
+                 "is larger in the first peak in %d of %d seeds, in zeta_eq in %d of %d, in "
+                 "the mean envelope in %d of %d.\n\n" % (
+                     e["case"], sum(signs["peak"]), n, sum(signs["zeta"]), n,
+                     sum(signs["envelope"]), n))
+        text += "\n".join(lines) + "\n\n"
+
+    fig, axes = plt.subplots(len(ctx.ensembles), 2, figsize=(13, 3.4 * len(ctx.ensembles)),
+                             squeeze=False)
+    for (ax, ratio), e in zip(axes, ctx.ensembles):
+        header, data = curves[e["case"]]
+        t = [r[0] for r in data]
+        for k, name in enumerate(header):
+            if name.startswith("a_") or name.startswith("b_"):
+                ax.plot(t, [1e3 * r[k] for r in data], color="C1" if name[0] == "a" else "C0",
+                        lw=0.4, alpha=0.4)
+            if name.startswith("a_"):
+                kb = header.index("b_" + name[2:])
+                ratio.plot(t, [r[k] / r[kb] for r in data], color="C2", lw=0.5, alpha=0.5)
+        ax.plot(t, [1e3 * r[2] for r in data], color="C0", lw=2.0,
+                label="full, mean of %d" % e["size_b"])
+        ax.plot(t, [1e3 * r[1] for r in data], "--", color="C1", lw=2.0,
+                label="modal, mean of the same %d seeds" % e["size_a"])
+        ratio.plot(t, [r[1] / r[2] for r in data], color="k", lw=2.0, label="means")
+        ratio.axhline(1.0, color="k", ls=":", lw=0.8)
+        ratio.set_ylabel("modal / full envelope")
+        ratio.set_title("%s: each seed's pair (thin) and the means" % e["case"])
+        ratio.legend()
+        ax.set_yscale("log")
+        ax.set_ylabel("cycle amplitude (mm)")
+        ax.set_title("%s: cycle envelopes of each seed (thin) and their means" % e["case"])
+        for a in (ax, ratio):
+            a.set_xlabel("t (s)")
+            a.grid(alpha=0.3, which="both")
+        ax.legend()
+    text += "![](%s)\n" % ctx.figure(fig, "ensemble_envelopes.png")
+    return text
 
 
 def full_plate_costs(ctx):
@@ -402,6 +607,13 @@ def main():
     parser.add_argument("--configs", required=True)
     parser.add_argument("--out", required=True)
     parser.add_argument("--short", action="store_true", help="coarse mesh, short window")
+    parser.add_argument("--seeds", type=int, default=None,
+                        help="realisations (particle seeds) of each case with particles with "
+                        "the full model (default: %d, --short %d)" % (LONG["seeds"],
+                                                                      SHORT["seeds"]))
+    parser.add_argument("--modal-seeds", type=int, default=None,
+                        help="the same with the reduced model, at least --seeds (default: %d, "
+                        "--short %d)" % (LONG["modal_seeds"], SHORT["modal_seeds"]))
     parser.add_argument("--reuse", action="store_true",
                         help="reuse the runs already in OUT/runs (to redraw the report)")
     args = parser.parse_args()

@@ -4,8 +4,12 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
+#include "pdamp/analysis/decay_fit.hpp"
 #include "pdamp/analysis/response_metrics.hpp"
 #include "pdamp/analysis/signal_metrics.hpp"
 #include "pdamp/core/error.hpp"
@@ -38,20 +42,89 @@ Real relative(Real a, Real b) {
     return (a - b) / b;
 }
 
-/// |w| at its envelope peaks, linearly between them, on the times t.
-std::vector<Real> envelope_on(const RunSeries& series, const std::vector<Real>& t) {
-    const ResponseMetrics m = analyse_response(series.t_s, series.w_center_m);
-    std::vector<Real> times, amplitudes;
-    for (const Peak& peak : m.envelope) {
-        times.push_back(peak.time_s);
-        amplitudes.push_back(peak.amplitude());
+/// A record's cycle envelope: its cycle centres and amplitudes.
+struct EnvelopeCurve {
+    std::vector<Real> t, a;
+};
+
+EnvelopeCurve envelope_curve(const RunSeries& series) {
+    EnvelopeCurve curve;
+    for (const Peak& peak : cycle_envelope(series.t_s, series.w_center_m)) {
+        curve.t.push_back(peak.time_s);
+        curve.a.push_back(peak.value);
     }
+    return curve;
+}
+
+std::vector<Real> envelope_on(const EnvelopeCurve& curve, std::span<const Real> t) {
     std::vector<Real> out;
     out.reserve(t.size());
     for (const Real time : t) {
-        out.push_back(interpolate(times, amplitudes, time));
+        out.push_back(interpolate(curve.t, curve.a, time));
     }
     return out;
+}
+
+/// Narrows [begin, end] to the span of the curve's cycle centres (outside it the envelope would
+/// be extrapolated); false when the curve has fewer than two centres.
+bool narrow_to(const EnvelopeCurve& curve, Real& begin, Real& end) {
+    if (curve.t.size() < 2) {
+        return false;
+    }
+    begin = std::max(begin, curve.t.front());
+    end = std::min(end, curve.t.back());
+    return true;
+}
+
+Real nrmse_or_nan(std::span<const Real> t, std::span<const Real> a, std::span<const Real> b,
+                  Real begin, Real end) {
+    try {
+        return normalised_rms_error(t, a, t, b, begin, end);
+    } catch (const RunError&) {
+        return std::numeric_limits<Real>::quiet_NaN();
+    }
+}
+
+struct Moments {
+    Real mean = 0.0;
+    Real deviation = std::numeric_limits<Real>::quiet_NaN();  ///< sample standard deviation
+};
+
+Moments moments(const std::vector<Real>& values) {
+    Moments m;
+    for (const Real v : values) {
+        m.mean += v / static_cast<Real>(values.size());
+    }
+    if (values.size() > 1) {
+        Real sum = 0.0;
+        for (const Real v : values) {
+            sum += (v - m.mean) * (v - m.mean);
+        }
+        m.deviation = std::sqrt(sum / static_cast<Real>(values.size() - 1));
+    }
+    return m;
+}
+
+/// The relative difference of two ensembles' means of a summary value, its standard error and
+/// each side's scatter, into `diff`, `noise`, `scatter_a`, `scatter_b`. Paired: the standard
+/// error of the mean of the members' differences a_i - b_i.
+void compare_means(const std::vector<Real>& a, const std::vector<Real>& b, bool paired, Real& diff,
+                   Real& noise, Real& scatter_a, Real& scatter_b) {
+    const Moments ma = moments(a), mb = moments(b);
+    diff = relative(ma.mean, mb.mean);
+    scatter_a = ma.deviation / ma.mean;
+    scatter_b = mb.deviation / mb.mean;
+    if (paired) {
+        std::vector<Real> d(a.size());
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            d[i] = a[i] - b[i];
+        }
+        noise = moments(d).deviation / std::sqrt(static_cast<Real>(d.size())) / std::abs(mb.mean);
+        return;
+    }
+    noise = std::sqrt(ma.deviation * ma.deviation / static_cast<Real>(a.size()) +
+                      mb.deviation * mb.deviation / static_cast<Real>(b.size())) /
+            std::abs(mb.mean);
 }
 
 }  // namespace
@@ -71,10 +144,13 @@ RunComparison compare_runs(const std::filesystem::path& run_a, const std::filesy
     c.window_end_s = std::min({window_s, a.t_s.back(), b.t_s.back()});
     c.nrmse = normalised_rms_error(a.t_s, a.w_center_m, b.t_s, b.w_center_m, c.window_begin_s,
                                    c.window_end_s);
-    const std::vector<Real> envelope_a = envelope_on(a, a.t_s);
-    const std::vector<Real> envelope_b = envelope_on(b, a.t_s);
-    c.envelope_nrmse = normalised_rms_error(a.t_s, envelope_a, a.t_s, envelope_b, c.window_begin_s,
-                                            c.window_end_s);
+    const EnvelopeCurve curve_a = envelope_curve(a), curve_b = envelope_curve(b);
+    Real begin = c.window_begin_s, end = c.window_end_s;
+    c.envelope_nrmse = std::numeric_limits<Real>::quiet_NaN();
+    if (narrow_to(curve_a, begin, end) && narrow_to(curve_b, begin, end)) {
+        c.envelope_nrmse = nrmse_or_nan(a.t_s, envelope_on(curve_a, a.t_s),
+                                        envelope_on(curve_b, a.t_s), begin, end);
+    }
     c.peak_rel_diff = relative(number_or_nan(summary_a, "peak_displacement_m"),
                                number_or_nan(summary_b, "peak_displacement_m"));
     c.zeta_rel_diff = relative(number_or_nan(summary_a, "equivalent_damping_ratio"),
@@ -100,6 +176,180 @@ nlohmann::json comparison_json(const RunComparison& c, const std::filesystem::pa
             {"zeta_rel_diff", finite(c.zeta_rel_diff)},
             {"frequency_rel_diff", finite(c.frequency_rel_diff)},
             {"wall_time_ratio", finite(c.wall_time_ratio)}};
+}
+
+std::vector<Peak> cycle_envelope(std::span<const Real> t, std::span<const Real> w) {
+    const ResponseMetrics m = analyse_response(t, w);
+    std::vector<Real> centres;
+    centres.reserve(m.envelope.size());
+    for (const Peak& peak : m.envelope) {
+        centres.push_back(peak.time_s);
+    }
+    return cycle_amplitudes(t, w, centres, 1.0 / m.dominant_frequency_hz);
+}
+
+EnsembleComparison compare_ensembles(std::span<const std::filesystem::path> runs_a,
+                                     std::span<const std::filesystem::path> runs_b, Real window_s,
+                                     bool paired) {
+    if (runs_a.empty() || runs_b.empty()) {
+        throw InputError("compare: each ensemble needs at least one run");
+    }
+    if (paired && runs_a.size() != runs_b.size()) {
+        throw InputError("compare: paired ensembles of " + std::to_string(runs_a.size()) + " and " +
+                         std::to_string(runs_b.size()) + " runs (member i of each shares a seed)");
+    }
+    EnsembleComparison e;
+    e.paired = paired;
+    e.size_a = static_cast<int>(runs_a.size());
+    e.size_b = static_cast<int>(runs_b.size());
+    std::vector<RunSeries> series;
+    std::vector<EnvelopeCurve> curves;
+    std::vector<Real> peaks_a, peaks_b, zetas_a, zetas_b;
+    Real begin = 0.0, end = window_s;
+    for (const auto* runs : {&runs_a, &runs_b}) {
+        for (const std::filesystem::path& run : *runs) {
+            series.push_back(read_timeseries_csv(run / "timeseries.csv"));
+            const RunSeries& s = series.back();
+            if (s.t_s.size() < 8) {
+                throw InputError("compare: " + run.string() + " holds fewer than 8 output rows");
+            }
+            begin = std::max(begin, s.t_s.front());
+            end = std::min(end, s.t_s.back());
+            curves.push_back(envelope_curve(s));
+            if (!narrow_to(curves.back(), begin, end)) {
+                throw RunError("compare: " + run.string() +
+                               " holds fewer than two whole cycles to draw an envelope from");
+            }
+            const nlohmann::json summary = read_summary(run);
+            const bool is_a = runs == &runs_a;
+            (is_a ? peaks_a : peaks_b).push_back(number_or_nan(summary, "peak_displacement_m"));
+            (is_a ? zetas_a : zetas_b)
+                .push_back(number_or_nan(summary, "equivalent_damping_ratio"));
+        }
+    }
+    if (!(end > begin)) {
+        throw RunError("compare: the ensembles' envelopes share no span in [0, " +
+                       fmt::format("{}", window_s) + "] s");
+    }
+    e.window_begin_s = begin;
+    e.window_end_s = end;
+
+    EnsembleEnvelopes& env = e.envelopes;
+    for (const Real time : series.front().t_s) {
+        if (time >= begin && time <= end) {
+            env.t_s.push_back(time);
+        }
+    }
+    env.mean_a.assign(env.t_s.size(), 0.0);
+    env.mean_b.assign(env.t_s.size(), 0.0);
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+        const bool is_a = k < runs_a.size();
+        auto& members = is_a ? env.members_a : env.members_b;
+        auto& mean = is_a ? env.mean_a : env.mean_b;
+        members.push_back(envelope_on(curves[k], env.t_s));
+        const Real weight = 1.0 / static_cast<Real>(is_a ? e.size_a : e.size_b);
+        for (std::size_t i = 0; i < mean.size(); ++i) {
+            mean[i] += weight * members.back()[i];
+        }
+    }
+    e.envelope_nrmse = nrmse_or_nan(env.t_s, env.mean_a, env.mean_b, begin, end);
+    // s^2 = sum_i |e_i - E|^2 / (K - 1) / |E|^2, the unbiased estimate of one member's spread.
+    const auto scatter = [&](const std::vector<std::vector<Real>>& members,
+                             const std::vector<Real>& mean) {
+        if (members.size() < 2) {
+            return std::numeric_limits<Real>::quiet_NaN();
+        }
+        Real sum = 0.0;
+        for (const auto& member : members) {
+            const Real r = nrmse_or_nan(env.t_s, member, mean, begin, end);
+            sum += r * r;
+        }
+        return std::sqrt(sum / static_cast<Real>(members.size() - 1));
+    };
+    e.envelope_scatter_a = scatter(env.members_a, env.mean_a);
+    e.envelope_scatter_b = scatter(env.members_b, env.mean_b);
+    const Real rms_a = rms(env.t_s, env.mean_a, begin, end);
+    const Real rms_b = rms(env.t_s, env.mean_b, begin, end);
+    if (paired) {
+        // d_i about their mean D = E_A - E_B; the standard error of D is s_d / sqrt(K).
+        Real sum = 0.0;
+        for (std::size_t k = 0; k < env.members_a.size(); ++k) {
+            std::vector<Real> residual(env.t_s.size());
+            for (std::size_t i = 0; i < residual.size(); ++i) {
+                residual[i] =
+                    env.members_a[k][i] - env.members_b[k][i] - (env.mean_a[i] - env.mean_b[i]);
+            }
+            const Real r = rms(env.t_s, residual, begin, end);
+            sum += r * r;
+        }
+        e.envelope_noise = e.size_a > 1 ? std::sqrt(sum / (e.size_a * (e.size_a - 1.0))) / rms_b
+                                        : std::numeric_limits<Real>::quiet_NaN();
+    } else {
+        const Real sa = e.envelope_scatter_a * rms_a, sb = e.envelope_scatter_b * rms_b;
+        e.envelope_noise = std::sqrt(sa * sa / e.size_a + sb * sb / e.size_b) / rms_b;
+    }
+
+    compare_means(peaks_a, peaks_b, paired, e.peak_rel_diff, e.peak_noise, e.peak_scatter_a,
+                  e.peak_scatter_b);
+    compare_means(zetas_a, zetas_b, paired, e.zeta_rel_diff, e.zeta_noise, e.zeta_scatter_a,
+                  e.zeta_scatter_b);
+    return e;
+}
+
+nlohmann::json ensemble_json(const EnsembleComparison& e,
+                             std::span<const std::filesystem::path> runs_a,
+                             std::span<const std::filesystem::path> runs_b) {
+    const auto finite = [](Real value) {
+        return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+    };
+    const auto names = [](std::span<const std::filesystem::path> runs) {
+        nlohmann::json list = nlohmann::json::array();
+        for (const auto& run : runs) {
+            list.push_back(run.string());
+        }
+        return list;
+    };
+    return {{"runs_a", names(runs_a)},
+            {"runs_b", names(runs_b)},
+            {"size_a", e.size_a},
+            {"size_b", e.size_b},
+            {"paired", e.paired},
+            {"window_s", {e.window_begin_s, e.window_end_s}},
+            {"envelope_nrmse", finite(e.envelope_nrmse)},
+            {"envelope_noise", finite(e.envelope_noise)},
+            {"envelope_scatter_a", finite(e.envelope_scatter_a)},
+            {"envelope_scatter_b", finite(e.envelope_scatter_b)},
+            {"peak_rel_diff", finite(e.peak_rel_diff)},
+            {"peak_noise", finite(e.peak_noise)},
+            {"peak_scatter_a", finite(e.peak_scatter_a)},
+            {"peak_scatter_b", finite(e.peak_scatter_b)},
+            {"zeta_rel_diff", finite(e.zeta_rel_diff)},
+            {"zeta_noise", finite(e.zeta_noise)},
+            {"zeta_scatter_a", finite(e.zeta_scatter_a)},
+            {"zeta_scatter_b", finite(e.zeta_scatter_b)}};
+}
+
+std::string ensemble_envelopes_csv(const EnsembleEnvelopes& env) {
+    fmt::memory_buffer out;
+    fmt::format_to(std::back_inserter(out), "t_s,mean_a_m,mean_b_m");
+    for (std::size_t k = 0; k < env.members_a.size(); ++k) {
+        fmt::format_to(std::back_inserter(out), ",a_{}_m", k + 1);
+    }
+    for (std::size_t k = 0; k < env.members_b.size(); ++k) {
+        fmt::format_to(std::back_inserter(out), ",b_{}_m", k + 1);
+    }
+    fmt::format_to(std::back_inserter(out), "\n");
+    for (std::size_t i = 0; i < env.t_s.size(); ++i) {
+        fmt::format_to(std::back_inserter(out), "{:.9g},{:.9g},{:.9g}", env.t_s[i], env.mean_a[i],
+                       env.mean_b[i]);
+        for (const auto* members : {&env.members_a, &env.members_b}) {
+            for (const auto& member : *members) {
+                fmt::format_to(std::back_inserter(out), ",{:.9g}", member[i]);
+            }
+        }
+        fmt::format_to(std::back_inserter(out), "\n");
+    }
+    return fmt::to_string(out);
 }
 
 }  // namespace pdamp

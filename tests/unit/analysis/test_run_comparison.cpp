@@ -1,5 +1,8 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <span>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -70,6 +73,119 @@ TEST(RunComparison, MoreDampingShowsInTheEnvelope) {
     const RunComparison c = compare_runs(a, b, 0.4);
     EXPECT_NEAR(c.zeta_rel_diff, 1.0, 1e-12);
     EXPECT_GT(c.envelope_nrmse, 0.2);
+}
+
+// A decaying sinusoid's cycle amplitude about a centre c is A exp(-sigma c) times
+// sqrt(sinh(sigma T) / (sigma T)) = 1 + (sigma T)^2 / 12 + ... (the decay weighted over one
+// period T): 0.13 % at zeta = 0.02.
+TEST(CycleEnvelope, OfADecayingSinusoidIsItsAmplitude) {
+    const Real f = 80.0, zeta = 0.02, amplitude = 5e-4;
+    const Real omega = 2.0 * pi * f, sigma = zeta * omega;
+    std::vector<Real> t, w;
+    for (int i = 0; i <= 8000; ++i) {
+        t.push_back(5e-5 * i);
+        w.push_back(amplitude * std::exp(-sigma * t.back()) * std::sin(omega * t.back()));
+    }
+    const std::vector<Peak> envelope = cycle_envelope(t, w);
+    ASSERT_GT(envelope.size(), 50U);
+    const Real bias = std::sqrt(std::sinh(sigma / f) / (sigma / f));
+    for (const Peak& p : envelope) {
+        EXPECT_NEAR(p.value / (amplitude * std::exp(-sigma * p.time_s) * bias), 1.0, 2e-3)
+            << p.time_s;
+    }
+}
+
+// Two modes, the second at r = 5.3 times the frequency and 0.4 of the amplitude of the first: a
+// raw peak of |w| is a1 +- a2 by the phase of the second, the cycle amplitude about it
+// sqrt(a1^2 + a2^2) up to the modes' cross term over one period of the first, at most
+// a1 a2 (1 / (r - 1) + 1 / (r + 1)) / pi, 2.2 % of the amplitude here, and the second mode's
+// decay over that period (0.3 %).
+TEST(CycleEnvelope, SeesAHigherModeInQuadratureNotAsBeating) {
+    const Real f1 = 80.0, f2 = 5.3 * f1, a1 = 5e-4, a2 = 0.4 * a1, zeta = 0.01;
+    const Real omega1 = 2.0 * pi * f1, omega2 = 2.0 * pi * f2;
+    const auto amplitude1 = [&](Real time) { return a1 * std::exp(-zeta * omega1 * time); };
+    const auto amplitude2 = [&](Real time) { return a2 * std::exp(-zeta * omega2 * time); };
+    std::vector<Real> t, w;
+    for (int i = 0; i <= 8000; ++i) {
+        const Real time = 2.5e-5 * i;
+        t.push_back(time);
+        w.push_back(amplitude1(time) * std::sin(omega1 * time) +
+                    amplitude2(time) * std::sin(omega2 * time + 0.7));
+    }
+    Real worst_cycle = 0.0, worst_peak = 0.0;
+    for (const Peak& p : cycle_envelope(t, w)) {
+        const Real expected = std::hypot(amplitude1(p.time_s), amplitude2(p.time_s));
+        worst_cycle = std::max(worst_cycle, std::abs(p.value / expected - 1.0));
+        // The raw peak at the same centre, against the same amplitude.
+        const std::size_t i = static_cast<std::size_t>(std::lround(p.time_s / 2.5e-5));
+        worst_peak = std::max(worst_peak, std::abs(std::abs(w[i]) / expected - 1.0));
+    }
+    EXPECT_LT(worst_cycle, 0.035);
+    EXPECT_GT(worst_peak, 0.15);
+}
+
+// Ensemble A: two realisations at 0.98 and 1.02 of an amplitude, B: two at 1.01. The means
+// differ by 1 - 1 / 1.01; A's members lie 2 % about its mean, so its scatter is
+// sqrt((0.02^2 + 0.02^2) / (2 - 1)), and the standard error of the difference of the means
+// is that over sqrt(2), relative to B's mean.
+TEST(EnsembleComparison, MeansScatterAndNoiseOfScaledRealisations) {
+    const Real a0 = 5e-4;
+    const std::vector<fs::path> a = {fake_run("ens_a1", 0.98 * a0, 0.02, 1.0),
+                                     fake_run("ens_a2", 1.02 * a0, 0.02, 1.0)};
+    const std::vector<fs::path> b = {fake_run("ens_b1", 1.01 * a0, 0.02, 1.0),
+                                     fake_run("ens_b2", 1.01 * a0, 0.02, 1.0)};
+    const EnsembleComparison e = compare_ensembles(a, b, 0.2);
+    EXPECT_EQ(e.size_a, 2);
+    EXPECT_EQ(e.size_b, 2);
+    EXPECT_NEAR(e.envelope_nrmse, 1.0 - 1.0 / 1.01, 1e-9);
+    EXPECT_NEAR(e.envelope_scatter_a, std::sqrt(2.0) * 0.02, 1e-9);
+    EXPECT_NEAR(e.envelope_scatter_b, 0.0, 1e-12);
+    EXPECT_NEAR(e.envelope_noise, 0.02 / 1.01, 1e-9);
+    EXPECT_NEAR(e.peak_rel_diff, 1.0 / 1.01 - 1.0, 1e-12);
+    EXPECT_NEAR(e.peak_scatter_a, std::sqrt(2.0) * 0.02, 1e-12);
+    EXPECT_NEAR(e.peak_noise, 0.02 / 1.01, 1e-12);
+    EXPECT_NEAR(e.zeta_rel_diff, 0.0, 1e-12);
+    // The window is where every member's envelope is drawn: from the first whole cycle on.
+    EXPECT_GT(e.window_begin_s, 0.5 / 80.0);
+    EXPECT_LE(e.window_end_s, 0.2);
+    ASSERT_EQ(e.envelopes.members_a.size(), 2U);
+    EXPECT_EQ(e.envelopes.t_s.size(), e.envelopes.mean_b.size());
+    const nlohmann::json j = ensemble_json(e, a, b);
+    for (const char* key : {"envelope_nrmse", "envelope_noise", "envelope_scatter_a",
+                            "peak_rel_diff", "zeta_rel_diff", "window_s", "runs_a"}) {
+        EXPECT_TRUE(j.contains(key)) << key;
+    }
+    // A single realisation has no scatter to tell.
+    const EnsembleComparison one = compare_ensembles(std::span(a).first(1), b, 0.2);
+    EXPECT_TRUE(std::isnan(one.envelope_scatter_a));
+    EXPECT_NEAR(one.envelope_nrmse, 1.0 - 0.98 / 1.01, 1e-9);
+}
+
+// Paired by seed, A = {0.98, 1.02} and B = {0.97, 1.01} of an amplitude differ member by member
+// by the same 0.01: the difference of the means, 0.01 / 0.99, is then certain (no chance part),
+// while unpaired the members' scatter would blur it.
+TEST(EnsembleComparison, PairedMembersCancelTheirCommonScatter) {
+    const Real a0 = 5e-4;
+    const std::vector<fs::path> a = {fake_run("pair_a1", 0.98 * a0, 0.02, 1.0),
+                                     fake_run("pair_a2", 1.02 * a0, 0.02, 1.0)};
+    const std::vector<fs::path> b = {fake_run("pair_b1", 0.97 * a0, 0.02, 1.0),
+                                     fake_run("pair_b2", 1.01 * a0, 0.02, 1.0)};
+    const EnsembleComparison paired = compare_ensembles(a, b, 0.2, true);
+    const EnsembleComparison unpaired = compare_ensembles(a, b, 0.2, false);
+    EXPECT_TRUE(paired.paired);
+    EXPECT_NEAR(paired.envelope_nrmse, 0.01 / 0.99, 1e-9);
+    EXPECT_NEAR(paired.envelope_noise, 0.0, 1e-9);
+    EXPECT_NEAR(paired.peak_noise, 0.0, 1e-12);
+    EXPECT_NEAR(paired.peak_rel_diff, 0.01 / 0.99, 1e-12);
+    // Unpaired, each side's members lie 0.02 about its mean, s = sqrt(2) 0.02 a side.
+    EXPECT_NEAR(unpaired.envelope_noise, std::sqrt(2.0) * 0.02 / 0.99, 1e-9);
+    EXPECT_EQ(paired.envelope_scatter_a, unpaired.envelope_scatter_a);
+    EXPECT_THROW((void)compare_ensembles(a, std::span(b).first(1), 0.2, true), InputError);
+}
+
+TEST(EnsembleComparison, EmptyEnsembleIsAnInputError) {
+    const std::vector<fs::path> b = {fake_run("ens_only", 5e-4, 0.02, 1.0)};
+    EXPECT_THROW((void)compare_ensembles({}, b, 0.2), InputError);
 }
 
 TEST(RunComparison, MissingFolderIsAnInputError) {

@@ -1,11 +1,14 @@
 #include "pdamp/io/run_vtk.hpp"
 
 #include <map>
+#include <string>
 
 #include <fmt/format.h>
 
 #include "pdamp/core/atomic_file.hpp"
 #include "pdamp/core/constants.hpp"
+#include "pdamp/core/error.hpp"
+#include "pdamp/plate/full_plate.hpp"
 #include "pdamp/plate/modal_plate.hpp"
 
 namespace pdamp {
@@ -85,12 +88,33 @@ std::string particles_vtp(const DemWorld& world) {
     return fmt::to_string(out);
 }
 
-std::string plate_vtu(const PlateSurface& surface, const VecX& q) {
+/// The surface nodes' displacements (3 a node) of the plate as it is now: the modal field
+/// (T_top Phi) q of a modal plate, the nodal field u of a full one (at its last whole FEM step),
+/// zero for a rigid plate.
+VecX surface_displacement(const PlateSurface& surface, const PlateModel& plate) {
     const Index n = surface.rest.cols();
     VecX displacement = VecX::Zero(3 * n);
-    if (q.size() > 0 && surface.modes.cols() == q.size()) {
-        displacement = surface.modes * q;
+    if (const auto* modal = dynamic_cast<const ModalPlate*>(&plate)) {
+        const VecX& q = modal->modal_coordinates();
+        if (q.size() > 0 && surface.modes.cols() == q.size()) {
+            displacement = surface.modes * q;
+        }
+    } else if (const auto* full = dynamic_cast<const FullPlate*>(&plate)) {
+        const VecX& u = full->displacement();
+        for (Index k = 0; k < 3 * n; ++k) {
+            const int dof = surface.dofs[static_cast<std::size_t>(k)];
+            if (dof >= u.size()) {
+                throw RunError("vtk: the full plate has " + std::to_string(u.size()) +
+                               " DOFs, not the surface's mesh (DOF " + std::to_string(dof) + ")");
+            }
+            displacement(k) = dof >= 0 ? u(dof) : 0.0;
+        }
     }
+    return displacement;
+}
+
+std::string plate_vtu(const PlateSurface& surface, const VecX& displacement) {
+    const Index n = surface.rest.cols();
     std::vector<Vec3> points(static_cast<std::size_t>(n)), moved(static_cast<std::size_t>(n));
     for (Index i = 0; i < n; ++i) {
         moved[static_cast<std::size_t>(i)] = displacement.segment<3>(3 * i);
@@ -195,11 +219,13 @@ PlateSurface plate_surface(const OfflineResult& offline) {
     surface.rest.resize(3, n);
     const Index modes = offline.eigen.modes.cols();
     surface.modes = MatX::Zero(3 * n, modes);
+    surface.dofs.assign(static_cast<std::size_t>(3 * n), -1);
     for (Index i = 0; i < n; ++i) {
         const Index node = nodes[static_cast<std::size_t>(i)];
         surface.rest.col(i) = mesh.nodes.col(node);
         for (int c = 0; c < 3; ++c) {
             const int dof = offline.dofs.free_dof(node, c);
+            surface.dofs[static_cast<std::size_t>(3 * i + c)] = dof;
             if (dof >= 0) {
                 surface.modes.row(3 * i + c) = offline.eigen.modes.row(dof);
             }
@@ -215,12 +241,9 @@ RunVtkWriter::RunVtkWriter(std::filesystem::path folder, PlateSurface surface,
 void RunVtkWriter::write_frame(Real time_s, const DemWorld& world, const PlateModel& plate) {
     const int frame = frames();
     const std::string suffix = fmt::format("{:05d}", frame);
-    VecX q;
-    if (const auto* modal = dynamic_cast<const ModalPlate*>(&plate)) {
-        q = modal->modal_coordinates();
-    }
     write_file_atomically(m_folder / ("particles_" + suffix + ".vtp"), particles_vtp(world));
-    write_file_atomically(m_folder / ("plate_" + suffix + ".vtu"), plate_vtu(m_surface, q));
+    write_file_atomically(m_folder / ("plate_" + suffix + ".vtu"),
+                          plate_vtu(m_surface, surface_displacement(m_surface, plate)));
     if (m_container) {
         write_file_atomically(m_folder / ("container_" + suffix + ".vtp"),
                               container_vtp(*m_container, world.container_motion()));

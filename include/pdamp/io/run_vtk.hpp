@@ -5,7 +5,11 @@
 //                       (0 particle, 1 ball): show them with ParaView's Point Gaussian or Glyph
 //                       filter scaled by radius
 //   plate_<n>.vtu       the plate's top face as 6-node triangles on the deformed geometry, with
-//                       the displacement, from the modal field (T_top Phi) q
+//                       the displacement: the modal field (T_top Phi) q of a modal run, the
+//                       nodal field u of a full run (its state at the last whole FEM step, at
+//                       most time.full_dt before the frame: inside a FEM step only the coupling
+//                       points are interpolated), zero for a rigid plate; both include the
+//                       preload's static sag, as the modal coordinates do
 //   container_<n>.vtp   the container's cavity walls where the plate has carried them
 //   run.pvd             the collection of all frames with their times (open this one)
 //
@@ -33,9 +37,13 @@ struct PlateSurface {
     Eigen::Matrix<Real, 3, Eigen::Dynamic> rest;  ///< 3 x surface nodes
     std::vector<Tri6> triangles;                  ///< indices into rest's columns
     MatX modes;  ///< (3 surface nodes) x modes: rows 3 i + c, mass-normalised
+    /// The mesh's free DOF of component c of surface node i at 3 i + c, -1 where clamped (a
+    /// full plate's displacement vector is numbered so: modal/offline_stage.hpp, PlateSystem).
+    std::vector<int> dofs;
 };
 
-/// The top face of the offline stage's mesh, with its modes (zero at clamped nodes).
+/// The top face of the offline stage's mesh, with its modes and DOFs (zero, -1 at clamped
+/// nodes).
 [[nodiscard]] PlateSurface plate_surface(const OfflineResult& offline);
 
 class RunVtkWriter {
@@ -44,8 +52,9 @@ class RunVtkWriter {
     RunVtkWriter(std::filesystem::path folder, PlateSurface surface,
                  std::optional<ContainerGeometry> container);
 
-    /// Writes one frame at run time t (the plate's modal coordinates when it is modal; an
-    /// undeformed surface otherwise) and rewrites run.pvd.
+    /// Writes one frame at run time t (the surface deformed by the modal or full plate's
+    /// field; undeformed for a rigid plate) and rewrites run.pvd. RunError when a full plate's
+    /// mesh is not the surface's.
     void write_frame(Real time_s, const DemWorld& world, const PlateModel& plate);
 
     [[nodiscard]] int frames() const { return static_cast<int>(m_times.size()); }

@@ -492,6 +492,7 @@ def ensemble_text(ctx):
             a.set_xlabel("t (s)")
             a.grid(alpha=0.3, which="both")
         ax.legend()
+    fig.tight_layout()
     text += "![](%s)\n" % ctx.figure(fig, "ensemble_envelopes.png")
     return text
 

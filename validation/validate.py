@@ -65,7 +65,7 @@ SHORT = {
         "empty_nrmse": 0.15,
         "empty_peak": 0.15,
         "particles_peak": 0.15,
-        "particles_envelope": 0.20,
+        "particles_envelope": 0.10,
         "particles_zeta": None,  # no decay to fit in 20 ms
         "speed_up": None,  # a 3k-DOF plate costs about what the DEM does: nothing to promise
         "halving_nrmse": 0.015,

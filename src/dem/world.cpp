@@ -105,43 +105,6 @@ PDAMP_VECTOR_CLONES void pair_normals(ContactBatch& batch, const Real* reach) {
     }
 }
 
-/// In SIMD lanes, for the pair contacts of `batch` (unit normals in normal_*, lane b the pair
-/// pi[b], pj[b]): the contact points' relative velocity v = (v_i + w_i x arm_i) - (v_j + w_j x
-/// arm_j) with arm_i = -r_i n, arm_j = r_j n, and the correction u - v, u likewise from the
-/// predicted velocities. The particle arrays are flat x, y, z.
-PDAMP_VECTOR_CLONES void pair_velocities(ContactBatch& batch, const std::int32_t* __restrict pi,
-                                         const std::int32_t* __restrict pj,
-                                         const Real* __restrict r, const Real* __restrict v,
-                                         const Real* __restrict w, const Real* __restrict pv,
-                                         const Real* __restrict pw) {
-    for (std::size_t b = 0; b < batch.size; ++b) {
-        const std::int32_t i = pi[b];
-        const std::int32_t j = pj[b];
-        const std::size_t i3 = 3 * static_cast<std::size_t>(i);
-        const std::size_t j3 = 3 * static_cast<std::size_t>(j);
-        const Real nx = batch.normal_x[b];
-        const Real ny = batch.normal_y[b];
-        const Real nz = batch.normal_z[b];
-        const Real ri = -r[i];
-        const Real rj = r[j];
-        const Real aix = ri * nx, aiy = ri * ny, aiz = ri * nz;
-        const Real ajx = rj * nx, ajy = rj * ny, ajz = rj * nz;
-        const Cross ci = cross(w[i3], w[i3 + 1], w[i3 + 2], aix, aiy, aiz);
-        const Cross cj = cross(w[j3], w[j3 + 1], w[j3 + 2], ajx, ajy, ajz);
-        const Real vx = (v[i3] + ci.x) - (v[j3] + cj.x);
-        const Real vy = (v[i3 + 1] + ci.y) - (v[j3 + 1] + cj.y);
-        const Real vz = (v[i3 + 2] + ci.z) - (v[j3 + 2] + cj.z);
-        const Cross di = cross(pw[i3], pw[i3 + 1], pw[i3 + 2], aix, aiy, aiz);
-        const Cross dj = cross(pw[j3], pw[j3 + 1], pw[j3 + 2], ajx, ajy, ajz);
-        batch.velocity_x[b] = vx;
-        batch.velocity_y[b] = vy;
-        batch.velocity_z[b] = vz;
-        batch.correction_x[b] = ((pv[i3] + di.x) - (pv[j3] + dj.x)) - vx;
-        batch.correction_y[b] = ((pv[i3 + 1] + di.y) - (pv[j3 + 1] + dj.y)) - vy;
-        batch.correction_z[b] = ((pv[i3 + 2] + di.z) - (pv[j3 + 2] + dj.z)) - vz;
-    }
-}
-
 // The integrator's loops run over the 3N components of the particles' vectors as one flat
 // array, with the per-particle factors repeated for each component (DemWorld::sync_sizes):
 // plain element-wise loops that vectorise without shuffles. The operations are those of the
@@ -458,8 +421,40 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
     const ContactParameters* batch_params = nullptr;
     auto flush = [&]() {
         pair_normals(batch, m_batch_reach.data());
-        pair_velocities(batch, m_batch_i.data(), m_batch_j.data(), r, v[0].data(), w[0].data(),
-                        pv[0].data(), pw[0].data());
+        // Contact-point velocities, relative: v = (v_i + w_i x arm_i) - (v_j + w_j x arm_j) with
+        // arm_i = -r_i n, arm_j = r_j n, and u likewise from the predicted velocities.
+        for (std::size_t b = 0; b < batch.size; ++b) {
+            const std::int32_t i = m_batch_i[b];
+            const std::int32_t j = m_batch_j[b];
+            const Real nx = batch.normal_x[b];
+            const Real ny = batch.normal_y[b];
+            const Real nz = batch.normal_z[b];
+            const Real ri = -r[i];
+            const Real rj = r[j];
+            const Real aix = ri * nx, aiy = ri * ny, aiz = ri * nz;
+            const Real ajx = rj * nx, ajy = rj * ny, ajz = rj * nz;
+            const Real* vi = v[i].data();
+            const Real* vj = v[j].data();
+            const Real* wi = w[i].data();
+            const Real* wj = w[j].data();
+            const Cross ci = cross(wi[0], wi[1], wi[2], aix, aiy, aiz);
+            const Cross cj = cross(wj[0], wj[1], wj[2], ajx, ajy, ajz);
+            const Real vx = (vi[0] + ci.x) - (vj[0] + cj.x);
+            const Real vy = (vi[1] + ci.y) - (vj[1] + cj.y);
+            const Real vz = (vi[2] + ci.z) - (vj[2] + cj.z);
+            const Real* ui = pv[i].data();
+            const Real* uj = pv[j].data();
+            const Real* qi = pw[i].data();
+            const Real* qj = pw[j].data();
+            const Cross di = cross(qi[0], qi[1], qi[2], aix, aiy, aiz);
+            const Cross dj = cross(qj[0], qj[1], qj[2], ajx, ajy, ajz);
+            batch.velocity_x[b] = vx;
+            batch.velocity_y[b] = vy;
+            batch.velocity_z[b] = vz;
+            batch.correction_x[b] = ((ui[0] + di.x) - (uj[0] + dj.x)) - vx;
+            batch.correction_y[b] = ((ui[1] + di.y) - (uj[1] + dj.y)) - vy;
+            batch.correction_z[b] = ((ui[2] + di.z) - (uj[2] + dj.z)) - vz;
+        }
         contact_forces(*batch_params, batch, dt);
         for (std::size_t b = 0; b < batch.size; ++b) {
             const std::size_t k = slot[b];

@@ -74,11 +74,11 @@ struct SubstepInterpolant {
     const Real* free_end;
     const Real* start;  ///< the motion at the step's start, laid out as the end's
     const ModalPlateGeometry* geometry;
-    Vec3 patch_point;
-    Vec3 container_origin;
-    int done;  ///< sub-steps done in the plate step, this one included
+    const Vec3* patch_displacement;  ///< the container patch's translation now
+    const Vec3* container_origin;    ///< where the container's origin is now
+    int done;                        ///< sub-steps done in the plate step, this one included
     int substeps;
-    HermiteWeights weights;
+    Real plate_dt, inverse_plate_dt, fraction;  ///< H, 1 / H, and done / substeps
 };
 
 /// A sub-step, from the DEM's loads to the placed coupling points, in one cloned function: the
@@ -91,7 +91,9 @@ PDAMP_PLATE_CLONES void interpolate_substep(const SubstepInterpolant& step, cons
                                             Real* __restrict load_sum, Real* __restrict mean_load,
                                             Real* __restrict patch_translation,
                                             PlateKinematics& kinematics) {
-    const CouplingReadout load = coupling_load(loads, step.patch_point, step.container_origin);
+    const CouplingReadout load =
+        coupling_load(loads, step.geometry->container_patch_point + *step.patch_displacement,
+                      *step.container_origin);
     for (int r = 0; r < 9; ++r) {
         load_sum[r] += load[r];
         mean_load[r] = predicted_mean_load(load_sum[r], load[r], step.done, step.substeps);
@@ -99,7 +101,7 @@ PDAMP_PLATE_CLONES void interpolate_substep(const SubstepInterpolant& step, cons
     alignas(32) Real end[24];
     affine_end_motion(step.gain, step.free_end, mean_load, end);
     alignas(32) Real displacement[12], velocity[12];
-    const HermiteWeights& w = step.weights;
+    const HermiteWeights w(step.plate_dt, step.inverse_plate_dt, step.fraction);
     const Real* __restrict start = step.start;
     for (int r = 0; r < 12; ++r) {
         const Real a0 = start[r], b0 = start[12 + r];
@@ -373,17 +375,18 @@ void ModalPlate::start_plate_step() {
 }
 
 void ModalPlate::interpolate_interface(const PlateLoads& loads) {
-    const SubstepInterpolant step{
-        m_end_gain.data(),
-        m_free_end.data(),
-        m_start.data(),
-        &m_geometry,
-        m_geometry.container_patch_point + m_patch_displacement,
-        m_kinematics.container.position,
-        m_substep,
-        m_substeps,
-        HermiteWeights(m_plate_dt, m_inverse_plate_dt,
-                       static_cast<Real>(m_substep) * m_inverse_substeps)};
+    // Pointers and scalars only: the sub-step builds what it needs from them in its clone.
+    const SubstepInterpolant step{m_end_gain.data(),
+                                  m_free_end.data(),
+                                  m_start.data(),
+                                  &m_geometry,
+                                  &m_patch_displacement,
+                                  &m_kinematics.container.position,
+                                  m_substep,
+                                  m_substeps,
+                                  m_plate_dt,
+                                  m_inverse_plate_dt,
+                                  static_cast<Real>(m_substep) * m_inverse_substeps};
     interpolate_substep(step, loads, m_load_sum.data(), m_mean_load.data(),
                         m_patch_displacement.data(), m_kinematics);
 }

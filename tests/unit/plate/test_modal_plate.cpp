@@ -232,6 +232,31 @@ TEST(ModalPlate, SubCycledInterfaceFollowsTheExactMotionWithinAStep) {
     EXPECT_LT(largest_velocity_error, 1e-4 * largest_velocity);
 }
 
+TEST(ModalPlate, SubCycledContainerFollowsTheExactMotionWithoutAnImpactLoad) {
+    // The bed's weight on the container and no ball (the sub-step then skips the impact
+    // columns of its gains): the container's interpolated pose follows the exact motion as the
+    // impact patch does under a held impact load, and without the container's own columns it
+    // would not move at all before the step's end.
+    const Vec6 container_shape = (Vec6() << 0.0, 0.0, 1.0, 0.0, 0.0, 0.0).finished();
+    const ModalBasis basis = toy_basis({90.0, 1500.0}, container_shape);
+    ModalPlate sub_cycled(basis, {}, {}, 10);
+    ModalPlate every_step(basis, {}, {});
+    PlateLoads bed;
+    bed.container.force = Vec3(0.0, 0.0, -2.0);
+    const Real dt = 1e-6;
+    Real largest_error = 0.0, largest = 0.0;
+    for (int step = 0; step < 2000; ++step) {
+        sub_cycled.advance(bed, dt);
+        every_step.advance(bed, dt);
+        const Real exact = every_step.kinematics().container.position.z();
+        largest = std::max(largest, std::abs(exact));
+        largest_error = std::max(largest_error,
+                                 std::abs(sub_cycled.kinematics().container.position.z() - exact));
+    }
+    ASSERT_GT(largest, 0.0);
+    EXPECT_LT(largest_error, 1e-6 * largest);
+}
+
 TEST(ModalPlate, RefusesAStepChangeWithinASubCycledStep) {
     ModalPlate plate(toy_basis({90.0}), {}, {}, 4);
     plate.advance(impact_load(1.0), 1e-6);

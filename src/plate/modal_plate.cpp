@@ -39,8 +39,8 @@ class HermiteWeights {
     Real m_slope_a, m_slope_b0, m_slope_b1;
 };
 
-// An AVX2 clone of the sub-step's interpolation, chosen at load time: its 20-row columns are
-// five AVX lanes against ten SSE2 ones. It neither reassociates nor contracts (this file is
+// AVX2 clones of the plate's loops, chosen at load time: the sub-step's 24-row columns are six
+// AVX lanes against twelve SSE2 ones. It neither reassociates nor contracts (this file is
 // built with -ffp-contract=off), so both clones give the same bits.
 #if defined(__GNUC__) && defined(__x86_64__) && defined(__ELF__)
 #define PDAMP_PLATE_CLONES __attribute__((target_clones("avx2", "default")))
@@ -123,8 +123,9 @@ PDAMP_PLATE_CLONES void end_of_step_motion(const Real* __restrict gain,
 
 /// f = C^T load for the 9 x n coupling block C stored row-major: nine axpys of its rows, in a
 /// fixed order, vectorised across the modes at the clone's width.
-PDAMP_PLATE_CLONES void generalised_forces_of(Index n, const Real* __restrict coupling,
-                                              const Real* __restrict load, Real* __restrict force) {
+PDAMP_PLATE_CLONES void generalised_forces_into(Index n, const Real* __restrict coupling,
+                                                const Real* __restrict load,
+                                                Real* __restrict force) {
     for (Index i = 0; i < n; ++i) {
         force[i] = coupling[i] * load[0];
     }
@@ -316,7 +317,13 @@ void ModalPlate::prepare_propagator(Real plate_dt) {
 }
 
 VecX ModalPlate::generalised_forces(const PlateLoads& loads) const {
-    return m_coupling.transpose() * coupling_load(loads);
+    return generalised_forces_of(coupling_load(loads));
+}
+
+VecX ModalPlate::generalised_forces_of(const CouplingVector& load) const {
+    VecX force(mode_count());
+    generalised_forces_into(mode_count(), m_coupling.data(), load.data(), force.data());
+    return force;
 }
 
 void ModalPlate::advance(const PlateLoads& loads, Real dt) {
@@ -358,7 +365,7 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
 
 void ModalPlate::propagate(const CouplingVector& load) {
     const Index n = mode_count();
-    generalised_forces_of(n, m_coupling.data(), load.data(), m_force.data());
+    generalised_forces_into(n, m_coupling.data(), load.data(), m_force.data());
     propagate_modes(n,
                     {m_inv_omega2.data(), m_omega2.data(), m_e11.data(), m_e12.data(), m_e21.data(),
                      m_e22.data()},
@@ -392,7 +399,7 @@ void ModalPlate::interpolate_interface(const PlateLoads& loads) {
 }
 
 PlateSensors ModalPlate::interpolated_sensors() const {
-    const VecX force = m_coupling.transpose() * m_mean_load;
+    const VecX force = generalised_forces_of(m_mean_load);
     const Real force_response = m_sensor_z.dot(force.cwiseProduct(m_gain_q));
     const Real force_response_velocity = m_sensor_z.dot(force.cwiseProduct(m_gain_v));
     const HermiteWeights weights(m_plate_dt, m_inverse_plate_dt,

@@ -318,9 +318,7 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
         int impact_substeps = 0;
         if (config.time.full_impact_dt > 0.0) {
             impact_substeps = fem_substeps(config.time.full_impact_dt, "full_impact_dt");
-            substeps = std::max(1, static_cast<int>(std::llround(static_cast<Real>(substeps) /
-                                                                 impact_substeps))) *
-                       impact_substeps;
+            substeps = substeps_of(static_cast<Real>(substeps), impact_substeps) * impact_substeps;
         }
         result.plate_substeps = substeps;
         auto full = std::make_unique<FullPlate>(

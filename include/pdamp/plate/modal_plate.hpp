@@ -97,6 +97,8 @@ class ModalPlate final : public PlateModel {
         return pdamp::coupling_load(loads, m_geometry.container_patch_point + m_patch_displacement,
                                     m_kinematics.container.position);
     }
+    /// (T Phi)^T load, the generalised forces of a coupling load (as the step computes them).
+    [[nodiscard]] VecX generalised_forces_of(const CouplingVector& load) const;
     /// exp(A H) and the end-motion gains for the plate step H.
     void prepare_propagator(Real plate_dt);
     /// The exact step over H with f = (T Phi)^T load held.
@@ -113,10 +115,8 @@ class ModalPlate final : public PlateModel {
     void update_kinematics();
 
     /// Rows 0-5: the container patch's (t, theta); rows 6-8: the impact patch, per unit q_i.
-    /// One 9 x n block, so each step's kinematics and loads are one product each. Row-major:
-    /// the loads' product (T Phi)^T L is then nine stride-1 updates over the modes and the
-    /// kinematics (T Phi) q nine stride-1 dot products, both SIMD across modes (a column-major
-    /// block makes them n short 9-vectors instead, 2.5 times slower at 100 modes).
+    /// Row-major, for the loads' product (T Phi)^T L: nine stride-1 updates over the modes,
+    /// SIMD across them (the readouts (T Phi) q use m_readout below).
     Eigen::Matrix<Real, 9, Eigen::Dynamic, Eigen::RowMajor> m_coupling;
     /// The same block column-major, twelve rows a column (rows 9-11 zero), for the readouts
     /// (T Phi) q: twelve-row axpys over the modes vectorise with no reduction to reorder.

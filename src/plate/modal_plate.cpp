@@ -1,5 +1,6 @@
 #include "pdamp/plate/modal_plate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -90,6 +91,7 @@ struct SubstepInterpolant {
 PDAMP_PLATE_CLONES void interpolate_substep(const SubstepInterpolant& step, const PlateLoads& loads,
                                             Real* __restrict load_sum, Real* __restrict mean_load,
                                             Real* __restrict patch_translation,
+                                            Real* __restrict patch_rotation,
                                             PlateKinematics& kinematics) {
     const CouplingReadout load =
         coupling_load(loads, step.geometry->container_patch_point + *step.patch_displacement,
@@ -112,6 +114,29 @@ PDAMP_PLATE_CLONES void interpolate_substep(const SubstepInterpolant& step, cons
     place_coupling_points(*step.geometry, displacement, velocity, kinematics);
     for (int r = 0; r < 3; ++r) {
         patch_translation[r] = displacement[r];
+        patch_rotation[r] = displacement[3 + r];
+    }
+}
+
+/// A pose node: the coupling points' displacements (rows 0-8) on the step's interpolant at
+/// `step.fraction` under the predicted mean load, the sub-step's load added to the step's sum
+/// first (the value half of interpolate_substep: the DEM takes the secant velocities).
+PDAMP_PLATE_CLONES void interpolate_node(const SubstepInterpolant& step, const PlateLoads& loads,
+                                         Real* __restrict load_sum, Real* __restrict mean_load,
+                                         Real* __restrict node) {
+    const CouplingReadout load =
+        coupling_load(loads, step.geometry->container_patch_point + *step.patch_displacement,
+                      *step.container_origin);
+    for (int r = 0; r < 9; ++r) {
+        load_sum[r] += load[r];
+        mean_load[r] = predicted_mean_load(load_sum[r], load[r], step.done, step.substeps);
+    }
+    alignas(32) Real end[24];
+    affine_end_motion(step.gain, step.free_end, mean_load, end);
+    const HermiteWeights w(step.plate_dt, step.inverse_plate_dt, step.fraction);
+    const Real* __restrict start = step.start;
+    for (int r = 0; r < 12; ++r) {
+        node[r] = w.value(start[r], start[12 + r], end[r], end[12 + r]);
     }
 }
 
@@ -219,11 +244,15 @@ RayleighDamping RayleighDamping::from_ratios(Real omega1, Real zeta1, Real omega
 }
 
 ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
-                       const ModalPlateGeometry& geometry, int substeps)
-    : m_geometry(geometry), m_substeps(substeps) {
+                       const ModalPlateGeometry& geometry, int substeps, int pose_interval)
+    : m_geometry(geometry), m_substeps(substeps), m_pose_interval(pose_interval) {
     if (substeps < 1) {
         throw InputError("modal plate: " + std::to_string(substeps) +
                          " DEM steps a plate step; it needs at least one");
+    }
+    if (pose_interval < 1) {
+        throw InputError("modal plate: a pose node every " + std::to_string(pose_interval) +
+                         " DEM steps; it needs at least one");
     }
     const Index n = basis.mode_count();
     if (n == 0) {
@@ -350,7 +379,11 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
     }
     ++m_substep;
     if (m_substep < m_substeps) {
-        interpolate_interface(loads);
+        if (m_pose_interval > 1 && !m_impact_imminent) {
+            ramp_interface(loads);
+        } else {
+            interpolate_interface(loads);
+        }
         return;
     }
     m_load_sum += coupling_load(loads);
@@ -360,6 +393,23 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
     // The coupling points' motion at the step's end is the affine map's at the true mean: the
     // same as (T Phi) q to rounding, without two O(modes) products.
     end_of_step_motion(m_end_gain.data(), m_free_end.data(), mean_load.data(), m_start.data());
+    if (m_ramped) {
+        // The last step of a ramp: the DEM moves the container onto the exact end at the
+        // velocity that takes it there, so what it books as the walls' work is that of the
+        // displacement the plate made (the secant; modal_plate.hpp, "Pose ramps").
+        const Vec3 position_before = m_kinematics.container.position;
+        const Vec3 rotation_before = m_patch_rotation;
+        const Vec3 impact_before = m_kinematics.impact.displacement;
+        set_kinematics(m_start.data(), m_start.data() + velocity_row);
+        const Real per_second = 1.0 / m_dt;
+        m_kinematics.container.velocity =
+            (m_kinematics.container.position - position_before) * per_second;
+        m_kinematics.container.angular_velocity = (m_patch_rotation - rotation_before) * per_second;
+        m_kinematics.impact.velocity =
+            (m_kinematics.impact.displacement - impact_before) * per_second;
+        m_ramped = false;
+        return;
+    }
     set_kinematics(m_start.data(), m_start.data() + velocity_row);
 }
 
@@ -379,6 +429,7 @@ void ModalPlate::start_plate_step() {
     m_x_next = m_e21.cwiseProduct(m_q) + m_e22.cwiseProduct(m_qdot);  // q' at H, unloaded
     coupling_readouts(m_readout.data(), mode_count(), m_x.data(), m_x_next.data(),
                       m_free_end.data(), m_free_end.data() + velocity_row);
+    m_ramp_steps_left = 0;
 }
 
 void ModalPlate::interpolate_interface(const PlateLoads& loads) {
@@ -395,7 +446,70 @@ void ModalPlate::interpolate_interface(const PlateLoads& loads) {
                                   m_inverse_plate_dt,
                                   static_cast<Real>(m_substep) * m_inverse_substeps};
     interpolate_substep(step, loads, m_load_sum.data(), m_mean_load.data(),
-                        m_patch_displacement.data(), m_kinematics);
+                        m_patch_displacement.data(), m_patch_rotation.data(), m_kinematics);
+    m_ramp_steps_left = 0;
+    m_ramped = false;
+}
+
+void ModalPlate::ramp_interface(const PlateLoads& loads) {
+    RigidMotion& container = m_kinematics.container;
+    if (m_ramp_steps_left > 0) {
+        // Component by component into the sum: a 9-vector returned through memory and read
+        // back at another width stalls on store forwarding.
+        const Vec3 arm =
+            container.position - (m_geometry.container_patch_point + m_patch_displacement);
+        const Vec3 moment = loads.container.moment + arm.cross(loads.container.force);
+        for (int r = 0; r < 3; ++r) {
+            m_load_sum[r] += loads.container.force[r];
+            m_load_sum[3 + r] += moment[r];
+            m_load_sum[6 + r] += loads.impact_force[r];
+        }
+        container.position += m_ramp.position;
+        container.rotation += m_ramp.rotation;
+        m_kinematics.impact.displacement += m_ramp.impact;
+        m_patch_displacement += m_ramp.translation;
+        m_patch_rotation += m_ramp.theta;
+        --m_ramp_steps_left;
+        return;
+    }
+    // A node: the interpolant at the ramp's far end, under the mean load predicted now.
+    const int node_substep = std::min(m_substep - 1 + m_pose_interval, m_substeps);
+    const int steps = node_substep - (m_substep - 1);
+    const SubstepInterpolant step{m_end_gain.data(),
+                                  m_free_end.data(),
+                                  m_start.data(),
+                                  &m_geometry,
+                                  &m_patch_displacement,
+                                  &container.position,
+                                  m_substep,
+                                  m_substeps,
+                                  m_plate_dt,
+                                  m_inverse_plate_dt,
+                                  static_cast<Real>(node_substep) * m_inverse_substeps};
+    alignas(32) Real node[12];
+    interpolate_node(step, loads, m_load_sum.data(), m_mean_load.data(), node);
+    const Eigen::Map<const Vec3> translation(node), theta(node + 3), impact(node + 6);
+    const Mat3 rotation = rotation_from_vector(theta);
+    const Vec3 position =
+        m_geometry.container_patch_point + translation +
+        rotation * (m_geometry.container_origin - m_geometry.container_patch_point);
+    const Real per_step = 1.0 / static_cast<Real>(steps);
+    m_ramp.position = (position - container.position) * per_step;
+    m_ramp.rotation = (rotation - container.rotation) * per_step;
+    m_ramp.impact = (impact - m_kinematics.impact.displacement) * per_step;
+    m_ramp.translation = (translation - m_patch_displacement) * per_step;
+    m_ramp.theta = (theta - m_patch_rotation) * per_step;
+    const Real per_second = 1.0 / m_dt;
+    container.velocity = m_ramp.position * per_second;
+    container.angular_velocity = m_ramp.theta * per_second;
+    m_kinematics.impact.velocity = m_ramp.impact * per_second;
+    container.position += m_ramp.position;
+    container.rotation += m_ramp.rotation;
+    m_kinematics.impact.displacement += m_ramp.impact;
+    m_patch_displacement += m_ramp.translation;
+    m_patch_rotation += m_ramp.theta;
+    m_ramp_steps_left = steps - 1;
+    m_ramped = true;
 }
 
 PlateSensors ModalPlate::interpolated_sensors() const {
@@ -433,6 +547,7 @@ void ModalPlate::update_kinematics() {
 
 void ModalPlate::set_kinematics(const Real* displacement, const Real* velocity) {
     m_patch_displacement = Eigen::Map<const Vec3>(displacement);
+    m_patch_rotation = Eigen::Map<const Vec3>(displacement + 3);
     place_coupling_points(m_geometry, displacement, velocity, m_kinematics);
 }
 

@@ -291,7 +291,12 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
                                  "expected at most " +
                                  std::to_string(1e6 / omega_max) + " us (or 0)");
         }
-        auto modal = std::make_unique<ModalPlate>(basis, damping, geometry, result.plate_substeps);
+        // The DEM sees the container on one pose ramp a plate step, and on the interpolant
+        // every DEM step while the ball is on the plate or about to strike it (look-ahead: two
+        // plate steps) (modal_plate.hpp, "Pose ramps").
+        auto modal = std::make_unique<ModalPlate>(basis, damping, geometry, result.plate_substeps,
+                                                  result.plate_substeps);
+        impact_horizon_s = 2.0 * plate_dt;
         modal->set_static_state({preload, Vec3::Zero()});
         plate = std::move(modal);
     } else if (kind == PlateModelKind::full) {

@@ -27,6 +27,22 @@
 // exact propagation over H, so the modal state, its energy and the input work are those of
 // whole plate steps; modal_coordinates() and energy() describe the end of the last one.
 //
+// Pose ramps (`pose_interval` p > 1, while the ball is away: set_impact_imminent(false)). The
+// interpolant is then evaluated only at nodes, every p DEM steps (at the last DEM step of a
+// node's span, under the mean predicted at its first), and the DEM sees the coupling points
+// move linearly from node to node at the secant velocity; the step's last DEM step takes them
+// onto the exact end, again at the secant velocity. So every DEM step the DEM's walls move by
+// exactly the velocity it is given times dt, and over a plate step by exactly the plate's
+// displacement: under a load held over the step the work the DEM books on the walls is the
+// plate's input work (to rounding; a moment's, to second order in the small rotation), and
+// what differs is second order in the load's variation within a node's span. A DEM step between
+// nodes costs a few additions instead of the interpolant's 24 x 6 product, its Hermite and a
+// rotation. The prediction is explicit over the span, so the ball's contact (stiff against the
+// impact patch's small local mass) is followed on the interpolant every DEM step: the coupling
+// loop's look-ahead switches the ramps off while the ball is on the plate or about to strike it. On
+// the default case (one node a plate step) the plate's share of the run goes from 8 % to 4.3 % and
+// the energy balance from 3.4e-5 to 1.1e-4 of the input.
+//
 //     ModalPlate plate(basis, {alpha, beta}, geometry);
 //     plate.set_static_state(preload);  // equilibrium under a held load: no ringing
 //     plate.advance(loads, dt);
@@ -53,11 +69,13 @@ struct RayleighDamping {
 
 class ModalPlate final : public PlateModel {
   public:
-    /// `substeps`: DEM steps a plate step (1: the plate steps with the DEM). RunError for a
-    /// basis without modes, with a non-positive eigenvalue, or whose coupling blocks do not
-    /// match its mode count; InputError for substeps < 1.
+    /// `substeps`: DEM steps a plate step (1: the plate steps with the DEM); `pose_interval`:
+    /// DEM steps between pose nodes ("Pose ramps"; 1: none, substeps or more: one a plate
+    /// step). RunError for a basis without modes, with a non-positive eigenvalue, or whose
+    /// coupling blocks do not match its mode count; InputError for substeps or pose_interval
+    /// below 1.
     ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
-               const ModalPlateGeometry& geometry, int substeps = 1);
+               const ModalPlateGeometry& geometry, int substeps = 1, int pose_interval = 1);
 
     [[nodiscard]] std::string_view name() const override { return "modal"; }
     [[nodiscard]] Real time() const override { return m_time; }
@@ -68,7 +86,12 @@ class ModalPlate final : public PlateModel {
     /// RunError when dt changes within a plate step.
     void advance(const PlateLoads& loads, Real dt) override;
 
+    /// While the impactor is on the plate or about to strike it, every sub-step is on the
+    /// interpolant (no pose ramps): the ball's contact is too stiff for a predicted pose.
+    void set_impact_imminent(bool imminent) override { m_impact_imminent = imminent; }
+
     [[nodiscard]] int substeps() const { return m_substeps; }
+    [[nodiscard]] int pose_interval() const { return m_pose_interval; }
 
     /// The static equilibrium under `loads` held for ever, q = f / w^2, q' = 0 (the modal form
     /// of u0 = K^-1 T^T W); the energy ledger restarts from it (input work and dissipation 0).
@@ -109,6 +132,7 @@ class ModalPlate final : public PlateModel {
     /// A sub-step before the plate step's last: its load added to the step's sum, and the
     /// coupling points on the step's interpolant under the predicted mean load.
     void interpolate_interface(const PlateLoads& loads);
+    void ramp_interface(const PlateLoads& loads);
     /// The sensor on the same interpolant (only when asked for: it costs O(modes)).
     [[nodiscard]] PlateSensors interpolated_sensors() const;
     void set_kinematics(const Real* displacement, const Real* velocity);
@@ -136,7 +160,20 @@ class ModalPlate final : public PlateModel {
     // Sub-cycling state: sub-steps done in the current plate step (0: at a step's end), the
     // sum of their loads, the interface at the step's start and its free end.
     int m_substeps = 1;
+    int m_pose_interval = 1;
     int m_substep = 0;
+    bool m_impact_imminent = false;
+    // The pose ramp (see "Pose ramps"): DEM steps left to its node, whether the last sub-step
+    // was on one, and what each DEM step adds to the pose the DEM sees.
+    int m_ramp_steps_left = 0;
+    bool m_ramped = false;
+    struct PoseRamp {
+        Vec3 position = Vec3::Zero();  ///< the container origin
+        Mat3 rotation = Mat3::Zero();
+        Vec3 impact = Vec3::Zero();       ///< the impact patch's displacement
+        Vec3 translation = Vec3::Zero();  ///< the container patch's t
+        Vec3 theta = Vec3::Zero();        ///< and its theta
+    } m_ramp;
     CouplingVector m_load_sum = CouplingVector::Zero();
     CouplingVector m_mean_load = CouplingVector::Zero();  ///< the current sub-step's estimate
     // (T Phi) q and (T Phi) q' at the last whole plate step (the current step's start), and
@@ -154,6 +191,7 @@ class ModalPlate final : public PlateModel {
     Real m_time = 0.0;
     PlateKinematics m_kinematics;
     Vec3 m_patch_displacement = Vec3::Zero();  ///< t, the container patch's translation
+    Vec3 m_patch_rotation = Vec3::Zero();      ///< theta, its rotation vector
 };
 
 }  // namespace pdamp

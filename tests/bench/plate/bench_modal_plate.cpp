@@ -30,14 +30,17 @@ ModalBasis synthetic_basis(Index modes) {
     return basis;
 }
 
-/// Args: modes, DEM steps a plate step (modal_plate.hpp, "Sub-cycling"), and whether the ball
-/// is on the plate (1) or in flight (0, most of a run). The time is a DEM step's.
+/// Args: modes, DEM steps a plate step (modal_plate.hpp, "Sub-cycling"), whether the ball is on
+/// the plate (1) or in flight (0, most of a run), and the DEM steps between pose nodes
+/// ("Pose ramps"; `pdamp run` takes one a plate step, and the interpolant every step while the
+/// ball is on the plate). The time is a DEM step's.
 void BM_ModalPlateStep(benchmark::State& state) {
     const Index modes = state.range(0);
     const ModalBasis basis = synthetic_basis(modes);
     ModalPlate plate(basis,
                      RayleighDamping::from_ratios(2.0 * pi * 77.0, 0.015, 2.0 * pi * 300.0, 0.015),
-                     {}, static_cast<int>(state.range(1)));
+                     {}, static_cast<int>(state.range(1)), static_cast<int>(state.range(3)));
+    plate.set_impact_imminent(state.range(2) != 0);
     PlateLoads loads;
     loads.container.force = Vec3(0.0, 0.0, -0.5);
     loads.impact_force = state.range(2) != 0 ? Vec3(0.0, 0.0, -10.0) : Vec3::Zero();
@@ -56,7 +59,10 @@ void BM_ModalPlateStep(benchmark::State& state) {
 }  // namespace pdamp
 
 BENCHMARK(pdamp::BM_ModalPlateStep)
-    ->ArgsProduct({{10, 30, 100, 300}, {1}, {1}})
-    ->ArgsProduct({{30, 100}, {4, 8, 64}, {0, 1}});
+    ->ArgsProduct({{10, 30, 100, 300}, {1}, {1}, {1}})
+    ->ArgsProduct({{30, 100}, {4, 8, 64}, {0, 1}, {1}})
+    ->Args({30, 9, 0, 9})
+    ->Args({30, 9, 0, 3})
+    ->Args({100, 9, 0, 9});
 
 BENCHMARK_MAIN();

@@ -257,11 +257,128 @@ TEST(ModalPlate, SubCycledContainerFollowsTheExactMotionWithoutAnImpactLoad) {
     EXPECT_LT(largest_error, 1e-6 * largest);
 }
 
+/// The bed's varying push on the container: its weight and a rattle of 3 kHz.
+PlateLoads bed_load(Real t) {
+    PlateLoads loads;
+    loads.container.force = Vec3(0.3, 0.0, -2.0 - 1.5 * std::sin(2.0 * pi * 3000.0 * t));
+    return loads;
+}
+
+TEST(ModalPlate, PoseRampEndsEachPlateStepOnTheExactStep) {
+    // One pose node a plate step: the loads the plate sums are the same as on the interpolant
+    // (the container force acts at the patch point here, so no moment arm depends on the pose
+    // seen), so the modal state is the same to the bit and the pose lands on the exact end.
+    const Vec6 shape = (Vec6() << 0.1, 0.0, 1.0, 0.5, -0.2, 0.0).finished();
+    const ModalBasis basis = toy_basis({90.0, 210.0, 1500.0}, shape);
+    const RayleighDamping damping{2.0, 2e-6};
+    ModalPlate ramped(basis, damping, {}, 8, 8);
+    ModalPlate interpolated(basis, damping, {}, 8);
+    const Real dt = 1e-6;
+    for (int step = 1; step <= 8 * 200; ++step) {
+        ramped.advance(bed_load(step * dt), dt);
+        interpolated.advance(bed_load(step * dt), dt);
+        if (step % 8 == 0) {
+            ASSERT_EQ(ramped.modal_coordinates(), interpolated.modal_coordinates()) << step;
+            const RigidMotion& a = ramped.kinematics().container;
+            const RigidMotion& b = interpolated.kinematics().container;
+            ASSERT_EQ(a.position, b.position) << step;
+            ASSERT_EQ(a.rotation, b.rotation) << step;
+        }
+    }
+    const PlateEnergy e = ramped.energy();
+    EXPECT_NEAR(e.input_work, e.kinetic + e.strain + e.dissipated_rayleigh,
+                1e-12 * std::abs(e.input_work));
+}
+
+TEST(ModalPlate, PoseRampMovesTheWallsByTheVelocityItGives) {
+    // Every DEM step the container moves by exactly the velocity it is given times dt (the
+    // secant, up to the step's last, which lands on the exact end), so under a held load the
+    // work the DEM books on the walls, F . v dt a step, is the plate's input work.
+    const Vec6 shape = (Vec6() << 0.2, 0.0, 1.0, 0.0, 0.0, 0.0).finished();
+    const ModalBasis basis = toy_basis({90.0, 1500.0}, shape);
+    ModalPlate plate(basis, {2.0, 2e-6}, {}, 9, 9);
+    PlateLoads held;
+    held.container.force = Vec3(0.5, 0.0, -2.0);
+    const Real dt = 2.3e-7;
+    Real booked = 0.0;
+    Vec3 position = plate.kinematics().container.position;
+    Real largest_move = 0.0, largest_mismatch = 0.0;
+    for (int step = 1; step <= 9 * 2000; ++step) {
+        plate.advance(held, dt);
+        const RigidMotion& container = plate.kinematics().container;
+        booked += held.container.force.dot(container.velocity) * dt;
+        const Vec3 move = container.position - position;
+        largest_move = std::max(largest_move, move.norm());
+        largest_mismatch = std::max(largest_mismatch, (move - container.velocity * dt).norm());
+        position = container.position;
+    }
+    ASSERT_GT(largest_move, 0.0);
+    EXPECT_LT(largest_mismatch, 1e-9 * largest_move);
+    const Real input = plate.energy().input_work;
+    ASSERT_GT(std::abs(input), 0.0);
+    EXPECT_NEAR(booked, input, 1e-9 * std::abs(input));
+}
+
+TEST(ModalPlate, PoseRampFollowsTheMotionToSecondOrderInItsSpan) {
+    // The linear ramp between exact nodes is the chord of the motion: off it by about
+    // a H^2 / 8 within a span H, so halving the plate step quarters the largest deviation.
+    const Vec6 shape = (Vec6() << 0.0, 0.0, 1.0, 0.0, 0.0, 0.0).finished();
+    const ModalBasis basis = toy_basis({90.0, 1500.0}, shape);
+    const Real dt = 1e-6;
+    auto largest_deviation = [&](int substeps) {
+        ModalPlate ramped(basis, {}, {}, substeps, substeps);
+        ModalPlate every_step(basis, {}, {});
+        Real largest = 0.0;
+        for (int step = 1; step <= 4000; ++step) {
+            ramped.advance(bed_load(step * dt), dt);
+            every_step.advance(bed_load(step * dt), dt);
+            largest = std::max(largest, std::abs(ramped.kinematics().container.position.z() -
+                                                 every_step.kinematics().container.position.z()));
+        }
+        return largest;
+    };
+    const Real coarse = largest_deviation(20), fine = largest_deviation(10);
+    ASSERT_GT(fine, 0.0);
+    EXPECT_GT(coarse / fine, 3.0);
+    EXPECT_LT(coarse / fine, 5.0);
+}
+
+TEST(ModalPlate, ImminentImpactTakesTheInterpolantEveryStep) {
+    // With the ball about to strike, a ramped plate is the interpolated one to the bit; the
+    // ramps resume when it has left, and the modal state never depended on them.
+    const ModalBasis basis = toy_basis({90.0, 1500.0}, (Vec6() << 0, 0, 1, 0, 0, 0).finished());
+    ModalPlate ramped(basis, {}, {}, 8, 8);
+    ModalPlate interpolated(basis, {}, {}, 8);
+    ramped.set_impact_imminent(true);
+    const Real dt = 1e-6;
+    for (int step = 1; step <= 400; ++step) {
+        PlateLoads loads = bed_load(step * dt);
+        loads.impact_force = Vec3(0.0, 0.0, step < 200 ? -30.0 : 0.0);
+        if (step == 203) {
+            ramped.set_impact_imminent(false);  // mid-step: the next sub-steps ramp
+        }
+        ramped.advance(loads, dt);
+        interpolated.advance(loads, dt);
+        if (step < 203) {
+            ASSERT_EQ(ramped.kinematics().container.position,
+                      interpolated.kinematics().container.position)
+                << step;
+            ASSERT_EQ(ramped.kinematics().impact.velocity,
+                      interpolated.kinematics().impact.velocity)
+                << step;
+        }
+        if (step % 8 == 0) {
+            ASSERT_EQ(ramped.modal_coordinates(), interpolated.modal_coordinates()) << step;
+        }
+    }
+}
+
 TEST(ModalPlate, RefusesAStepChangeWithinASubCycledStep) {
     ModalPlate plate(toy_basis({90.0}), {}, {}, 4);
     plate.advance(impact_load(1.0), 1e-6);
     EXPECT_THROW(plate.advance(impact_load(1.0), 2e-6), RunError);
     EXPECT_THROW(ModalPlate(toy_basis({90.0}), {}, {}, 0), InputError);
+    EXPECT_THROW(ModalPlate(toy_basis({90.0}), {}, {}, 4, 0), InputError);
 }
 
 TEST(RayleighDamping, FromTwoRatiosReproducesThem) {

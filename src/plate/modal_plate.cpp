@@ -168,10 +168,13 @@ struct ModalPropagator {
     const Real *inv_omega2, *omega2, *e11, *e12, *e21, *e22;
 };
 
-/// The exact step of every mode under its generalised force f held over the step, about the
-/// static deflection f / w^2, and the energy it exchanged; vectorised across the modes.
+/// The exact step of every mode under its generalised force f = C^T load held over the step
+/// (C the 9 x n coupling block, row-major; the sum in generalised_forces_into's order, so the
+/// same bits), about the static deflection f / w^2, and the energy it exchanged; one pass
+/// vectorised across the modes.
 PDAMP_PLATE_CLONES void propagate_modes(Index n, const ModalPropagator& p,
-                                        const Real* __restrict force, Real* __restrict q,
+                                        const Real* __restrict coupling,
+                                        const Real* __restrict load, Real* __restrict q,
                                         Real* __restrict qdot, Real* __restrict dissipated,
                                         Real* __restrict work) {
     const Real* __restrict inv_omega2 = p.inv_omega2;
@@ -180,8 +183,12 @@ PDAMP_PLATE_CLONES void propagate_modes(Index n, const ModalPropagator& p,
     const Real* __restrict e12 = p.e12;
     const Real* __restrict e21 = p.e21;
     const Real* __restrict e22 = p.e22;
+    const Real l0 = load[0], l1 = load[1], l2 = load[2], l3 = load[3], l4 = load[4];
+    const Real l5 = load[5], l6 = load[6], l7 = load[7], l8 = load[8];
     for (Index i = 0; i < n; ++i) {
-        const Real f = force[i];
+        const Real* __restrict c = coupling + i;
+        const Real f = c[0] * l0 + c[n] * l1 + c[2 * n] * l2 + c[3 * n] * l3 + c[4 * n] * l4 +
+                       c[5 * n] * l5 + c[6 * n] * l6 + c[7 * n] * l7 + c[8 * n] * l8;
         const Real q_static = f * inv_omega2[i];
         const Real x = q[i] - q_static, v = qdot[i];
         const Real x_next = e11[i] * x + e12[i] * v;
@@ -200,9 +207,11 @@ PDAMP_PLATE_CLONES void propagate_modes(Index n, const ModalPropagator& p,
 /// C a and C b (nine readouts each) for the 9 x n coupling block C stored column-major, twelve
 /// rows a column (three AVX lanes; rows 9-11 zero): the interface motion of modal vectors. Two
 /// partial sums over the even and odd modes halve the chain of dependent additions.
-PDAMP_PLATE_CLONES void coupling_readouts(const Real* __restrict readout, Index n,
-                                          const Real* __restrict a, const Real* __restrict b,
-                                          Real* __restrict readout_a, Real* __restrict readout_b) {
+[[gnu::always_inline]] inline void accumulate_readouts(const Real* __restrict readout, Index n,
+                                                       const Real* __restrict a,
+                                                       const Real* __restrict b,
+                                                       Real* __restrict readout_a,
+                                                       Real* __restrict readout_b) {
     constexpr int rows = 12;
     alignas(32) Real even_a[rows] = {}, odd_a[rows] = {};
     alignas(32) Real even_b[rows] = {}, odd_b[rows] = {};
@@ -227,6 +236,30 @@ PDAMP_PLATE_CLONES void coupling_readouts(const Real* __restrict readout, Index 
         readout_a[r] = even_a[r] + odd_a[r];
         readout_b[r] = even_b[r] + odd_b[r];
     }
+}
+
+PDAMP_PLATE_CLONES void coupling_readouts(const Real* __restrict readout, Index n,
+                                          const Real* __restrict a, const Real* __restrict b,
+                                          Real* __restrict readout_a, Real* __restrict readout_b) {
+    accumulate_readouts(readout, n, a, b, readout_a, readout_b);
+}
+
+/// A plate step's unloaded end, x = E11 q + E12 q', x' = E21 q + E22 q' per mode, and its
+/// readouts (T Phi) x, (T Phi) x', in one clone.
+PDAMP_PLATE_CLONES void free_end_motion(Index n, const ModalPropagator& p, const Real* __restrict q,
+                                        const Real* __restrict qdot, Real* __restrict x,
+                                        Real* __restrict x_next, const Real* __restrict readout,
+                                        Real* __restrict readout_x,
+                                        Real* __restrict readout_x_next) {
+    const Real* __restrict e11 = p.e11;
+    const Real* __restrict e12 = p.e12;
+    const Real* __restrict e21 = p.e21;
+    const Real* __restrict e22 = p.e22;
+    for (Index i = 0; i < n; ++i) {
+        x[i] = e11[i] * q[i] + e12[i] * qdot[i];
+        x_next[i] = e21[i] * q[i] + e22[i] * qdot[i];
+    }
+    accumulate_readouts(readout, n, x, x_next, readout_x, readout_x_next);
 }
 
 }  // namespace
@@ -294,7 +327,6 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
     m_qdot = VecX::Zero(n);
     m_dissipated_per_mode = VecX::Zero(n);
     m_work_per_mode = VecX::Zero(n);
-    m_force = VecX::Zero(n);
     m_x = VecX::Zero(n);
     m_x_next = VecX::Zero(n);
     update_kinematics();
@@ -414,21 +446,19 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
 }
 
 void ModalPlate::propagate(const CouplingVector& load) {
-    const Index n = mode_count();
-    generalised_forces_into(n, m_coupling.data(), load.data(), m_force.data());
-    propagate_modes(n,
-                    {m_inv_omega2.data(), m_omega2.data(), m_e11.data(), m_e12.data(), m_e21.data(),
-                     m_e22.data()},
-                    m_force.data(), m_q.data(), m_qdot.data(), m_dissipated_per_mode.data(),
-                    m_work_per_mode.data());
+    const ModalPropagator propagator{m_inv_omega2.data(), m_omega2.data(), m_e11.data(),
+                                     m_e12.data(),        m_e21.data(),    m_e22.data()};
+    propagate_modes(mode_count(), propagator, m_coupling.data(), load.data(), m_q.data(),
+                    m_qdot.data(), m_dissipated_per_mode.data(), m_work_per_mode.data());
 }
 
 void ModalPlate::start_plate_step() {
     // The start's interface motion is the last update_kinematics()'s.
-    m_x = m_e11.cwiseProduct(m_q) + m_e12.cwiseProduct(m_qdot);       // q at H, unloaded
-    m_x_next = m_e21.cwiseProduct(m_q) + m_e22.cwiseProduct(m_qdot);  // q' at H, unloaded
-    coupling_readouts(m_readout.data(), mode_count(), m_x.data(), m_x_next.data(),
-                      m_free_end.data(), m_free_end.data() + velocity_row);
+    const ModalPropagator propagator{m_inv_omega2.data(), m_omega2.data(), m_e11.data(),
+                                     m_e12.data(),        m_e21.data(),    m_e22.data()};
+    free_end_motion(mode_count(), propagator, m_q.data(), m_qdot.data(), m_x.data(),
+                    m_x_next.data(), m_readout.data(), m_free_end.data(),
+                    m_free_end.data() + velocity_row);
     m_ramp_steps_left = 0;
 }
 

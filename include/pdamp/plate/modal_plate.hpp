@@ -185,7 +185,6 @@ class ModalPlate final : public PlateModel {
     // Per mode, so the step's update has no reduction across modes and vectorises; summed
     // when energy() is asked for.
     VecX m_dissipated_per_mode, m_work_per_mode;
-    VecX m_force;  ///< scratch of propagate: the step's generalised forces
     /// Within a sub-cycled step, the unloaded q and q' at its end.
     VecX m_x, m_x_next;
     Real m_time = 0.0;

@@ -82,6 +82,23 @@ struct SubstepInterpolant {
     Real plate_dt, inverse_plate_dt, fraction;  ///< H, 1 / H, and done / substeps
 };
 
+/// The sub-step's coupling load added to the step's sum, the mean load predicted from them,
+/// and the step's end motion under it (24 rows, into `end`).
+[[gnu::always_inline]] inline void predicted_end_motion(const SubstepInterpolant& step,
+                                                        const PlateLoads& loads,
+                                                        Real* __restrict load_sum,
+                                                        Real* __restrict mean_load,
+                                                        Real* __restrict end) {
+    const CouplingReadout load =
+        coupling_load(loads, step.geometry->container_patch_point + *step.patch_displacement,
+                      *step.container_origin);
+    for (int r = 0; r < 9; ++r) {
+        load_sum[r] += load[r];
+        mean_load[r] = predicted_mean_load(load_sum[r], load[r], step.done, step.substeps);
+    }
+    affine_end_motion(step.gain, step.free_end, mean_load, end);
+}
+
 /// A sub-step, from the DEM's loads to the placed coupling points, in one cloned function: the
 /// coupling load added to the step's sum, the predicted mean load, the end motion under it,
 /// and the coupling points on the Hermite interpolant from the step's start to that end. Plain
@@ -93,15 +110,8 @@ PDAMP_PLATE_CLONES void interpolate_substep(const SubstepInterpolant& step, cons
                                             Real* __restrict patch_translation,
                                             Real* __restrict patch_rotation,
                                             PlateKinematics& kinematics) {
-    const CouplingReadout load =
-        coupling_load(loads, step.geometry->container_patch_point + *step.patch_displacement,
-                      *step.container_origin);
-    for (int r = 0; r < 9; ++r) {
-        load_sum[r] += load[r];
-        mean_load[r] = predicted_mean_load(load_sum[r], load[r], step.done, step.substeps);
-    }
     alignas(32) Real end[24];
-    affine_end_motion(step.gain, step.free_end, mean_load, end);
+    predicted_end_motion(step, loads, load_sum, mean_load, end);
     alignas(32) Real displacement[12], velocity[12];
     const HermiteWeights w(step.plate_dt, step.inverse_plate_dt, step.fraction);
     const Real* __restrict start = step.start;
@@ -124,15 +134,8 @@ PDAMP_PLATE_CLONES void interpolate_substep(const SubstepInterpolant& step, cons
 PDAMP_PLATE_CLONES void interpolate_node(const SubstepInterpolant& step, const PlateLoads& loads,
                                          Real* __restrict load_sum, Real* __restrict mean_load,
                                          Real* __restrict node) {
-    const CouplingReadout load =
-        coupling_load(loads, step.geometry->container_patch_point + *step.patch_displacement,
-                      *step.container_origin);
-    for (int r = 0; r < 9; ++r) {
-        load_sum[r] += load[r];
-        mean_load[r] = predicted_mean_load(load_sum[r], load[r], step.done, step.substeps);
-    }
     alignas(32) Real end[24];
-    affine_end_motion(step.gain, step.free_end, mean_load, end);
+    predicted_end_motion(step, loads, load_sum, mean_load, end);
     const HermiteWeights w(step.plate_dt, step.inverse_plate_dt, step.fraction);
     const Real* __restrict start = step.start;
     for (int r = 0; r < 12; ++r) {

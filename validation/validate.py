@@ -23,8 +23,11 @@ more than the thresholds), so fig8b and fig4_box run over seed ensembles, --seed
 model and --modal-seeds of the reduced one (particles.seed = the config's, +1, ...), and the
 damping ratio and the envelope NRMSE are asserted on the ensembles' means (`pdamp compare
 --ensemble-a/-b`); the report gives each ensemble's seed-to-seed scatter and the difference of
-the means that the scatter alone would give. The first peak, which the bed has not yet
-scrambled, is asserted on the config's seed.
+the means that the scatter alone would give. The full model's ensembles step at 5 us
+("ensemble_fem_dt": the bed's contacts with the container last about one default FEM step of
+25 us, and the ensembles' means move with that step; the report's "The FEM step with
+particles" gives both). The first peak, which the bed has not yet scrambled, is asserted on
+the config's seed.
 
 Each study is one function taking the Context and adding rows, checks and figures to it;
 STUDIES lists them in report order, so another study is one function and one list entry.
@@ -56,6 +59,8 @@ SHORT = {
     # envelope needs a dominant period about each peak).
     "duration": {"fig8a_empty": 0.02, "fig8b": 0.04, "fig4_box": 0.04},
     "ensemble_duration": {"fig8b": 0.04, "fig4_box": 0.04},
+    # The full model's FEM step in the ensembles with particles (see LONG).
+    "ensemble_fem_dt": 5e-6,
     "window": 0.04,
     "mode_counts": [4, 8, 16, 32],
     "halving_duration": 0.02,
@@ -78,6 +83,12 @@ LONG = {
     # first peak, 0.13-0.18 s into fig8b's decay, so it is the fit of 0.5 s (of 24 reduced
     # seeds, one reaches 5 % only after 0.2 s: zeta 0.0293 against 0.0297 over 0.5 s).
     "ensemble_duration": {"fig8b": 0.2, "fig4_box": 0.2},
+    # The full reference of the ensembles with particles steps at 5 us, not at its default
+    # 25 us: a particle's contact with the container lasts 15-25 us, about one default FEM
+    # step, within which the sub-cycled FEM plate responds to the contact only through its
+    # step's predicted mean load; the ensembles' means move by far more than the thresholds
+    # between FEM steps of 25 and 15 us (study_fem_step_particles reports it).
+    "ensemble_fem_dt": 5e-6,
     "window": 0.2,
     "mode_counts": [5, 10, 20, 40, 100],
     "halving_duration": 0.05,
@@ -180,15 +191,20 @@ class Context:
             first = tomllib.load(handle).get("particles", {}).get("seed", 1)
         return list(range(first, first + count))
 
-    def seed_run(self, case, model, seed):
+    def seed_run(self, case, model, seed, fem_dt=None):
         """One realisation of CASE with particles.seed = SEED over the ensemble duration: the
         case's own run (runs/CASE-MODEL) for its config's seed when that covers the same
-        duration, runs/CASE-MODEL-seedN otherwise."""
+        duration, runs/CASE-MODEL-seedN otherwise; with FEM_DT (s), the full model at that FEM
+        step, runs/CASE-full-Nus-seedN."""
         duration = self.mode["ensemble_duration"][case]
-        if seed == self.seeds(case, 1)[0] and duration == self.mode["duration"][case]:
+        extra = ["particles.seed=%d" % seed]
+        name = "%s-%s-seed%d" % (case, model, seed)
+        if fem_dt is not None:
+            extra.append("time.full_dt=%.17g" % fem_dt)
+            name = "%s-%s-%gus-seed%d" % (case, model, 1e6 * fem_dt, seed)
+        elif seed == self.seeds(case, 1)[0] and duration == self.mode["duration"][case]:
             return self.run(case, model, "%s-%s" % (case, model), duration)
-        return self.run(case, model, "%s-%s-seed%d" % (case, model, seed), duration,
-                        extra=["particles.seed=%d" % seed])
+        return self.run(case, model, name, duration, extra=extra)
 
     def compare(self, judged, reference, window, more_judged=(), more_reference=(), out=None,
                 paired=False):
@@ -362,13 +378,17 @@ def study_ensemble(ctx, case, window):
     scatter. Returns the paired comparison, with the members' summaries for the report."""
     modal_seeds, full_seeds = ctx.seeds(case, ctx.modal_seeds), ctx.seeds(case, ctx.full_seeds)
     modal = [ctx.seed_run(case, "modal", seed) for seed in modal_seeds]
-    full = [ctx.seed_run(case, "full", seed) for seed in full_seeds]
+    fem_dt = ctx.mode["ensemble_fem_dt"]
+    full = [ctx.seed_run(case, "full", seed, fem_dt) for seed in full_seeds]
     window = min(window, ctx.mode["ensemble_duration"][case])
     out = ctx.out / "runs" / ("compare-%s-ensembles" % case)
     k = len(full)
     e = ctx.compare(modal[0], full[0], window, modal[1:k], full[1:], out=out,
                     paired=True)["ensemble"]
     e["case"] = case
+    e["fem_dt"] = fem_dt
+    e["window"] = window
+    e["modal_runs"], e["full_runs"] = modal[:k], full
     e["envelopes_csv"] = out / "ensemble_envelopes.csv"
     e["members"] = {"modal": [(seed, summary(f)) for seed, f in zip(modal_seeds, modal)],
                     "full": [(seed, summary(f)) for seed, f in zip(full_seeds, full)]}
@@ -421,7 +441,7 @@ def ensemble_text(ctx):
                           pct_size(e["zeta_noise"]), pct_size(e["zeta_scatter_a"]),
                           pct_size(e["zeta_scatter_b"])))
     for e in ctx.ensembles:
-        rows.append(row(e, e["case"] + " (asserted)"))
+        rows.append(row(e, "%s (asserted; full at %g us)" % (e["case"], 1e6 * e["fem_dt"])))
         if e["unpaired"]:
             rows.append(row(e["unpaired"], e["case"] + ", all reduced seeds"))
     text += "\n".join(rows) + "\n\n"
@@ -577,7 +597,38 @@ def study_fem_step(ctx):
     ctx.sections.append(("Sub-cycling: the FEM step halved (%s)" % case, text))
 
 
-STUDIES = [study_cases, study_mode_count, study_fem_step]
+def study_fem_step_particles(ctx):
+    """With particles, the full model's seed ensembles at its default FEM step against those
+    at the ensembles' step (paired), and the reduced model against each: whether the full
+    reference has converged in its step where the bed rattles."""
+    rows = ["| case | judged | reference | seeds | envelope NRMSE of means | chance alone | "
+            "zeta_eq of means | chance alone |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for e in ctx.ensembles:
+        case, window = e["case"], e["window"]
+        seeds = ctx.seeds(case, ctx.full_seeds)
+        coarse = [ctx.seed_run(case, "full", seed) for seed in seeds]
+        fem_dt = summary(coarse[0])["full_plate"]["fem_dt_s"]
+        fine_dt = summary(e["full_runs"][0])["full_plate"]["fem_dt_s"]
+        label = {"coarse": "full, %.1f us" % (1e6 * fem_dt), "fine": "full, %.1f us" % (
+            1e6 * fine_dt), "modal": "modal"}
+        for judged, reference, a, b in (("coarse", "fine", coarse, e["full_runs"]),
+                                        ("modal", "coarse", e["modal_runs"], coarse),
+                                        ("modal", "fine", e["modal_runs"], e["full_runs"])):
+            out = ctx.out / "runs" / ("compare-%s-%s-%s" % (case, judged, reference))
+            c = ctx.compare(a[0], b[0], window, a[1:], b[1:], out=out, paired=True)["ensemble"]
+            rows.append("| %s | %s | %s | %d | %s | %s | %s | %s |" % (
+                case, label[judged], label[reference], len(b), pct_size(c["envelope_nrmse"]),
+                pct_size(c["envelope_noise"]), pct(c["zeta_rel_diff"]),
+                pct_size(c["zeta_noise"])))
+    text = ("The seed ensembles of the cases with particles (paired by seed, over the "
+            "ensemble window), the full model at its default FEM step (`time.full_dt`) and at "
+            "the step the asserted ensembles use. A particle's contact with the container "
+            "lasts 15-25 us; a FEM step as long responds to it only through the step's "
+            "predicted mean load, the reduced model (a plate step of 2 us) within it.\n\n")
+    ctx.sections.append(("The FEM step with particles", text + "\n".join(rows) + "\n"))
+
+
+STUDIES = [study_cases, study_mode_count, study_fem_step, study_fem_step_particles]
 
 
 def write_report(ctx, elapsed):

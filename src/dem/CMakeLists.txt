@@ -1,6 +1,6 @@
 pdamp_add_module(dem
     SOURCES contact_law.cpp hertz.cpp time_step.cpp binary_collision.cpp
-            particles.cpp neighbour_list.cpp container.cpp fill.cpp world.cpp settle.cpp
+            particles.cpp neighbour_list.cpp pair_contacts.cpp container.cpp fill.cpp world.cpp settle.cpp
     PUBLIC_DEPS pdamp::core pdamp::config
     PRIVATE_DEPS fmt::fmt)
 # The DEM contact loops: sqrt without errno lets the compiler share the law's repeated
@@ -14,5 +14,6 @@ set_source_files_properties(world.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errn
 set_source_files_properties(contact_law.cpp PROPERTIES COMPILE_OPTIONS
                             "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 # neighbour_list.cpp's displacement check is cloned like world.cpp's loops: no contraction, so
-# that the list is rebuilt at the same steps on every processor.
-set_source_files_properties(neighbour_list.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# that the lists are rebuilt at the same steps on every processor (pair_contacts.cpp likewise).
+set_source_files_properties(neighbour_list.cpp pair_contacts.cpp PROPERTIES COMPILE_OPTIONS
+                            "-ffp-contract=off")

@@ -20,7 +20,7 @@ void NeighbourList::set_skin(Real skin) {
     m_stale = true;
 }
 
-namespace {
+namespace detail {
 
 // One clone per vector width (the widest the processor has is chosen at load time).
 #if defined(__GNUC__) && defined(__x86_64__) && defined(__ELF__)
@@ -29,9 +29,6 @@ namespace {
 #define PDAMP_VECTOR_CLONES
 #endif
 
-/// Whether some particle moved more than sqrt(limit2) from where it was (x, x0: flat x, y, z of
-/// n particles). All of them are checked, without an early exit, so that the loop runs in SIMD
-/// lanes: the check runs every step and almost always finds none.
 PDAMP_VECTOR_CLONES bool moved_beyond(std::size_t n, const Real* __restrict x,
                                       const Real* __restrict x0, Real limit2) {
     int beyond = 0;
@@ -44,16 +41,19 @@ PDAMP_VECTOR_CLONES bool moved_beyond(std::size_t n, const Real* __restrict x,
     return beyond != 0;
 }
 
-}  // namespace
+}  // namespace detail
 
-bool NeighbourList::update(const Particles& particles) {
+bool NeighbourList::update(const Particles& particles, Real reserve) {
     const Index n = particles.size();
     if (m_stale || static_cast<Index>(m_built_position.size()) != n) {
         build(particles);
         return true;
     }
-    if (n > 0 && moved_beyond(static_cast<std::size_t>(n), particles.position.front().data(),
-                              m_built_position.front().data(), 0.25 * m_skin * m_skin)) {
+    PDAMP_ASSERT(reserve >= 0.0 && reserve < m_skin);
+    const Real limit = 0.5 * (m_skin - reserve);
+    if (n > 0 &&
+        detail::moved_beyond(static_cast<std::size_t>(n), particles.position.front().data(),
+                             m_built_position.front().data(), limit * limit)) {
         build(particles);
         return true;
     }

@@ -91,17 +91,18 @@ inline Cross cross(Real ux, Real uy, Real uz, Real wx, Real wy, Real wz) {
 #define PDAMP_VECTOR_CLONES
 #endif
 
-/// In SIMD lanes, for the pair contacts gathered into `batch` as centre offset x_i - x_j (in
-/// normal_*) and its squared length (in overlap): the unit normal (x_i - x_j) / |x_i - x_j| and
-/// the overlap reach - |x_i - x_j|.
-PDAMP_VECTOR_CLONES void pair_normals(ContactBatch& batch, const Real* reach) {
+/// In SIMD lanes, for the pair contacts gathered into the scratch's batch as centre offset
+/// x_i - x_j (in normal_*) and its squared length (in overlap): the unit normal
+/// (x_i - x_j) / |x_i - x_j| and the overlap reach - |x_i - x_j|.
+PDAMP_VECTOR_CLONES void pair_normals(detail::ContactScratch& s) {
+    ContactBatch& batch = s.batch;
     for (std::size_t b = 0; b < batch.size; ++b) {
         const Real dist = std::sqrt(batch.overlap[b]);
         const Real inverse = 1.0 / dist;  // one division, not three
         batch.normal_x[b] = batch.normal_x[b] * inverse;
         batch.normal_y[b] = batch.normal_y[b] * inverse;
         batch.normal_z[b] = batch.normal_z[b] * inverse;
-        batch.overlap[b] = reach[b] - dist;
+        batch.overlap[b] = s.reach[b] - dist;
     }
 }
 
@@ -290,9 +291,9 @@ void DemWorld::sync_sizes() {
 
 void DemWorld::update_neighbours() {
     // The wall candidates hold while no particle has moved more than skin/2 since the build
-    // (the neighbour list sees to that) and no point of the container within reach of a
-    // particle more than skin/4 (here): a gap then shrank by less than the skin. The body-frame
-    // centre moves by at most |x - x0| + |p - p0| + |R - R0|_F |x0 - p0|.
+    // (the two lists see to that, pair_contacts.hpp) and no point of the container within reach
+    // of a particle more than skin/4 (here): a gap then shrank by less than the skin. The
+    // body-frame centre moves by at most |x - x0| + |p - p0| + |R - R0|_F |x0 - p0|.
     const RigidMotion& now = m_container_motion;
     const RigidMotion& built = m_wall_built_motion;
     const Real shift = (now.position - built.position).norm() +
@@ -300,24 +301,17 @@ void DemWorld::update_neighbours() {
     if (!(shift <= 0.25 * m_neighbours.skin())) {
         m_neighbours.invalidate();
     }
-    if (!m_neighbours.update(m_particles)) {
+    // One displacement check a step, the contact list's; the neighbour list is checked (with
+    // the reserve the contact list needs) only when the contact list is rebuilt.
+    if (!m_neighbours.stale() && !m_contact_list.stale(m_particles)) {
         return;
     }
-    build_wall_candidates();
-    // Carry each listed pair's history over to its place in the new list.
-    const auto pairs = m_neighbours.pairs();
-    const auto previous = m_neighbours.previous_index();
-    m_pair_history_swap.assign(pairs.size(), ContactHistory{});
-    m_pair_active_swap.assign(pairs.size(), 0);
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const std::int32_t before = previous[k];
-        if (before >= 0 && static_cast<std::size_t>(before) < m_pair_history.size()) {
-            m_pair_history_swap[k] = m_pair_history[static_cast<std::size_t>(before)];
-            m_pair_active_swap[k] = m_pair_active[static_cast<std::size_t>(before)];
-        }
+    const Real near_skin = 0.0625 * m_neighbours.skin();
+    if (m_neighbours.update(m_particles, near_skin)) {
+        build_wall_candidates();
     }
-    m_pair_history.swap(m_pair_history_swap);
-    m_pair_active.swap(m_pair_active_swap);
+    m_flows.separation += m_contact_list.build(m_particles, m_neighbours.pairs(), near_skin,
+                                               m_species_of, m_species.size(), m_pair_params);
 }
 
 void DemWorld::build_wall_candidates() {
@@ -330,10 +324,8 @@ void DemWorld::build_wall_candidates() {
     // (and stays a candidate whatever its gap, so that its end is booked).
     m_wall_candidates.swap(m_wall_candidates_swap);
     m_wall_history.swap(m_wall_history_swap);
-    m_wall_active.swap(m_wall_active_swap);
     m_wall_candidates.clear();
     m_wall_history.clear();
-    m_wall_active.clear();
     const std::size_t old_count = m_wall_candidates_swap.size();
     std::size_t old = 0;
     Real reach = 0.0;
@@ -352,11 +344,10 @@ void DemWorld::build_wall_candidates() {
             }
             const bool touched =
                 old < old_count && m_wall_candidates_swap[old].particle == here.particle &&
-                m_wall_candidates_swap[old].feature == f && m_wall_active_swap[old] != 0;
+                m_wall_candidates_swap[old].feature == f && m_wall_history_swap.active(old);
             if (touched || wall_distance(m_container, planes, xb, f) < r + skin) {
                 m_wall_candidates.push_back(here);
-                m_wall_history.push_back(touched ? m_wall_history_swap[old] : ContactHistory{});
-                m_wall_active.push_back(touched ? 1 : 0);
+                m_wall_history.push_back(touched ? m_wall_history_swap.get(old) : ContactHistory{});
             }
         }
     }
@@ -364,9 +355,18 @@ void DemWorld::build_wall_candidates() {
 }
 
 PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
-    const auto pairs = m_neighbours.pairs();
-    const NeighbourPair* pair = pairs.data();
-    const std::size_t count = pairs.size();
+    const PairContacts& list = m_contact_list;
+    const std::size_t count = list.size();
+    const std::int32_t* first = list.first();
+    const std::int32_t* second = list.second();
+    const Real* list_reach = list.reach();
+    const std::int32_t* kind = list.kind();
+    ContactHistories& hist = m_contact_list.history();
+    Real* h_sx = hist.spring_x.data();
+    Real* h_sy = hist.spring_y.data();
+    Real* h_sz = hist.spring_z.data();
+    Real* h_overlap = hist.overlap.data();
+    Real* h_sliding = hist.sliding.data();
     const Vec3* x = m_particles.position.data();
     const Vec3* v = m_particles.velocity.data();
     const Vec3* w = m_particles.angular_velocity.data();
@@ -375,62 +375,29 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
     const Real* r = m_particles.radius.data();
     Vec3* f = m_particles.force.data();
     Vec3* t = m_particles.torque.data();
-    const std::int32_t* species = m_species_of.data();
-    const std::size_t s = m_species.size();
-    ContactHistory* history = m_pair_history.data();
-    std::uint8_t* active = m_pair_active.data();
     ContactEnergy energy;
     Real separation = 0.0;
     Index contacts = 0;
-    // Pass 1: the listed pairs that touch now, appended without a branch (about half the
-    // listed pairs do not touch, in no pattern a branch predictor could learn), so the contact
-    // pass runs on contacts alone; likewise the contacts that broke (active, not touching; a
-    // branch on `active && !touches` would test `touches` first), which then lose what their
-    // springs held at their last step.
-    m_touching.resize(count);
-    m_broken.resize(count);
-    std::int32_t* touching = m_touching.data();
-    std::int32_t* broken = m_broken.data();
-    std::size_t touching_count = 0;
-    std::size_t broken_count = 0;
-    for (std::size_t k = 0; k < count; ++k) {
-        const std::int32_t i = pair[k].i;
-        const std::int32_t j = pair[k].j;
-        const Real reach = r[i] + r[j];
-        const bool touches = (x[i] - x[j]).squaredNorm() < reach * reach;
-        touching[touching_count] = static_cast<std::int32_t>(k);
-        touching_count += touches ? 1 : 0;
-        broken[broken_count] = static_cast<std::int32_t>(k);
-        broken_count += static_cast<std::size_t>(active[k] & (touches ? 0U : 1U));
-    }
-    for (std::size_t b = 0; b < broken_count; ++b) {
-        const auto k = static_cast<std::size_t>(broken[b]);
-        separation +=
-            elastic_energy_of(m_pair_params[static_cast<std::size_t>(species[pair[k].i]) * s +
-                                            static_cast<std::size_t>(species[pair[k].j])],
-                              history[k]);
-        active[k] = 0;
-        history[k] = ContactHistory{};
-    }
-    // Pass 2: the contacts gathered into batches of one parameter set, the law run over each
-    // batch in SIMD lanes (contact_forces), the results scattered in contact order (the sums
-    // over contacts keep their order: bit-identical to one contact at a time).
-    ContactBatch& batch = m_batch;
-    batch.size = 0;
-    std::size_t* slot = m_batch_slot.data();
-    const ContactParameters* batch_params = nullptr;
-    auto flush = [&]() {
-        pair_normals(batch, m_batch_reach.data());
+    // The contact list's entries that touch now are gathered into batches of one parameter set
+    // (appended without a branch: the lane count advances only for a contact), the law run
+    // over each batch in SIMD lanes (contact_forces), the results scattered in contact order
+    // (the sums over contacts keep their order: bit-identical to one contact at a time).
+    detail::ContactScratch& s = m_scratch;
+    ContactBatch& batch = s.batch;
+    std::int32_t batch_kind = -1;
+    auto flush = [&](std::size_t lanes) {
+        batch.size = lanes;
+        pair_normals(s);
         // Contact-point velocities, relative: v = (v_i + w_i x arm_i) - (v_j + w_j x arm_j) with
         // arm_i = -r_i n, arm_j = r_j n, and u likewise from the predicted velocities.
-        for (std::size_t b = 0; b < batch.size; ++b) {
-            const std::int32_t i = m_batch_i[b];
-            const std::int32_t j = m_batch_j[b];
+        for (std::size_t b = 0; b < lanes; ++b) {
+            const std::int32_t i = s.first[b];
+            const std::int32_t j = s.second[b];
             const Real nx = batch.normal_x[b];
             const Real ny = batch.normal_y[b];
             const Real nz = batch.normal_z[b];
-            const Real ri = -r[i];
-            const Real rj = r[j];
+            const Real ri = -s.radius[b];
+            const Real rj = s.radius_b[b];
             const Real aix = ri * nx, aiy = ri * ny, aiz = ri * nz;
             const Real ajx = rj * nx, ajy = rj * ny, ajz = rj * nz;
             const Real* vi = v[i].data();
@@ -455,77 +422,108 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
             batch.correction_y[b] = ((ui[1] + di.y) - (uj[1] + dj.y)) - vy;
             batch.correction_z[b] = ((ui[2] + di.z) - (uj[2] + dj.z)) - vz;
         }
-        contact_forces(*batch_params, batch, dt);
-        for (std::size_t b = 0; b < batch.size; ++b) {
-            const std::size_t k = slot[b];
-            const std::int32_t i = m_batch_i[b];
-            const std::int32_t j = m_batch_j[b];
+        contact_forces(m_pair_params[static_cast<std::size_t>(batch_kind)], batch, dt);
+        // In SIMD lanes: the torques arm_i x f_T and arm_j x f_T (i gains the first, j loses
+        // the second).
+        for (std::size_t b = 0; b < lanes; ++b) {
             const Real nx = batch.normal_x[b];
             const Real ny = batch.normal_y[b];
             const Real nz = batch.normal_z[b];
-            const Real fx = batch.force_x[b];
-            const Real fy = batch.force_y[b];
-            const Real fz = batch.force_z[b];
             const Real tx = batch.tangential_x[b];
             const Real ty = batch.tangential_y[b];
             const Real tz = batch.tangential_z[b];
-            const Real ri = -r[i];  // arm_i = -r_i n, arm_j = r_j n
-            const Real rj = r[j];
-            add_to(f[i].data(), fx, fy, fz);
-            subtract_from(f[j].data(), fx, fy, fz);
+            const Real ri = -s.radius[b];  // arm_i = -r_i n, arm_j = r_j n
+            const Real rj = s.radius_b[b];
             const Cross ti = cross(ri * nx, ri * ny, ri * nz, tx, ty, tz);
             const Cross tj = cross(rj * nx, rj * ny, rj * nz, tx, ty, tz);
-            add_to(t[i].data(), ti.x, ti.y, ti.z);
-            subtract_from(t[j].data(), tj.x, tj.y, tj.z);
-            history[k] = batch.history(b);
-            active[k] = 1;
-            energy += batch.energy(b);
+            s.torque_a[0][b] = ti.x;
+            s.torque_a[1][b] = ti.y;
+            s.torque_a[2][b] = ti.z;
+            s.torque_b[0][b] = tj.x;
+            s.torque_b[1][b] = tj.y;
+            s.torque_b[2][b] = tj.z;
         }
-        contacts += static_cast<Index>(batch.size);
+        Real normal_damping = energy.normal_damping;
+        Real tangential_damping = energy.tangential_damping;
+        Real friction = energy.friction;
+        Real stiffening = energy.tangential_stiffening;
+        for (std::size_t b = 0; b < lanes; ++b) {
+            const std::size_t k = s.slot[b];
+            const std::int32_t i = s.first[b];
+            const std::int32_t j = s.second[b];
+            const Real fx = batch.force_x[b];
+            const Real fy = batch.force_y[b];
+            const Real fz = batch.force_z[b];
+            add_to(f[i].data(), fx, fy, fz);
+            subtract_from(f[j].data(), fx, fy, fz);
+            add_to(t[i].data(), s.torque_a[0][b], s.torque_a[1][b], s.torque_a[2][b]);
+            subtract_from(t[j].data(), s.torque_b[0][b], s.torque_b[1][b], s.torque_b[2][b]);
+            h_sx[k] = batch.spring_x[b];
+            h_sy[k] = batch.spring_y[b];
+            h_sz[k] = batch.spring_z[b];
+            h_overlap[k] = batch.overlap[b];
+            h_sliding[k] = batch.sliding[b];
+            normal_damping += batch.normal_damping[b];
+            tangential_damping += batch.tangential_damping[b];
+            friction += batch.friction[b];
+            stiffening += batch.stiffening[b];
+        }
+        energy = {normal_damping, tangential_damping, friction, stiffening};
+        contacts += static_cast<Index>(lanes);
         batch.size = 0;
     };
-    for (std::size_t t_index = 0; t_index < touching_count; ++t_index) {
-        const auto k = static_cast<std::size_t>(touching[t_index]);
-        const std::int32_t i = pair[k].i;
-        const std::int32_t j = pair[k].j;
-        const ContactParameters* p = &m_pair_params[static_cast<std::size_t>(species[i]) * s +
-                                                    static_cast<std::size_t>(species[j])];
-        if (p != batch_params) {
-            if (batch.size > 0) {
-                flush();
+    std::size_t lanes = 0;
+    for (std::size_t c = 0; c < count; ++c) {
+        if (kind[c] != batch_kind) {
+            if (lanes > 0) {
+                flush(lanes);
+                lanes = 0;
             }
-            batch_params = p;
+            batch_kind = kind[c];
         }
-        // The centre offset and its squared length now; flush() takes the normals, overlaps
-        // and velocities from them.
-        const std::size_t b = batch.size;
+        const std::int32_t i = first[c];
+        const std::int32_t j = second[c];
         const Real* xi = x[i].data();
         const Real* xj = x[j].data();
         const Real dx = xi[0] - xj[0];
         const Real dy = xi[1] - xj[1];
         const Real dz = xi[2] - xj[2];
-        slot[b] = k;
-        m_batch_i[b] = i;
-        m_batch_j[b] = j;
-        m_batch_reach[b] = r[i] + r[j];
-        batch.overlap[b] = (dx * dx + dy * dy) + dz * dz;
+        const Real distance2 = (dx * dx + dy * dy) + dz * dz;
+        const Real reach = list_reach[c];
+        const bool touches = distance2 < reach * reach;
+        // The centre offset and its squared length; flush() takes the normals, overlaps and
+        // velocities from them. A new contact's history is the default one (zero spring, which
+        // the batch's rotation keeps zero).
+        const std::size_t b = lanes;
+        s.slot[b] = c;
+        s.first[b] = i;
+        s.second[b] = j;
+        s.reach[b] = reach;
+        s.radius[b] = r[i];
+        s.radius_b[b] = r[j];
+        batch.overlap[b] = distance2;
         batch.normal_x[b] = dx;
         batch.normal_y[b] = dy;
         batch.normal_z[b] = dz;
-        // A new contact starts from no spring (which the batch's rotation keeps zero).
-        const ContactHistory h = active[k] ? history[k] : ContactHistory{};
-        batch.spring_x[b] = h.spring.x();
-        batch.spring_y[b] = h.spring.y();
-        batch.spring_z[b] = h.spring.z();
-        batch.last_overlap[b] = h.overlap;
-        batch.sliding[b] = h.sliding ? 1.0 : 0.0;
-        batch.size = b + 1;
-        if (batch.full()) {
-            flush();
+        batch.spring_x[b] = h_sx[c];
+        batch.spring_y[b] = h_sy[c];
+        batch.spring_z[b] = h_sz[c];
+        batch.last_overlap[b] = h_overlap[c];
+        batch.sliding[b] = h_sliding[c];
+        lanes = b + (touches ? 1 : 0);
+        if (!touches && h_overlap[c] > 0.0) {
+            // A contact that ended loses what its springs held at its last step.
+            separation += pdamp::elastic_energy(m_pair_params[static_cast<std::size_t>(kind[c])],
+                                                h_overlap[c], Vec3(h_sx[c], h_sy[c], h_sz[c]));
+            hist.reset(c);
+        }
+        if (lanes == detail::ContactScratch::capacity) {
+            flush(lanes);
+            lanes = 0;
         }
     }
-    if (batch.size > 0) {
-        flush();
+    if (lanes > 0) {
+        flush(lanes);
     }
     m_flows.normal_damping += energy.normal_damping;
     m_flows.tangential_damping += energy.tangential_damping;
@@ -562,59 +560,154 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     Vec3* torque = m_particles.torque.data();
     const std::int32_t* species = m_species_of.data();
     const WallCandidate* candidate = m_wall_candidates.data();
-    ContactHistory* history = m_wall_history.data();
-    std::uint8_t* active = m_wall_active.data();
+    ContactHistories& hist = m_wall_history;
+    Real* h_sx = hist.spring_x.data();
+    Real* h_sy = hist.spring_y.data();
+    Real* h_sz = hist.spring_z.data();
+    Real* h_overlap = hist.overlap.data();
+    Real* h_sliding = hist.sliding.data();
     const std::size_t count = m_wall_candidates.size();
-    // The wrench's sums in scalars (kept in registers, not in memory).
-    Real wrench_fx = 0.0, wrench_fy = 0.0, wrench_fz = 0.0;
-    Real wrench_mx = 0.0, wrench_my = 0.0, wrench_mz = 0.0;
     ContactEnergy energy;
+    Wrench wrench;
     Real separation = 0.0;
     Real work = 0.0;
     Index contacts = 0;
     Real worst = 0.0;
-    // As pair_forces(): the wall contacts gathered into batches of one parameter set, the law
-    // over each batch, the results scattered in contact order.
-    ContactBatch& batch = m_batch;
-    batch.size = 0;
-    WallSlot* slot = m_wall_slot.data();
+    // The motion's coefficients as scalars for the lanes.
+    const Real r00 = rot(0, 0), r01 = rot(0, 1), r02 = rot(0, 2);
+    const Real r10 = rot(1, 0), r11 = rot(1, 1), r12 = rot(1, 2);
+    const Real r20 = rot(2, 0), r21 = rot(2, 1), r22 = rot(2, 2);
+    const Real px = motion.position.x(), py = motion.position.y(), pz = motion.position.z();
+    const Real vel_x = motion.velocity.x(), vel_y = motion.velocity.y(),
+               vel_z = motion.velocity.z();
+    const Real ox = motion.angular_velocity.x(), oy = motion.angular_velocity.y(),
+               oz = motion.angular_velocity.z();
+    const Real bp_x = before.position.x(), bp_y = before.position.y(), bp_z = before.position.z();
+    const Real bv_x = before.velocity.x(), bv_y = before.velocity.y(), bv_z = before.velocity.z();
+    const Real bo_x = before.angular_velocity.x(), bo_y = before.angular_velocity.y(),
+               bo_z = before.angular_velocity.z();
+    // As pair_forces(): the wall contacts gathered into batches of one parameter set, the
+    // kinematics and the law over each batch in SIMD lanes, the results scattered in contact
+    // order.
+    detail::ContactScratch& s = m_scratch;
+    ContactBatch& batch = s.batch;
     const ContactParameters* batch_params = nullptr;
-    auto flush = [&]() {
+    auto flush = [&](std::size_t lanes) {
+        batch.size = lanes;
+        // In SIMD lanes (flattened into this function's clones): the wall point in the world
+        // frame, the wall's velocity there at the end of the step and over it (zero at rest),
+        // the relative contact-point velocities v and u - v. The operations are those of
+        // to_world(), velocity_at() and the Vec3 arithmetic of the scalar form, in Eigen's
+        // order (for the 3x3 product's rows 0 and 1 (a0 + a1) + a2, for row 2 a0 + (a1 + a2),
+        // as Eigen's SSE2 evaluation has them), so the lanes give the same bits.
+        for (std::size_t b = 0; b < lanes; ++b) {
+            const Real bx = s.point[0][b];
+            const Real by = s.point[1][b];
+            const Real bz = s.point[2][b];
+            const Real qx = px + ((r00 * bx + r01 * by) + r02 * bz);
+            const Real qy = py + ((r10 * bx + r11 * by) + r12 * bz);
+            const Real qz = pz + (r20 * bx + (r21 * by + r22 * bz));
+            s.point[0][b] = qx;
+            s.point[1][b] = qy;
+            s.point[2][b] = qz;
+            Real wvx = 0.0, wvy = 0.0, wvz = 0.0;  // at the end of the step
+            Real wdx = 0.0, wdy = 0.0, wdz = 0.0;  // mean over the step
+            if (moving) {
+                const Cross c = cross(ox, oy, oz, qx - px, qy - py, qz - pz);
+                wvx = vel_x + c.x;
+                wvy = vel_y + c.y;
+                wvz = vel_z + c.z;
+                const Cross d = cross(bo_x, bo_y, bo_z, qx - bp_x, qy - bp_y, qz - bp_z);
+                wdx = 0.5 * (wvx + (bv_x + d.x));
+                wdy = 0.5 * (wvy + (bv_y + d.y));
+                wdz = 0.5 * (wvz + (bv_z + d.z));
+            }
+            s.wall_velocity[0][b] = wvx;
+            s.wall_velocity[1][b] = wvy;
+            s.wall_velocity[2][b] = wvz;
+            const Real arm = -s.radius[b];  // arm = -r n
+            const Real ax = arm * batch.normal_x[b];
+            const Real ay = arm * batch.normal_y[b];
+            const Real az = arm * batch.normal_z[b];
+            const Cross cw = cross(s.w[0][b], s.w[1][b], s.w[2][b], ax, ay, az);
+            const Real vx = (s.v[0][b] + cw.x) - wdx;
+            const Real vy = (s.v[1][b] + cw.y) - wdy;
+            const Real vz = (s.v[2][b] + cw.z) - wdz;
+            const Cross cq = cross(s.pw[0][b], s.pw[1][b], s.pw[2][b], ax, ay, az);
+            batch.velocity_x[b] = vx;
+            batch.velocity_y[b] = vy;
+            batch.velocity_z[b] = vz;
+            batch.correction_x[b] = ((s.pv[0][b] + cq.x) - wvx) - vx;
+            batch.correction_y[b] = ((s.pv[1][b] + cq.y) - wvy) - vy;
+            batch.correction_z[b] = ((s.pv[2][b] + cq.z) - wvz) - vz;
+        }
         contact_forces(*batch_params, batch, dt);
-        for (std::size_t b = 0; b < batch.size; ++b) {
-            const WallSlot& ws = slot[b];
-            const std::int32_t k = ws.particle;
-            const Real nx = batch.normal_x[b];
-            const Real ny = batch.normal_y[b];
-            const Real nz = batch.normal_z[b];
+        // In SIMD lanes: each contact's torque on its particle, arm x f_T with arm = -r n, and
+        // its moment on the container about the frame origin, (q - p) x (-f).
+        for (std::size_t b = 0; b < lanes; ++b) {
+            const Real arm = -s.radius[b];
+            const Cross tq =
+                cross(arm * batch.normal_x[b], arm * batch.normal_y[b], arm * batch.normal_z[b],
+                      batch.tangential_x[b], batch.tangential_y[b], batch.tangential_z[b]);
+            s.torque_a[0][b] = tq.x;
+            s.torque_a[1][b] = tq.y;
+            s.torque_a[2][b] = tq.z;
+            const Cross m = cross(s.point[0][b] - px, s.point[1][b] - py, s.point[2][b] - pz,
+                                  -batch.force_x[b], -batch.force_y[b], -batch.force_z[b]);
+            s.moment[0][b] = m.x;
+            s.moment[1][b] = m.y;
+            s.moment[2][b] = m.z;
+        }
+        // The sums in local scalars (in registers: nothing the loop stores can alias them).
+        Real wrench_fx = wrench.force.x(), wrench_fy = wrench.force.y(),
+             wrench_fz = wrench.force.z();
+        Real wrench_mx = wrench.moment.x(), wrench_my = wrench.moment.y(),
+             wrench_mz = wrench.moment.z();
+        Real normal_damping = energy.normal_damping;
+        Real tangential_damping = energy.tangential_damping;
+        Real friction = energy.friction;
+        Real stiffening = energy.tangential_stiffening;
+        Real wall_work = work;
+        Real largest = worst;
+        for (std::size_t b = 0; b < lanes; ++b) {
+            const std::int32_t k = s.first[b];
+            const std::size_t c = s.slot[b];
             const Real fx = batch.force_x[b];
             const Real fy = batch.force_y[b];
             const Real fz = batch.force_z[b];
-            const Real arm = -radius[k];  // arm = -r n
             add_to(force[k].data(), fx, fy, fz);
-            const Cross t = cross(arm * nx, arm * ny, arm * nz, batch.tangential_x[b],
-                                  batch.tangential_y[b], batch.tangential_z[b]);
-            add_to(torque[k].data(), t.x, t.y, t.z);
+            add_to(torque[k].data(), s.torque_a[0][b], s.torque_a[1][b], s.torque_a[2][b]);
             wrench_fx -= fx;
             wrench_fy -= fy;
             wrench_fz -= fz;
-            const Cross moment =
-                cross(ws.point.x() - motion.position.x(), ws.point.y() - motion.position.y(),
-                      ws.point.z() - motion.position.z(), -fx, -fy, -fz);
-            wrench_mx += moment.x;
-            wrench_my += moment.y;
-            wrench_mz += moment.z;
+            wrench_mx += s.moment[0][b];
+            wrench_my += s.moment[1][b];
+            wrench_mz += s.moment[2][b];
             if (moving) {
-                work += dot(fx, fy, fz, ws.wall_velocity) * dt;
+                wall_work += ((fx * s.wall_velocity[0][b] + fy * s.wall_velocity[1][b]) +
+                              fz * s.wall_velocity[2][b]) *
+                             dt;
             }
-            history[ws.candidate] = batch.history(b);
-            active[ws.candidate] = 1;
-            energy += batch.energy(b);
-            worst = std::max(worst, batch.overlap[b] / radius[k]);
+            h_sx[c] = batch.spring_x[b];
+            h_sy[c] = batch.spring_y[b];
+            h_sz[c] = batch.spring_z[b];
+            h_overlap[c] = batch.overlap[b];
+            h_sliding[c] = batch.sliding[b];
+            normal_damping += batch.normal_damping[b];
+            tangential_damping += batch.tangential_damping[b];
+            friction += batch.friction[b];
+            stiffening += batch.stiffening[b];
+            largest = std::max(largest, batch.overlap[b] / s.radius[b]);
         }
-        contacts += static_cast<Index>(batch.size);
+        wrench.force = Vec3(wrench_fx, wrench_fy, wrench_fz);
+        wrench.moment = Vec3(wrench_mx, wrench_my, wrench_mz);
+        energy = {normal_damping, tangential_damping, friction, stiffening};
+        work = wall_work;
+        worst = largest;
+        contacts += static_cast<Index>(lanes);
         batch.size = 0;
     };
+    std::size_t lanes = 0;
     for (std::size_t c = 0; c < count; ++c) {
         const std::int32_t k = candidate[c].particle;
         const std::int32_t feature = candidate[c].feature;
@@ -624,20 +717,23 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
         const ContactParameters* p = &m_wall_params[static_cast<std::size_t>(species[k])];
         if (!(overlap > 0.0)) {
             // A contact that ended loses what its springs held at its last step.
-            if (active[c] != 0) {
-                separation += elastic_energy_of(*p, history[c]);
-                history[c] = ContactHistory{};
-                active[c] = 0;
+            if (hist.active(c)) {
+                separation +=
+                    pdamp::elastic_energy(*p, h_overlap[c], Vec3(h_sx[c], h_sy[c], h_sz[c]));
+                hist.reset(c);
             }
             continue;
         }
         if (p != batch_params) {
-            if (batch.size > 0) {
-                flush();
+            if (lanes > 0) {
+                flush(lanes);
+                lanes = 0;
             }
             batch_params = p;
         }
-        // The normal and the wall point closest to the centre, as wall_contacts() has them.
+        // The normal and the wall point closest to the centre (body frame), as wall_contacts()
+        // has them.
+        const std::size_t b = lanes;
         Vec3 normal;
         Vec3 point_body = xb;
         if (feature == 0 && cylinder) {
@@ -652,31 +748,41 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
             normal = plane_normal[static_cast<std::size_t>(feature)];
             point_body[plane.axis] = plane.side * plane.half;
         }
-        const Vec3 point = motion.to_world(point_body);
-        // The wall point's velocity at the end of the step (for the dashpots and the work) and
-        // over the step (for the spring's drift).
-        Vec3 wall_velocity = Vec3::Zero();
-        Vec3 wall_drift = Vec3::Zero();
-        if (moving) {
-            wall_velocity = motion.velocity_at(point);
-            wall_drift = 0.5 * (wall_velocity + before.velocity_at(point));
+        s.first[b] = k;
+        s.slot[b] = c;
+        s.radius[b] = r;
+        const Real* vk = v[k].data();
+        const Real* wk = w[k].data();
+        const Real* pvk = pv[k].data();
+        const Real* pwk = pw[k].data();
+        for (int a = 0; a < 3; ++a) {
+            s.point[a][b] = point_body[a];
+            s.v[a][b] = vk[a];
+            s.w[a][b] = wk[a];
+            s.pv[a][b] = pvk[a];
+            s.pw[a][b] = pwk[a];
         }
-        // An inactive candidate's history is the empty one (a new contact starts from no
-        // spring, which the batch's rotation keeps zero).
-        const Vec3 arm = -r * normal;
-        const Vec3 vrel = v[k] + w[k].cross(arm) - wall_drift;
-        const Vec3 urel = pv[k] + pw[k].cross(arm) - wall_velocity;
-        slot[batch.size] = {k, static_cast<std::int32_t>(c), point, wall_velocity};
-        batch.push({overlap, normal, vrel, urel - vrel}, history[c]);
-        if (batch.full()) {
-            flush();
+        batch.overlap[b] = overlap;
+        batch.normal_x[b] = normal.x();
+        batch.normal_y[b] = normal.y();
+        batch.normal_z[b] = normal.z();
+        // An inactive candidate's history is the default one (zero spring, which the batch's
+        // rotation keeps zero).
+        batch.spring_x[b] = h_sx[c];
+        batch.spring_y[b] = h_sy[c];
+        batch.spring_z[b] = h_sz[c];
+        batch.last_overlap[b] = h_overlap[c];
+        batch.sliding[b] = h_sliding[c];
+        lanes = b + 1;
+        if (lanes == detail::ContactScratch::capacity) {
+            flush(lanes);
+            lanes = 0;
         }
     }
-    if (batch.size > 0) {
-        flush();
+    if (lanes > 0) {
+        flush(lanes);
     }
-    m_wrench.force = Vec3(wrench_fx, wrench_fy, wrench_fz);
-    m_wrench.moment = Vec3(wrench_mx, wrench_my, wrench_mz);
+    m_wrench = wrench;
     m_flows.normal_damping += energy.normal_damping;
     m_flows.tangential_damping += energy.tangential_damping;
     m_flows.friction += energy.friction;
@@ -819,21 +925,18 @@ void DemWorld::step(Real dt) {
 Real DemWorld::elastic_energy() const {
     // Each active contact's history holds its overlap and spring of the last evaluation.
     Real u = 0.0;
-    const auto pairs = m_neighbours.pairs();
-    const std::size_t s = m_species.size();
-    for (std::size_t k = 0; k < pairs.size() && k < m_pair_active.size(); ++k) {
-        if (m_pair_active[k]) {
-            const ContactParameters& p =
-                m_pair_params[static_cast<std::size_t>(m_species_of[pairs[k].i]) * s +
-                              static_cast<std::size_t>(m_species_of[pairs[k].j])];
-            u += elastic_energy_of(p, m_pair_history[k]);
+    const ContactHistories& pairs = m_contact_list.history();
+    for (std::size_t c = 0; c < pairs.size(); ++c) {
+        if (pairs.active(c)) {
+            u += elastic_energy_of(
+                m_pair_params[static_cast<std::size_t>(m_contact_list.kind()[c])], pairs.get(c));
         }
     }
     for (std::size_t c = 0; c < m_wall_candidates.size(); ++c) {
-        if (m_wall_active[c] != 0) {
+        if (m_wall_history.active(c)) {
             const auto k = static_cast<std::size_t>(m_wall_candidates[c].particle);
             u += elastic_energy_of(m_wall_params[static_cast<std::size_t>(m_species_of[k])],
-                                   m_wall_history[c]);
+                                   m_wall_history.get(c));
         }
     }
     if (m_impactor && m_plate_active) {

@@ -95,6 +95,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 #include "pdamp/config/materials.hpp"
 #include "pdamp/core/error.hpp"
@@ -158,6 +159,48 @@ struct ContactHistory {
     Vec3 spring = Vec3::Zero();  ///< tangential displacement s, m, in the tangent plane
     Real overlap = 0.0;          ///< d at the last step, m (for tangential_stiffening)
     bool sliding = false;        ///< sliding at the last step (Coulomb limit mu_k, else mu_s)
+};
+
+/// The ContactHistory of many contacts, one array per component (structure of arrays), for
+/// the DEM's contact lists: their passes stream over it in list order. overlap = 0 marks a
+/// contact not touching at the last evaluation (one that touches always has overlap > 0); its
+/// spring is then zero and sliding 0, so that a new contact starts from the default history.
+struct ContactHistories {
+    std::vector<Real> spring_x, spring_y, spring_z, overlap;
+    std::vector<Real> sliding;  ///< 1 or 0, as ContactBatch has it
+
+    [[nodiscard]] std::size_t size() const { return overlap.size(); }
+    [[nodiscard]] bool active(std::size_t k) const { return overlap[k] > 0.0; }
+    void clear() {
+        for (std::vector<Real>* a : {&spring_x, &spring_y, &spring_z, &overlap, &sliding}) {
+            a->clear();
+        }
+    }
+    void push_back(const ContactHistory& h) {
+        spring_x.push_back(h.spring.x());
+        spring_y.push_back(h.spring.y());
+        spring_z.push_back(h.spring.z());
+        overlap.push_back(h.overlap);
+        sliding.push_back(h.sliding ? 1.0 : 0.0);
+    }
+    [[nodiscard]] ContactHistory get(std::size_t k) const {
+        return {Vec3(spring_x[k], spring_y[k], spring_z[k]), overlap[k], sliding[k] != 0.0};
+    }
+    /// Back to the default history (the contact ended).
+    void reset(std::size_t k) {
+        spring_x[k] = 0.0;
+        spring_y[k] = 0.0;
+        spring_z[k] = 0.0;
+        overlap[k] = 0.0;
+        sliding[k] = 0.0;
+    }
+    void swap(ContactHistories& other) noexcept {
+        spring_x.swap(other.spring_x);
+        spring_y.swap(other.spring_y);
+        spring_z.swap(other.spring_z);
+        overlap.swap(other.overlap);
+        sliding.swap(other.sliding);
+    }
 };
 
 /// Energy increments of one contact over one step, J (see the header comment).

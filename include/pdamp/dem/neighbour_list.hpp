@@ -16,6 +16,7 @@
 // function of the particle state alone (determinism), and the history of a contact (its
 // tangential spring) is carried across a rebuild by a linear merge of the old and new lists.
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -36,8 +37,12 @@ class NeighbourList {
     explicit NeighbourList(Real skin);
 
     /// Rebuilds when the list is empty-and-unbuilt, the particle count changed, or some
-    /// particle moved more than skin/2 since the last build. Returns true when it rebuilt.
-    bool update(const Particles& particles);
+    /// particle moved more than (skin - reserve)/2 since the last build. Returns true when it
+    /// rebuilt. After it, the list holds every pair whose gap is under `reserve` now, 0 <=
+    /// reserve < skin (the gap at the build was under reserve plus the two displacements):
+    /// with reserve 0 every pair in contact, with reserve > 0 what a thinner list built from
+    /// this one needs (dem/pair_contacts.hpp).
+    bool update(const Particles& particles, Real reserve = 0.0);
 
     /// Rebuilds unconditionally.
     void build(const Particles& particles);
@@ -53,6 +58,8 @@ class NeighbourList {
 
     /// The next update() rebuilds.
     void invalidate() { m_stale = true; }
+    /// Whether the next update() rebuilds whatever the particles' displacements.
+    [[nodiscard]] bool stale() const { return m_stale; }
 
     [[nodiscard]] Real skin() const { return m_skin; }
     [[nodiscard]] Index builds() const { return m_builds; }
@@ -71,6 +78,14 @@ class NeighbourList {
     std::vector<std::int32_t> m_particle_cell;
     std::vector<std::int32_t> m_candidates;
 };
+
+namespace detail {
+/// Whether some particle moved more than sqrt(limit2) from where it was (x, x0: flat x, y, z of
+/// n particles), in SIMD lanes without an early exit (the check runs every step and almost
+/// always finds none); cloned per vector width without FMA contraction, so that it gives the
+/// same answer on every processor.
+[[nodiscard]] bool moved_beyond(std::size_t n, const Real* x, const Real* x0, Real limit2);
+}  // namespace detail
 
 /// Every pair i < j with gap under `skin` by brute force, O(N^2), sorted by (i, j): the reference
 /// the cell grid is tested against.

@@ -25,8 +25,9 @@
 // F . v_wall(t_{n+1}) dt per contact; a contact that breaks books the elastic energy of its
 // last step as lost (EnergyLedger::separation).
 //
-// Contacts: particle-particle from a Verlet neighbour list (dem/neighbour_list.hpp), their
-// history (tangential spring, sliding flag) kept per listed pair and carried across rebuilds;
+// Contacts: particle-particle from a two-level Verlet list (dem/neighbour_list.hpp, and from
+// it the pairs near contact, dem/pair_contacts.hpp, which keeps each contact's history, the
+// tangential spring and sliding flag, and carries it across rebuilds);
 // particle-wall per wall feature of the container (dem/container.hpp), computed in the
 // container frame, with the wall point's velocity v + omega x r; impactor-plate against the
 // plane through the plate surface point with normal +z. The impactor touches only the plate
@@ -48,6 +49,7 @@
 #include "pdamp/dem/container.hpp"
 #include "pdamp/dem/energy.hpp"
 #include "pdamp/dem/neighbour_list.hpp"
+#include "pdamp/dem/pair_contacts.hpp"
 #include "pdamp/dem/particles.hpp"
 #include "pdamp/dem/rigid_motion.hpp"
 #include "pdamp/dem/time_step.hpp"
@@ -72,6 +74,31 @@ struct Impactor {
     Real inertia = 0.0;
     std::int32_t material = 0;
 };
+
+namespace detail {
+
+/// The contact passes' scratch (DemWorld): a batch for the law and, per lane, what the
+/// kinematics before it and the scatter after it need. One object, so that the compiler sees
+/// every array apart from the others and runs the passes over the lanes in SIMD registers.
+struct ContactScratch {
+    static constexpr std::size_t capacity = ContactBatch::capacity;
+    ContactBatch batch;
+    std::size_t slot[capacity];     ///< the contact list's entry or the wall candidate
+    std::int32_t first[capacity];   ///< particle i (a wall contact's particle)
+    std::int32_t second[capacity];  ///< particle j
+    Real reach[capacity];           ///< r_i + r_j
+    Real radius[capacity];          ///< r_i (a wall contact's particle radius)
+    Real radius_b[capacity];        ///< r_j
+    // A wall contact's particle velocities, the wall point (body frame, then world) and the
+    // wall's velocity there at the end of the step.
+    Real v[3][capacity], w[3][capacity], pv[3][capacity], pw[3][capacity];
+    Real point[3][capacity], wall_velocity[3][capacity];
+    // Results besides the force: torque on i (or the wall contact's particle) and on j, and
+    // a wall contact's moment on the container.
+    Real torque_a[3][capacity], torque_b[3][capacity], moment[3][capacity];
+};
+
+}  // namespace detail
 
 class DemWorld {
   public:
@@ -121,6 +148,8 @@ class DemWorld {
     [[nodiscard]] const ContainerGeometry& container() const { return m_container; }
     [[nodiscard]] const RigidMotion& container_motion() const { return m_container_motion; }
     [[nodiscard]] const NeighbourList& neighbours() const { return m_neighbours; }
+    /// The pairs near contact, drawn from neighbours(), with their contact history.
+    [[nodiscard]] const PairContacts& contact_list() const { return m_contact_list; }
     [[nodiscard]] const DemOptions& options() const { return m_options; }
 
     /// The particles' reaction on the container at the last force evaluation: force, and
@@ -189,32 +218,17 @@ class DemWorld {
     bool m_plate_active = false;
 
     NeighbourList m_neighbours;
-    std::vector<ContactHistory> m_pair_history, m_pair_history_swap;
-    std::vector<std::uint8_t> m_pair_active, m_pair_active_swap;
-    std::vector<std::int32_t> m_touching;  // scratch: listed pairs in contact now
-    std::vector<std::int32_t> m_broken;    // scratch: listed pairs that broke now
-    // Scratch of the contact passes: a batch for the law and, per lane, what the scatter needs.
-    ContactBatch m_batch;
-    std::array<std::size_t, ContactBatch::capacity> m_batch_slot{};
-    std::array<std::int32_t, ContactBatch::capacity> m_batch_i{}, m_batch_j{};
-    std::array<Real, ContactBatch::capacity> m_batch_reach{};
-    struct WallSlot {
-        std::int32_t particle;
-        std::int32_t candidate;  // index into m_wall_candidates
-        Vec3 point;              // the contact point, world frame
-        Vec3 wall_velocity;      // of the wall there, at the end of the step
-    };
-    std::array<WallSlot, ContactBatch::capacity> m_wall_slot{};
+    PairContacts m_contact_list;
+    detail::ContactScratch m_scratch{};
     // Wall candidates: the (particle, feature) pairs, in that order, whose gap was under the
     // skin when the neighbour list was last built, with the container where it was then
-    // (build_wall_candidates); each one's contact history and whether it touched last step.
+    // (build_wall_candidates); each one's contact history (overlap 0: not touching last step).
     struct WallCandidate {
         std::int32_t particle;
         std::int32_t feature;
     };
     std::vector<WallCandidate> m_wall_candidates, m_wall_candidates_swap;
-    std::vector<ContactHistory> m_wall_history, m_wall_history_swap;
-    std::vector<std::uint8_t> m_wall_active, m_wall_active_swap;
+    ContactHistories m_wall_history, m_wall_history_swap;
     RigidMotion m_wall_built_motion;  // the container at the candidates' build
     Real m_wall_built_reach = 0.0;    // largest distance of a particle from its origin then
     // Velocities predicted a half kick on under the previous forces (v_{n+1/2} + dt/2 F_n/m):

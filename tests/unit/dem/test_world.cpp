@@ -341,6 +341,36 @@ TEST(DemWorld, WallCandidatesFindEveryWallContact) {
     }
 }
 
+TEST(DemWorld, ContactListFindsEveryTouchingPair) {
+    // The pair pass tests only the contact list's entries (pair_contacts.hpp: the neighbour
+    // list's pairs near contact at its last build); in a shaken box, with the automatic and a
+    // thin skin, every step's pair contacts must be the pairs that touch by brute force.
+    for (const Real skin : {0.0, 1e-4}) {
+        const ContainerGeometry box = ContainerGeometry::box(0.03, 0.024, 0.0085);
+        DemWorld world(materials(0.8, 0.3, 0.25), box, "aluminium", {.skin = skin});
+        world.fill(fill_capacity(box, radius) - 2, radius, "steel", 12);
+        const Real dt = 1e-6;
+        RigidMotion m;
+        Index mismatches = 0;
+        Index total = 0;
+        for (int s = 0; s < 10000; ++s) {
+            const Real t = (s + 1) * dt;
+            m.position = Vec3(8e-4 * std::sin(700.0 * t), 0.0, 6e-4 * std::sin(1100.0 * t));
+            m.velocity = Vec3(0.56 * std::cos(700.0 * t), 0.0, 0.66 * std::cos(1100.0 * t));
+            world.set_container_motion(m);
+            world.step(dt);
+            const auto expected =
+                static_cast<Index>(brute_force_pairs(world.particles(), 0.0).size());
+            mismatches += expected != world.pair_contacts() ? 1 : 0;
+            total += expected;
+        }
+        EXPECT_EQ(mismatches, 0) << "skin " << skin;
+        EXPECT_GT(total, 10000);  // the bed lands and packs
+        EXPECT_GT(world.contact_list().builds(), world.neighbours().builds());
+        EXPECT_LT(world.contact_list().size(), world.neighbours().pairs().size());
+    }
+}
+
 TEST(DemWorld, ImpactorReboundsFromTheRigidPlateWithThePairsRestitution) {
     const Real e = 0.8;
     DemWorld world(materials(e, 0.4, 0.4), ContainerGeometry::box(0.02, 0.02, 0.01), "aluminium",

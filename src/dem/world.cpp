@@ -559,6 +559,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     Vec3* force = m_particles.force.data();
     Vec3* torque = m_particles.torque.data();
     const std::int32_t* species = m_species_of.data();
+    const ContactParameters* wall_params = m_wall_params.data();
     const WallCandidate* candidate = m_wall_candidates.data();
     ContactHistories& hist = m_wall_history;
     Real* h_sx = hist.spring_x.data();
@@ -712,9 +713,29 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
         const std::int32_t k = candidate[c].particle;
         const std::int32_t feature = candidate[c].feature;
         const Real r = radius[k];
-        const Vec3 xb = motion.to_body(x[k]);
-        const Real overlap = r - wall_distance(m_container, planes, xb, feature);
-        const ContactParameters* p = &m_wall_params[static_cast<std::size_t>(species[k])];
+        // motion.to_body(x), in scalars as Eigen evaluates it (rows of R^T as (a0 + a1) + a2),
+        // and the distance to the feature as wall_distance() has it, without a vector indexed
+        // by the axis (stored and reloaded at a run-time offset, which stalls the loop).
+        const Real* xk = x[k].data();
+        const Real d0 = xk[0] - px;
+        const Real d1 = xk[1] - py;
+        const Real d2 = xk[2] - pz;
+        const Real bx = (r00 * d0 + r10 * d1) + r20 * d2;
+        const Real by = (r01 * d0 + r11 * d1) + r21 * d2;
+        const Real bz = (r02 * d0 + r12 * d1) + r22 * d2;
+        const bool curved = feature == 0 && cylinder;
+        const WallPlane& plane = planes[static_cast<std::size_t>(feature)];
+        Real distance;
+        Real rho = 0.0;
+        if (curved) {
+            rho = std::hypot(bx, by);
+            distance = 0.5 * m_container.diameter - rho;
+        } else {
+            const Real along = plane.axis == 0 ? bx : (plane.axis == 1 ? by : bz);
+            distance = plane.half - plane.side * along;
+        }
+        const Real overlap = r - distance;
+        const ContactParameters* p = wall_params + species[k];
         if (!(overlap > 0.0)) {
             // A contact that ended loses what its springs held at its last step.
             if (hist.active(c)) {
@@ -734,20 +755,30 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
         // The normal and the wall point closest to the centre (body frame), as wall_contacts()
         // has them.
         const std::size_t b = lanes;
-        Vec3 normal;
-        Vec3 point_body = xb;
-        if (feature == 0 && cylinder) {
+        Real nx, ny, nz;
+        Real qx = bx, qy = by, qz = bz;
+        if (curved) {
             const Real wall = 0.5 * m_container.diameter;
-            const Real rho = std::hypot(xb.x(), xb.y());
-            const Vec3 body =
-                rho > 0.0 ? Vec3(-xb.x() / rho, -xb.y() / rho, 0.0) : Vec3(-1.0, 0.0, 0.0);
-            normal = rot * body;
-            point_body = Vec3(-wall * body.x(), -wall * body.y(), xb.z());
+            const Vec3 body = rho > 0.0 ? Vec3(-bx / rho, -by / rho, 0.0) : Vec3(-1.0, 0.0, 0.0);
+            const Vec3 normal = rot * body;
+            nx = normal.x();
+            ny = normal.y();
+            nz = normal.z();
+            qx = -wall * body.x();
+            qy = -wall * body.y();
         } else {
-            const WallPlane& plane = planes[static_cast<std::size_t>(feature)];
-            normal = plane_normal[static_cast<std::size_t>(feature)];
-            point_body[plane.axis] = plane.side * plane.half;
+            const Vec3& normal = plane_normal[static_cast<std::size_t>(feature)];
+            nx = normal.x();
+            ny = normal.y();
+            nz = normal.z();
+            const Real face = plane.side * plane.half;
+            qx = plane.axis == 0 ? face : bx;
+            qy = plane.axis == 1 ? face : by;
+            qz = plane.axis == 2 ? face : bz;
         }
+        s.point[0][b] = qx;
+        s.point[1][b] = qy;
+        s.point[2][b] = qz;
         s.first[b] = k;
         s.slot[b] = c;
         s.radius[b] = r;
@@ -756,16 +787,15 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
         const Real* pvk = pv[k].data();
         const Real* pwk = pw[k].data();
         for (int a = 0; a < 3; ++a) {
-            s.point[a][b] = point_body[a];
             s.v[a][b] = vk[a];
             s.w[a][b] = wk[a];
             s.pv[a][b] = pvk[a];
             s.pw[a][b] = pwk[a];
         }
         batch.overlap[b] = overlap;
-        batch.normal_x[b] = normal.x();
-        batch.normal_y[b] = normal.y();
-        batch.normal_z[b] = normal.z();
+        batch.normal_x[b] = nx;
+        batch.normal_y[b] = ny;
+        batch.normal_z[b] = nz;
         // An inactive candidate's history is the default one (zero spring, which the batch's
         // rotation keeps zero).
         batch.spring_x[b] = h_sx[c];

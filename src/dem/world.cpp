@@ -91,18 +91,52 @@ inline Cross cross(Real ux, Real uy, Real uz, Real wx, Real wy, Real wz) {
 #define PDAMP_VECTOR_CLONES
 #endif
 
-/// In SIMD lanes, for the pair contacts gathered into the scratch's batch as centre offset
-/// x_i - x_j (in normal_*) and its squared length (in overlap): the unit normal
-/// (x_i - x_j) / |x_i - x_j| and the overlap reach - |x_i - x_j|.
-PDAMP_VECTOR_CLONES void pair_normals(detail::ContactScratch& s) {
+/// In SIMD lanes, for a window of n entries of the contact list (pair_forces) whose centre
+/// offsets x_i - x_j the batch holds in normal_*: whether each pair touches now (in
+/// s.touching), its unit normal (x_i - x_j) / |x_i - x_j| and overlap reach - |x_i - x_j|,
+/// and its history from the list's arrays (from the window's first entry on) into the batch.
+/// A lane that does not touch is computed alike and ignored after the law.
+PDAMP_VECTOR_CLONES void pair_window_in(std::size_t n, detail::ContactScratch& __restrict s,
+                                        const Real* __restrict reach, const Real* __restrict sx,
+                                        const Real* __restrict sy, const Real* __restrict sz,
+                                        const Real* __restrict overlap,
+                                        const Real* __restrict sliding) {
     ContactBatch& batch = s.batch;
-    for (std::size_t b = 0; b < batch.size; ++b) {
-        const Real dist = std::sqrt(batch.overlap[b]);
+    for (std::size_t b = 0; b < n; ++b) {
+        const Real dx = batch.normal_x[b];
+        const Real dy = batch.normal_y[b];
+        const Real dz = batch.normal_z[b];
+        const Real distance2 = (dx * dx + dy * dy) + dz * dz;
+        s.touching[b] = distance2 < reach[b] * reach[b] ? 1.0 : 0.0;
+        const Real dist = std::sqrt(distance2);
         const Real inverse = 1.0 / dist;  // one division, not three
-        batch.normal_x[b] = batch.normal_x[b] * inverse;
-        batch.normal_y[b] = batch.normal_y[b] * inverse;
-        batch.normal_z[b] = batch.normal_z[b] * inverse;
-        batch.overlap[b] = s.reach[b] - dist;
+        batch.normal_x[b] = dx * inverse;
+        batch.normal_y[b] = dy * inverse;
+        batch.normal_z[b] = dz * inverse;
+        batch.overlap[b] = reach[b] - dist;
+        batch.spring_x[b] = sx[b];
+        batch.spring_y[b] = sy[b];
+        batch.spring_z[b] = sz[b];
+        batch.last_overlap[b] = overlap[b];
+        batch.sliding[b] = sliding[b];
+    }
+}
+
+/// In SIMD lanes, after the law: the window's history back into the list's arrays, the law's
+/// for a pair that touches, the default one (zero) for one that does not (a contact that
+/// ended, or none).
+PDAMP_VECTOR_CLONES void pair_window_out(std::size_t n, const detail::ContactScratch& __restrict s,
+                                         Real* __restrict sx, Real* __restrict sy,
+                                         Real* __restrict sz, Real* __restrict overlap,
+                                         Real* __restrict sliding) {
+    const ContactBatch& batch = s.batch;
+    for (std::size_t b = 0; b < n; ++b) {
+        const bool touches = s.touching[b] != 0.0;
+        sx[b] = touches ? batch.spring_x[b] : 0.0;
+        sy[b] = touches ? batch.spring_y[b] : 0.0;
+        sz[b] = touches ? batch.spring_z[b] : 0.0;
+        overlap[b] = touches ? batch.overlap[b] : 0.0;
+        sliding[b] = touches ? batch.sliding[b] : 0.0;
     }
 }
 
@@ -303,10 +337,26 @@ void DemWorld::update_neighbours() {
     }
     // One displacement check a step, the contact list's; the neighbour list is checked (with
     // the reserve the contact list needs) only when the contact list is rebuilt.
+    ++m_contact_list_age;
     if (!m_neighbours.stale() && !m_contact_list.stale(m_particles)) {
         return;
     }
-    const Real near_skin = 0.0625 * m_neighbours.skin();
+    // The contact list's skin follows how long its lists last (a function of the trajectory
+    // alone, so runs stay bit-identical; the contacts found do not depend on it): thin,
+    // PairContacts::skin_fraction, while they last (a bed at rest, the default run), up to four
+    // times thicker where particles fly and a thin list would be rebuilt every step or two (a
+    // hard-shaken bed: 1.18x the one-level list's time at s/200, 1.08x adaptive).
+    if (m_contact_list.builds() > 0) {
+        if (m_contact_list_age < 4) {
+            m_contact_skin_fraction =
+                std::min(4.0 * PairContacts::skin_fraction, 2.0 * m_contact_skin_fraction);
+        } else if (m_contact_list_age > 64) {
+            m_contact_skin_fraction =
+                std::max(PairContacts::skin_fraction, 0.5 * m_contact_skin_fraction);
+        }
+    }
+    m_contact_list_age = 0;
+    const Real near_skin = m_contact_skin_fraction * m_neighbours.skin();
     if (m_neighbours.update(m_particles, near_skin)) {
         build_wall_candidates();
     }
@@ -378,24 +428,50 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
     ContactEnergy energy;
     Real separation = 0.0;
     Index contacts = 0;
-    // The contact list's entries that touch now are gathered into batches of one parameter set
-    // (appended without a branch: the lane count advances only for a contact), the law run
-    // over each batch in SIMD lanes (contact_forces), the results scattered in contact order
-    // (the sums over contacts keep their order: bit-identical to one contact at a time).
+    // The contact list in windows of consecutive entries of one parameter set, one lane an
+    // entry: nearly every entry of a bed touches, so the lanes are the list's own order and
+    // the history streams in and out of its arrays with no index. The law runs over a window
+    // in SIMD lanes (contact_forces), and the results of the pairs that touch are scattered in
+    // contact order (the sums over contacts keep their order: bit-identical to one contact at
+    // a time).
     detail::ContactScratch& s = m_scratch;
     ContactBatch& batch = s.batch;
-    std::int32_t batch_kind = -1;
-    auto flush = [&](std::size_t lanes) {
-        batch.size = lanes;
-        pair_normals(s);
+    for (std::size_t c0 = 0; c0 < count;) {
+        const std::int32_t window_kind = kind[c0];
+        std::size_t n = 1;
+        while (n < detail::ContactScratch::capacity && c0 + n < count &&
+               kind[c0 + n] == window_kind) {
+            ++n;
+        }
+        const std::int32_t* fi = first + c0;
+        const std::int32_t* fj = second + c0;
+        // The centre offsets; then the normals, overlaps and history in SIMD lanes.
+        for (std::size_t b = 0; b < n; ++b) {
+            const Real* xi = x[fi[b]].data();
+            const Real* xj = x[fj[b]].data();
+            batch.normal_x[b] = xi[0] - xj[0];
+            batch.normal_y[b] = xi[1] - xj[1];
+            batch.normal_z[b] = xi[2] - xj[2];
+        }
+        pair_window_in(n, s, list_reach + c0, h_sx + c0, h_sy + c0, h_sz + c0, h_overlap + c0,
+                       h_sliding + c0);
         // Contact-point velocities, relative: v = (v_i + w_i x arm_i) - (v_j + w_j x arm_j) with
-        // arm_i = -r_i n, arm_j = r_j n, and u likewise from the predicted velocities.
-        for (std::size_t b = 0; b < lanes; ++b) {
-            const std::int32_t i = s.first[b];
-            const std::int32_t j = s.second[b];
+        // arm_i = -r_i n, arm_j = r_j n, and u likewise from the predicted velocities. A
+        // contact that ended loses what its springs held at its last step.
+        for (std::size_t b = 0; b < n; ++b) {
+            const std::int32_t i = fi[b];
+            const std::int32_t j = fj[b];
+            if (s.touching[b] == 0.0 && h_overlap[c0 + b] > 0.0) {
+                const std::size_t c = c0 + b;
+                separation +=
+                    pdamp::elastic_energy(m_pair_params[static_cast<std::size_t>(window_kind)],
+                                          h_overlap[c], Vec3(h_sx[c], h_sy[c], h_sz[c]));
+            }
             const Real nx = batch.normal_x[b];
             const Real ny = batch.normal_y[b];
             const Real nz = batch.normal_z[b];
+            s.radius[b] = r[i];
+            s.radius_b[b] = r[j];
             const Real ri = -s.radius[b];
             const Real rj = s.radius_b[b];
             const Real aix = ri * nx, aiy = ri * ny, aiz = ri * nz;
@@ -422,10 +498,12 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
             batch.correction_y[b] = ((ui[1] + di.y) - (uj[1] + dj.y)) - vy;
             batch.correction_z[b] = ((ui[2] + di.z) - (uj[2] + dj.z)) - vz;
         }
-        contact_forces(m_pair_params[static_cast<std::size_t>(batch_kind)], batch, dt);
+        batch.size = n;
+        contact_forces(m_pair_params[static_cast<std::size_t>(window_kind)], batch, dt);
+        batch.size = 0;
         // In SIMD lanes: the torques arm_i x f_T and arm_j x f_T (i gains the first, j loses
         // the second).
-        for (std::size_t b = 0; b < lanes; ++b) {
+        for (std::size_t b = 0; b < n; ++b) {
             const Real nx = batch.normal_x[b];
             const Real ny = batch.normal_y[b];
             const Real nz = batch.normal_z[b];
@@ -443,14 +521,18 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
             s.torque_b[1][b] = tj.y;
             s.torque_b[2][b] = tj.z;
         }
+        // The sums in local scalars (in registers: nothing the loop stores can alias them).
         Real normal_damping = energy.normal_damping;
         Real tangential_damping = energy.tangential_damping;
         Real friction = energy.friction;
         Real stiffening = energy.tangential_stiffening;
-        for (std::size_t b = 0; b < lanes; ++b) {
-            const std::size_t k = s.slot[b];
-            const std::int32_t i = s.first[b];
-            const std::int32_t j = s.second[b];
+        Index touching = 0;
+        for (std::size_t b = 0; b < n; ++b) {
+            if (s.touching[b] == 0.0) {
+                continue;
+            }
+            const std::int32_t i = fi[b];
+            const std::int32_t j = fj[b];
             const Real fx = batch.force_x[b];
             const Real fy = batch.force_y[b];
             const Real fz = batch.force_z[b];
@@ -458,72 +540,16 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
             subtract_from(f[j].data(), fx, fy, fz);
             add_to(t[i].data(), s.torque_a[0][b], s.torque_a[1][b], s.torque_a[2][b]);
             subtract_from(t[j].data(), s.torque_b[0][b], s.torque_b[1][b], s.torque_b[2][b]);
-            h_sx[k] = batch.spring_x[b];
-            h_sy[k] = batch.spring_y[b];
-            h_sz[k] = batch.spring_z[b];
-            h_overlap[k] = batch.overlap[b];
-            h_sliding[k] = batch.sliding[b];
             normal_damping += batch.normal_damping[b];
             tangential_damping += batch.tangential_damping[b];
             friction += batch.friction[b];
             stiffening += batch.stiffening[b];
+            ++touching;
         }
         energy = {normal_damping, tangential_damping, friction, stiffening};
-        contacts += static_cast<Index>(lanes);
-        batch.size = 0;
-    };
-    std::size_t lanes = 0;
-    for (std::size_t c = 0; c < count; ++c) {
-        if (kind[c] != batch_kind) {
-            if (lanes > 0) {
-                flush(lanes);
-                lanes = 0;
-            }
-            batch_kind = kind[c];
-        }
-        const std::int32_t i = first[c];
-        const std::int32_t j = second[c];
-        const Real* xi = x[i].data();
-        const Real* xj = x[j].data();
-        const Real dx = xi[0] - xj[0];
-        const Real dy = xi[1] - xj[1];
-        const Real dz = xi[2] - xj[2];
-        const Real distance2 = (dx * dx + dy * dy) + dz * dz;
-        const Real reach = list_reach[c];
-        const bool touches = distance2 < reach * reach;
-        // The centre offset and its squared length; flush() takes the normals, overlaps and
-        // velocities from them. A new contact's history is the default one (zero spring, which
-        // the batch's rotation keeps zero).
-        const std::size_t b = lanes;
-        s.slot[b] = c;
-        s.first[b] = i;
-        s.second[b] = j;
-        s.reach[b] = reach;
-        s.radius[b] = r[i];
-        s.radius_b[b] = r[j];
-        batch.overlap[b] = distance2;
-        batch.normal_x[b] = dx;
-        batch.normal_y[b] = dy;
-        batch.normal_z[b] = dz;
-        batch.spring_x[b] = h_sx[c];
-        batch.spring_y[b] = h_sy[c];
-        batch.spring_z[b] = h_sz[c];
-        batch.last_overlap[b] = h_overlap[c];
-        batch.sliding[b] = h_sliding[c];
-        lanes = b + (touches ? 1 : 0);
-        if (!touches && h_overlap[c] > 0.0) {
-            // A contact that ended loses what its springs held at its last step.
-            separation += pdamp::elastic_energy(m_pair_params[static_cast<std::size_t>(kind[c])],
-                                                h_overlap[c], Vec3(h_sx[c], h_sy[c], h_sz[c]));
-            hist.reset(c);
-        }
-        if (lanes == detail::ContactScratch::capacity) {
-            flush(lanes);
-            lanes = 0;
-        }
-    }
-    if (lanes > 0) {
-        flush(lanes);
+        contacts += touching;
+        pair_window_out(n, s, h_sx + c0, h_sy + c0, h_sz + c0, h_overlap + c0, h_sliding + c0);
+        c0 += n;
     }
     m_flows.normal_damping += energy.normal_damping;
     m_flows.tangential_damping += energy.tangential_damping;

@@ -4,7 +4,7 @@
 //
 //     PairContacts contacts;
 //     if (neighbours.stale() || contacts.stale(particles)) {
-//         const Real skin = 0.25 * neighbours.skin();
+//         const Real skin = PairContacts::skin_fraction * neighbours.skin();
 //         neighbours.update(particles, skin);
 //         separation += contacts.build(particles, neighbours.pairs(), skin, species,
 //                                      species_count, parameters);
@@ -45,6 +45,14 @@ namespace pdamp {
 
 class PairContacts {
   public:
+    /// The thinnest skin s_c, as a fraction of the neighbour list's skin s (DemWorld thickens it
+    /// while its lists last only a few steps). Measured (issue 4): a settled bed of 150 spheres
+    /// (s = 0.4 mm) lists 233 entries for its 204 contacts at s/16, 212 at s/200 (rebuilt every
+    /// 200 steps or so), and steps 5 % faster at s/200; the default run (a sparse layer in
+    /// motion) is 13 % faster at s/200 than at s/16 and 6 % slower at s/1000, where the
+    /// rebuilds start to cost more than the entries saved.
+    static constexpr Real skin_fraction = 0.005;
+
     /// Whether build() is due: never built, invalidated, the particle count changed, or some
     /// particle moved more than skin/2 since the last build.
     [[nodiscard]] bool stale(const Particles& particles) const;

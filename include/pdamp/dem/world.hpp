@@ -86,7 +86,7 @@ struct ContactScratch {
     std::size_t slot[capacity];     ///< the contact list's entry or the wall candidate
     std::int32_t first[capacity];   ///< particle i (a wall contact's particle)
     std::int32_t second[capacity];  ///< particle j
-    Real reach[capacity];           ///< r_i + r_j
+    Real touching[capacity];        ///< a pair's lane: 1 if it touches now, else 0
     Real radius[capacity];          ///< r_i (a wall contact's particle radius)
     Real radius_b[capacity];        ///< r_j
     // A wall contact's particle velocities, the wall point (body frame, then world) and the
@@ -219,6 +219,8 @@ class DemWorld {
 
     NeighbourList m_neighbours;
     PairContacts m_contact_list;
+    Real m_contact_skin_fraction = PairContacts::skin_fraction;  // of the neighbour list's skin
+    Index m_contact_list_age = 0;  // force evaluations since the contact list's build
     detail::ContactScratch m_scratch{};
     // Wall candidates: the (particle, feature) pairs, in that order, whose gap was under the
     // skin when the neighbour list was last built, with the container where it was then

@@ -66,7 +66,7 @@ struct TwoLevel {
         if (!neighbours.stale() && !contacts.stale(p)) {
             return 0.0;
         }
-        const Real skin = 0.0625 * neighbours.skin();
+        const Real skin = PairContacts::skin_fraction * neighbours.skin();
         neighbours.update(p, skin);
         return contacts.build(p, neighbours.pairs(), skin, species, 1,
                               std::span<const ContactParameters>(&parameters, 1));

@@ -8,8 +8,9 @@
 //
 // Counters: particle_steps/s (the target figure), contacts/particle (particle-particle
 // contacts counted at both ends, plus wall contacts, per particle), wall_contacts/particle,
-// pairs/particle (listed neighbour pairs), kinetic_ratio (the bed is at rest), rebuilds
-// (neighbour-list builds during the timed steps).
+// pairs/particle (listed neighbour pairs), near/particle (entries of the contact list drawn
+// from them, dem/pair_contacts.hpp), kinetic_ratio (the bed is at rest), rebuilds
+// (neighbour-list builds during the timed steps), near_rebuilds (contact-list builds).
 
 #include <cmath>
 #include <map>
@@ -73,6 +74,7 @@ void BM_SettledBed(benchmark::State& state) {
     const Index count = state.range(0);
     DemWorld& world = bed(count);
     const Index builds_before = world.neighbours().builds();
+    const Index near_builds_before = world.contact_list().builds();
     Index steps = 0;
     for (auto _ : state) {
         world.step(1e-6);
@@ -86,8 +88,11 @@ void BM_SettledBed(benchmark::State& state) {
                                           n;
     state.counters["wall_contacts/particle"] = static_cast<Real>(world.wall_contacts_now()) / n;
     state.counters["pairs/particle"] = static_cast<Real>(world.neighbours().pairs().size()) / n;
+    state.counters["near/particle"] = static_cast<Real>(world.contact_list().size()) / n;
     state.counters["kinetic_ratio"] = kinetic_ratio(world);
     state.counters["rebuilds"] = static_cast<Real>(world.neighbours().builds() - builds_before);
+    state.counters["near_rebuilds"] =
+        static_cast<Real>(world.contact_list().builds() - near_builds_before);
 }
 
 BENCHMARK(BM_SettledBed)->Arg(150)->Arg(2000)->Arg(20000)->Unit(benchmark::kMicrosecond);

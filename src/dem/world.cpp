@@ -527,18 +527,51 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
         Real friction = energy.friction;
         Real stiffening = energy.tangential_stiffening;
         Index touching = 0;
+        // Particle i's force and torque held in registers over its run of contacts (the list is
+        // (i, j)-sorted and j > i, so no other contact of the run touches them): the same
+        // additions in the same order, without a load and a store each.
+        std::int32_t held = -1;
+        Real hfx = 0.0, hfy = 0.0, hfz = 0.0, htx = 0.0, hty = 0.0, htz = 0.0;
+        const auto release = [&]() {
+            if (held >= 0) {
+                Real* fh = f[held].data();
+                Real* th = t[held].data();
+                fh[0] = hfx;
+                fh[1] = hfy;
+                fh[2] = hfz;
+                th[0] = htx;
+                th[1] = hty;
+                th[2] = htz;
+            }
+        };
         for (std::size_t b = 0; b < n; ++b) {
             if (s.touching[b] == 0.0) {
                 continue;
             }
             const std::int32_t i = fi[b];
             const std::int32_t j = fj[b];
+            if (i != held) {
+                release();
+                held = i;
+                const Real* fh = f[i].data();
+                const Real* th = t[i].data();
+                hfx = fh[0];
+                hfy = fh[1];
+                hfz = fh[2];
+                htx = th[0];
+                hty = th[1];
+                htz = th[2];
+            }
             const Real fx = batch.force_x[b];
             const Real fy = batch.force_y[b];
             const Real fz = batch.force_z[b];
-            add_to(f[i].data(), fx, fy, fz);
+            hfx += fx;
+            hfy += fy;
+            hfz += fz;
             subtract_from(f[j].data(), fx, fy, fz);
-            add_to(t[i].data(), s.torque_a[0][b], s.torque_a[1][b], s.torque_a[2][b]);
+            htx += s.torque_a[0][b];
+            hty += s.torque_a[1][b];
+            htz += s.torque_a[2][b];
             subtract_from(t[j].data(), s.torque_b[0][b], s.torque_b[1][b], s.torque_b[2][b]);
             normal_damping += batch.normal_damping[b];
             tangential_damping += batch.tangential_damping[b];
@@ -546,6 +579,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
             stiffening += batch.stiffening[b];
             ++touching;
         }
+        release();
         energy = {normal_damping, tangential_damping, friction, stiffening};
         contacts += touching;
         pair_window_out(n, s, h_sx + c0, h_sy + c0, h_sz + c0, h_overlap + c0, h_sliding + c0);

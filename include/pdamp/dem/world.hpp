@@ -83,12 +83,11 @@ namespace detail {
 struct ContactScratch {
     static constexpr std::size_t capacity = ContactBatch::capacity;
     ContactBatch batch;
-    std::size_t slot[capacity];     ///< the contact list's entry or the wall candidate
-    std::int32_t first[capacity];   ///< particle i (a wall contact's particle)
-    std::int32_t second[capacity];  ///< particle j
-    Real touching[capacity];        ///< a pair's lane: 1 if it touches now, else 0
-    Real radius[capacity];          ///< r_i (a wall contact's particle radius)
-    Real radius_b[capacity];        ///< r_j
+    std::size_t slot[capacity];    ///< a wall contact's candidate
+    std::int32_t first[capacity];  ///< a wall contact's particle
+    Real touching[capacity];       ///< a pair's lane: 1 if it touches now, else 0
+    Real radius[capacity];         ///< r_i (a wall contact's particle radius)
+    Real radius_b[capacity];       ///< r_j
     // A wall contact's particle velocities, the wall point (body frame, then world) and the
     // wall's velocity there at the end of the step.
     Real v[3][capacity], w[3][capacity], pv[3][capacity], pw[3][capacity];

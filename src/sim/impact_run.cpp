@@ -313,8 +313,10 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
                 throw InputError(config.location_of(std::string("time.") + key),
                                  std::string("time.") + key,
                                  "a FEM step of one DEM step is unstable at the impact patch; "
-                                 "expected at least two DEM steps, " +
-                                     std::to_string(1.5 * dt * 1e6) + " us");
+                                 "expected at least two DEM steps: from " +
+                                     std::to_string(1.5 * dt * 1e6) +
+                                     " us on (it is rounded to whole DEM steps of " +
+                                     std::to_string(dt * 1e6) + " us)");
             }
             return n;
         };

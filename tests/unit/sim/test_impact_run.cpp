@@ -5,12 +5,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "pdamp/analysis/response_metrics.hpp"
 #include "pdamp/config/load.hpp"
 #include "pdamp/core/constants.hpp"
+#include "pdamp/core/error.hpp"
 #include "pdamp/io/timeseries_csv.hpp"
 #include "pdamp/sim/impact_run.hpp"
 #include "pdamp/sim/settled_bed.hpp"
@@ -225,6 +227,22 @@ TEST(ImpactRun, FullAndModalPlatesRunOneCase) {
     EXPECT_GT(m.peak_displacement_m, f.peak_displacement_m);
     EXPECT_LT(m.peak_displacement_m, 1.25 * f.peak_displacement_m);
     EXPECT_LT(full.energy.balance_relative_error, 0.05);
+}
+
+TEST(ImpactRun, FullPlateRefusesAFemStepOfOneDemStep) {
+    // Rounded to whole DEM steps, 1.2 dt is one: an explicit coupling, unstable under the ball.
+    const CaseConfig config =
+        coarse_case("fig8b", {"time.duration=0.001", "time.dt=5e-7", "time.full_dt=6e-7"});
+    RunOptions full_model;
+    full_model.model = PlateModelKind::full;
+    try {
+        (void)run_impact(config, full_model);
+        FAIL() << "a FEM step of one DEM step was accepted";
+    } catch (const InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("time.full_dt"), std::string::npos)
+            << error.what();
+        EXPECT_NE(std::string(error.what()).find("0.750000 us"), std::string::npos) << error.what();
+    }
 }
 
 TEST(ImpactRun, StopRequestKeepsWhatWasRecorded) {

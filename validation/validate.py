@@ -79,10 +79,11 @@ SHORT = {
 LONG = {
     "overrides": [],
     "duration": {"fig8a_empty": 0.2, "fig8b": 0.5, "fig4_box": 0.2},
-    # The seeds' realisations cover the comparison window; the damping fit ends at 5 % of the
-    # first peak, 0.13-0.18 s into fig8b's decay, so it is the fit of 0.5 s (of 24 reduced
-    # seeds, one reaches 5 % only after 0.2 s: zeta 0.0293 against 0.0297 over 0.5 s).
-    "ensemble_duration": {"fig8b": 0.2, "fig4_box": 0.2},
+    # The seeds' realisations cover the first 0.1 s, in which the envelope falls to a quarter
+    # of its first peak and the bed does most of its damping: a full run at the ensembles'
+    # FEM step of 5 us costs some 10 minutes a 0.1 s (the damping fit then ends at 0.1 s, not
+    # at 5 % of the first peak, 0.13-0.18 s into fig8b's decay).
+    "ensemble_duration": {"fig8b": 0.1, "fig4_box": 0.1},
     # The full reference of the ensembles with particles steps at 5 us, not at its default
     # 25 us: a particle's contact with the container lasts 15-25 us, about one default FEM
     # step, within which the sub-cycled FEM plate responds to the contact only through its

@@ -87,8 +87,9 @@ LONG = {
     # The full reference of the ensembles with particles steps at 5 us, not at its default
     # 25 us: a particle's contact with the container lasts 15-25 us, about one default FEM
     # step, within which the sub-cycled FEM plate responds to the contact only through its
-    # step's predicted mean load; the ensembles' means move by far more than the thresholds
-    # between FEM steps of 25 and 15 us (study_fem_step_particles reports it).
+    # step's predicted mean load. The ensembles' mean envelopes at 25 us are 6.0 % (fig8b)
+    # and 5.6 % (fig4_box) off those at 5 us, at 15 us 3.8 % (fig8b), more than the 5 %
+    # threshold leaves (study_fem_step_particles reports it).
     "ensemble_fem_dt": 5e-6,
     "window": 0.2,
     "mode_counts": [5, 10, 20, 40, 100],

@@ -6,23 +6,14 @@
 
 #include "pdamp/dem/neighbour_list.hpp"
 #include "pdamp/dem/random.hpp"
+#include "random_cloud.hpp"
 
 namespace pdamp {
 namespace {
 
 using PairSet = std::set<std::pair<int, int>>;
 
-/// Random spheres of radius r to 1.5 r in a cube, at a density where many are close.
-Particles random_cloud(std::uint64_t seed, int n, Real r, Real side) {
-    Random random(seed);
-    Particles p;
-    for (int k = 0; k < n; ++k) {
-        const Vec3 x(random.uniform(0.0, side), random.uniform(0.0, side),
-                     random.uniform(0.0, side));
-        p.add(x, r * random.uniform(1.0, 1.5), 7800.0, 0);
-    }
-    return p;
-}
+using test_support::random_cloud;
 
 /// Pairs whose spheres overlap now, from a candidate list.
 PairSet touching(const Particles& p, std::span<const NeighbourPair> candidates) {

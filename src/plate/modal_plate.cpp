@@ -8,7 +8,34 @@
 
 namespace pdamp {
 
+namespace detail {
+
+/// What a sub-step reads of the plate step: the end motion's affine map, the step's start and
+/// where the loads are taken (the patch point and the container origin now).
+struct SubstepInterpolant {
+    const Real* gain;
+    const Real* free_end;
+    const Real* start;  ///< the motion at the step's start, laid out as the end's
+    const ModalPlateGeometry* geometry;
+    const Vec3* patch_displacement;  ///< the container patch's translation now
+    const Vec3* container_origin;    ///< where the container's origin is now
+    int done;                        ///< sub-steps done in the plate step, this one included
+    int substeps;
+    Real plate_dt, inverse_plate_dt;
+    Real fraction;  ///< where in the step the interpolant is read, a fraction of H
+};
+
+/// The per-mode data of the exact step (modal_plate.hpp): 1 / w^2, w^2, exp(A H).
+struct ModalPropagator {
+    const Real *inv_omega2, *omega2, *e11, *e12, *e21, *e22;
+};
+
+}  // namespace detail
+
 namespace {
+
+using detail::ModalPropagator;
+using detail::SubstepInterpolant;
 
 /// The cubic Hermite interpolant on [0, h] through the values a0, a1 with the slopes b0, b1,
 /// at s = t / h: its value and its slope there.
@@ -67,20 +94,6 @@ class HermiteWeights {
         }
     }
 }
-
-/// What a sub-step reads of the plate step: the end motion's affine map, the step's start and
-/// where the loads are taken (the patch point and the container origin now).
-struct SubstepInterpolant {
-    const Real* gain;
-    const Real* free_end;
-    const Real* start;  ///< the motion at the step's start, laid out as the end's
-    const ModalPlateGeometry* geometry;
-    const Vec3* patch_displacement;  ///< the container patch's translation now
-    const Vec3* container_origin;    ///< where the container's origin is now
-    int done;                        ///< sub-steps done in the plate step, this one included
-    int substeps;
-    Real plate_dt, inverse_plate_dt, fraction;  ///< H, 1 / H, and done / substeps
-};
 
 /// The sub-step's coupling load added to the step's sum, the mean load predicted from them,
 /// and the step's end motion under it (24 rows, into `end`).
@@ -165,11 +178,6 @@ PDAMP_PLATE_CLONES void generalised_forces_into(Index n, const Real* __restrict 
         }
     }
 }
-
-/// The per-mode data of the exact step (modal_plate.hpp): 1 / w^2, w^2, exp(A H).
-struct ModalPropagator {
-    const Real *inv_omega2, *omega2, *e11, *e12, *e21, *e22;
-};
 
 /// The exact step of every mode under its generalised force f = C^T load held over the step
 /// (C the 9 x n coupling block, row-major; the sum in generalised_forces_into's order, so the
@@ -449,36 +457,40 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
 }
 
 void ModalPlate::propagate(const CouplingVector& load) {
-    const ModalPropagator propagator{m_inv_omega2.data(), m_omega2.data(), m_e11.data(),
-                                     m_e12.data(),        m_e21.data(),    m_e22.data()};
-    propagate_modes(mode_count(), propagator, m_coupling.data(), load.data(), m_q.data(),
+    propagate_modes(mode_count(), propagator(), m_coupling.data(), load.data(), m_q.data(),
                     m_qdot.data(), m_dissipated_per_mode.data(), m_work_per_mode.data());
 }
 
 void ModalPlate::start_plate_step() {
     // The start's interface motion is the last update_kinematics()'s.
-    const ModalPropagator propagator{m_inv_omega2.data(), m_omega2.data(), m_e11.data(),
-                                     m_e12.data(),        m_e21.data(),    m_e22.data()};
-    free_end_motion(mode_count(), propagator, m_q.data(), m_qdot.data(), m_x.data(),
+    free_end_motion(mode_count(), propagator(), m_q.data(), m_qdot.data(), m_x.data(),
                     m_x_next.data(), m_readout.data(), m_free_end.data(),
                     m_free_end.data() + velocity_row);
     m_ramp_steps_left = 0;
 }
 
-void ModalPlate::interpolate_interface(const PlateLoads& loads) {
+detail::ModalPropagator ModalPlate::propagator() const {
+    return {m_inv_omega2.data(), m_omega2.data(), m_e11.data(),
+            m_e12.data(),        m_e21.data(),    m_e22.data()};
+}
+
+detail::SubstepInterpolant ModalPlate::interpolant_at(int substep) const {
     // Pointers and scalars only: the sub-step builds what it needs from them in its clone.
-    const SubstepInterpolant step{m_end_gain.data(),
-                                  m_free_end.data(),
-                                  m_start.data(),
-                                  &m_geometry,
-                                  &m_patch_displacement,
-                                  &m_kinematics.container.position,
-                                  m_substep,
-                                  m_substeps,
-                                  m_plate_dt,
-                                  m_inverse_plate_dt,
-                                  static_cast<Real>(m_substep) * m_inverse_substeps};
-    interpolate_substep(step, loads, m_load_sum.data(), m_mean_load.data(),
+    return {m_end_gain.data(),
+            m_free_end.data(),
+            m_start.data(),
+            &m_geometry,
+            &m_patch_displacement,
+            &m_kinematics.container.position,
+            m_substep,
+            m_substeps,
+            m_plate_dt,
+            m_inverse_plate_dt,
+            static_cast<Real>(substep) * m_inverse_substeps};
+}
+
+void ModalPlate::interpolate_interface(const PlateLoads& loads) {
+    interpolate_substep(interpolant_at(m_substep), loads, m_load_sum.data(), m_mean_load.data(),
                         m_patch_displacement.data(), m_patch_rotation.data(), m_kinematics);
     m_ramp_steps_left = 0;
     m_ramped = false;
@@ -487,62 +499,38 @@ void ModalPlate::interpolate_interface(const PlateLoads& loads) {
 void ModalPlate::ramp_interface(const PlateLoads& loads) {
     RigidMotion& container = m_kinematics.container;
     if (m_ramp_steps_left > 0) {
-        // Component by component into the sum: a 9-vector returned through memory and read
-        // back at another width stalls on store forwarding.
-        const Vec3 arm =
-            container.position - (m_geometry.container_patch_point + m_patch_displacement);
-        const Vec3 moment = loads.container.moment + arm.cross(loads.container.force);
-        for (int r = 0; r < 3; ++r) {
-            m_load_sum[r] += loads.container.force[r];
-            m_load_sum[3 + r] += moment[r];
-            m_load_sum[6 + r] += loads.impact_force[r];
-        }
-        container.position += m_ramp.position;
-        container.rotation += m_ramp.rotation;
-        m_kinematics.impact.displacement += m_ramp.impact;
-        m_patch_displacement += m_ramp.translation;
-        m_patch_rotation += m_ramp.theta;
+        m_load_sum += coupling_load(loads);
         --m_ramp_steps_left;
-        return;
+    } else {
+        // A node: the interpolant at the ramp's far end, under the mean load predicted now.
+        const int node_substep = std::min(m_substep - 1 + m_pose_interval, m_substeps);
+        const int steps = node_substep - (m_substep - 1);
+        alignas(32) Real node[12];
+        interpolate_node(interpolant_at(node_substep), loads, m_load_sum.data(), m_mean_load.data(),
+                         node);
+        const Eigen::Map<const Vec3> translation(node), theta(node + 3), impact(node + 6);
+        const Mat3 rotation = rotation_from_vector(theta);
+        const Vec3 position =
+            m_geometry.container_patch_point + translation +
+            rotation * (m_geometry.container_origin - m_geometry.container_patch_point);
+        const Real per_step = 1.0 / static_cast<Real>(steps);
+        m_ramp.position = (position - container.position) * per_step;
+        m_ramp.rotation = (rotation - container.rotation) * per_step;
+        m_ramp.impact = (impact - m_kinematics.impact.displacement) * per_step;
+        m_ramp.translation = (translation - m_patch_displacement) * per_step;
+        m_ramp.theta = (theta - m_patch_rotation) * per_step;
+        const Real per_second = 1.0 / m_dt;
+        container.velocity = m_ramp.position * per_second;
+        container.angular_velocity = m_ramp.theta * per_second;
+        m_kinematics.impact.velocity = m_ramp.impact * per_second;
+        m_ramp_steps_left = steps - 1;
+        m_ramped = true;
     }
-    // A node: the interpolant at the ramp's far end, under the mean load predicted now.
-    const int node_substep = std::min(m_substep - 1 + m_pose_interval, m_substeps);
-    const int steps = node_substep - (m_substep - 1);
-    const SubstepInterpolant step{m_end_gain.data(),
-                                  m_free_end.data(),
-                                  m_start.data(),
-                                  &m_geometry,
-                                  &m_patch_displacement,
-                                  &container.position,
-                                  m_substep,
-                                  m_substeps,
-                                  m_plate_dt,
-                                  m_inverse_plate_dt,
-                                  static_cast<Real>(node_substep) * m_inverse_substeps};
-    alignas(32) Real node[12];
-    interpolate_node(step, loads, m_load_sum.data(), m_mean_load.data(), node);
-    const Eigen::Map<const Vec3> translation(node), theta(node + 3), impact(node + 6);
-    const Mat3 rotation = rotation_from_vector(theta);
-    const Vec3 position =
-        m_geometry.container_patch_point + translation +
-        rotation * (m_geometry.container_origin - m_geometry.container_patch_point);
-    const Real per_step = 1.0 / static_cast<Real>(steps);
-    m_ramp.position = (position - container.position) * per_step;
-    m_ramp.rotation = (rotation - container.rotation) * per_step;
-    m_ramp.impact = (impact - m_kinematics.impact.displacement) * per_step;
-    m_ramp.translation = (translation - m_patch_displacement) * per_step;
-    m_ramp.theta = (theta - m_patch_rotation) * per_step;
-    const Real per_second = 1.0 / m_dt;
-    container.velocity = m_ramp.position * per_second;
-    container.angular_velocity = m_ramp.theta * per_second;
-    m_kinematics.impact.velocity = m_ramp.impact * per_second;
     container.position += m_ramp.position;
     container.rotation += m_ramp.rotation;
     m_kinematics.impact.displacement += m_ramp.impact;
     m_patch_displacement += m_ramp.translation;
     m_patch_rotation += m_ramp.theta;
-    m_ramp_steps_left = steps - 1;
-    m_ramped = true;
 }
 
 PlateSensors ModalPlate::interpolated_sensors() const {

@@ -53,6 +53,11 @@
 
 namespace pdamp {
 
+namespace detail {
+struct ModalPropagator;     // modal_plate.cpp: exp(A H) per mode, for the cloned loops
+struct SubstepInterpolant;  // modal_plate.cpp: what a sub-step reads of its plate step
+}  // namespace detail
+
 struct RayleighDamping {
     Real alpha = 0.0;  ///< 1/s, the mass-proportional part
     Real beta = 0.0;   ///< s, the stiffness-proportional part
@@ -122,6 +127,9 @@ class ModalPlate final : public PlateModel {
     }
     /// (T Phi)^T load, the generalised forces of a coupling load (as the step computes them).
     [[nodiscard]] VecX generalised_forces_of(const CouplingVector& load) const;
+    [[nodiscard]] detail::ModalPropagator propagator() const;
+    /// The current plate step's interpolant, evaluated at the end of DEM step `substep`.
+    [[nodiscard]] detail::SubstepInterpolant interpolant_at(int substep) const;
     /// exp(A H) and the end-motion gains for the plate step H.
     void prepare_propagator(Real plate_dt);
     /// The exact step over H with f = (T Phi)^T load held.

@@ -296,7 +296,9 @@ RunResult run_impact(const CaseConfig& config, const RunOptions& options) {
         // plate steps) (modal_plate.hpp, "Pose ramps").
         auto modal = std::make_unique<ModalPlate>(basis, damping, geometry, result.plate_substeps,
                                                   result.plate_substeps);
-        impact_horizon_s = 2.0 * plate_dt;
+        if (modal->pose_interval() > 1) {
+            impact_horizon_s = 2.0 * plate_dt;
+        }
         modal->set_static_state({preload, Vec3::Zero()});
         plate = std::move(modal);
     } else if (kind == PlateModelKind::full) {

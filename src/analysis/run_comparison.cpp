@@ -127,6 +127,11 @@ void compare_means(const std::vector<Real>& a, const std::vector<Real>& b, bool 
             std::abs(mb.mean);
 }
 
+/// A metric for the JSON: null where it could not be measured (NaN), not an invalid number.
+nlohmann::json json_metric(Real value) {
+    return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
 }  // namespace
 
 RunComparison compare_runs(const std::filesystem::path& run_a, const std::filesystem::path& run_b,
@@ -164,18 +169,15 @@ RunComparison compare_runs(const std::filesystem::path& run_a, const std::filesy
 
 nlohmann::json comparison_json(const RunComparison& c, const std::filesystem::path& run_a,
                                const std::filesystem::path& run_b) {
-    const auto finite = [](Real value) {
-        return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-    };
     return {{"run_a", run_a.string()},
             {"run_b", run_b.string()},
             {"window_s", {c.window_begin_s, c.window_end_s}},
-            {"nrmse", finite(c.nrmse)},
-            {"envelope_nrmse", finite(c.envelope_nrmse)},
-            {"peak_rel_diff", finite(c.peak_rel_diff)},
-            {"zeta_rel_diff", finite(c.zeta_rel_diff)},
-            {"frequency_rel_diff", finite(c.frequency_rel_diff)},
-            {"wall_time_ratio", finite(c.wall_time_ratio)}};
+            {"nrmse", json_metric(c.nrmse)},
+            {"envelope_nrmse", json_metric(c.envelope_nrmse)},
+            {"peak_rel_diff", json_metric(c.peak_rel_diff)},
+            {"zeta_rel_diff", json_metric(c.zeta_rel_diff)},
+            {"frequency_rel_diff", json_metric(c.frequency_rel_diff)},
+            {"wall_time_ratio", json_metric(c.wall_time_ratio)}};
 }
 
 std::vector<Peak> cycle_envelope(std::span<const Real> t, std::span<const Real> w) {
@@ -299,9 +301,6 @@ EnsembleComparison compare_ensembles(std::span<const std::filesystem::path> runs
 nlohmann::json ensemble_json(const EnsembleComparison& e,
                              std::span<const std::filesystem::path> runs_a,
                              std::span<const std::filesystem::path> runs_b) {
-    const auto finite = [](Real value) {
-        return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-    };
     const auto names = [](std::span<const std::filesystem::path> runs) {
         nlohmann::json list = nlohmann::json::array();
         for (const auto& run : runs) {
@@ -315,18 +314,18 @@ nlohmann::json ensemble_json(const EnsembleComparison& e,
             {"size_b", e.size_b},
             {"paired", e.paired},
             {"window_s", {e.window_begin_s, e.window_end_s}},
-            {"envelope_nrmse", finite(e.envelope_nrmse)},
-            {"envelope_noise", finite(e.envelope_noise)},
-            {"envelope_scatter_a", finite(e.envelope_scatter_a)},
-            {"envelope_scatter_b", finite(e.envelope_scatter_b)},
-            {"peak_rel_diff", finite(e.peak_rel_diff)},
-            {"peak_noise", finite(e.peak_noise)},
-            {"peak_scatter_a", finite(e.peak_scatter_a)},
-            {"peak_scatter_b", finite(e.peak_scatter_b)},
-            {"zeta_rel_diff", finite(e.zeta_rel_diff)},
-            {"zeta_noise", finite(e.zeta_noise)},
-            {"zeta_scatter_a", finite(e.zeta_scatter_a)},
-            {"zeta_scatter_b", finite(e.zeta_scatter_b)}};
+            {"envelope_nrmse", json_metric(e.envelope_nrmse)},
+            {"envelope_noise", json_metric(e.envelope_noise)},
+            {"envelope_scatter_a", json_metric(e.envelope_scatter_a)},
+            {"envelope_scatter_b", json_metric(e.envelope_scatter_b)},
+            {"peak_rel_diff", json_metric(e.peak_rel_diff)},
+            {"peak_noise", json_metric(e.peak_noise)},
+            {"peak_scatter_a", json_metric(e.peak_scatter_a)},
+            {"peak_scatter_b", json_metric(e.peak_scatter_b)},
+            {"zeta_rel_diff", json_metric(e.zeta_rel_diff)},
+            {"zeta_noise", json_metric(e.zeta_noise)},
+            {"zeta_scatter_a", json_metric(e.zeta_scatter_a)},
+            {"zeta_scatter_b", json_metric(e.zeta_scatter_b)}};
 }
 
 std::string ensemble_envelopes_csv(const EnsembleEnvelopes& env) {

@@ -186,6 +186,17 @@ PDAMP_VECTOR_CLONES bool kick(std::size_t n3, Real dt, const Real* __restrict x,
     return finite != 0;
 }
 
+/// r w and r u_w, the spins times the radius, for the contact passes: a contact point at arm
+/// -r n moves by w x (-r n) = n x (r w), and a pair's two ends by n x (r_i w_i + r_j w_j).
+PDAMP_VECTOR_CLONES void spin_arms(std::size_t n3, const Real* __restrict r,
+                                   const Real* __restrict w, const Real* __restrict pw,
+                                   Real* __restrict rw, Real* __restrict rpw) {
+    for (std::size_t e = 0; e < n3; ++e) {
+        rw[e] = r[e] * w[e];
+        rpw[e] = r[e] * pw[e];
+    }
+}
+
 /// What a contact's springs hold after its last step.
 inline Real elastic_energy_of(const ContactParameters& p, const ContactHistory& h) {
     return h.overlap > 0.0 ? elastic_energy(p, h.overlap, h.spring) : 0.0;
@@ -303,10 +314,12 @@ void DemWorld::sync_sizes() {
         m_inv_mass3.resize(3 * n);
         m_inv_inertia3.resize(3 * n);
         m_weight3.resize(3 * n);
+        m_radius3.resize(3 * n);
         for (std::size_t k = 0; k < n; ++k) {
             for (std::size_t c = 0; c < 3; ++c) {
                 m_inv_mass3[3 * k + c] = m_particles.inv_mass[k];
                 m_inv_inertia3[3 * k + c] = m_particles.inv_inertia[k];
+                m_radius3[3 * k + c] = m_particles.radius[k];
                 m_weight3[3 * k + c] =
                     m_particles.mass[k] * m_options.gravity[static_cast<Index>(c)];
             }
@@ -314,6 +327,8 @@ void DemWorld::sync_sizes() {
     }
     m_predicted_velocity.resize(n, Vec3::Zero());
     m_predicted_spin.resize(n, Vec3::Zero());
+    m_spin_arm.resize(n, Vec3::Zero());
+    m_predicted_spin_arm.resize(n, Vec3::Zero());
     if (m_options.skin <= 0.0 && !m_particles.empty() && n != m_sized_for) {
         const Real skin = 0.2 * m_particles.max_radius();
         if (skin != m_neighbours.skin()) {
@@ -370,7 +385,16 @@ void DemWorld::build_wall_candidates() {
     const int features = m_container.feature_count();
     const Real skin = m_neighbours.skin();
     m_wall_built_motion = motion;
-    // The old lists, (particle, feature)-ordered: a contact that touched keeps its history
+    const Index n = m_particles.size();
+    Real reach = 0.0;
+    m_body_centre.resize(static_cast<std::size_t>(n));
+    for (Index k = 0; k < n; ++k) {
+        const Vec3& x = m_particles.position[k];
+        reach = std::max(reach, (x - motion.position).norm());
+        m_body_centre[static_cast<std::size_t>(k)] = motion.to_body(x);
+    }
+    m_wall_built_reach = reach;
+    // The old lists, (feature, particle)-ordered: a contact that touched keeps its history
     // (and stays a candidate whatever its gap, so that its end is booked).
     m_wall_candidates.swap(m_wall_candidates_swap);
     m_wall_history.swap(m_wall_history_swap);
@@ -378,30 +402,30 @@ void DemWorld::build_wall_candidates() {
     m_wall_history.clear();
     const std::size_t old_count = m_wall_candidates_swap.size();
     std::size_t old = 0;
-    Real reach = 0.0;
-    const Index n = m_particles.size();
-    for (Index k = 0; k < n; ++k) {
-        const Vec3& x = m_particles.position[k];
-        reach = std::max(reach, (x - motion.position).norm());
-        const Vec3 xb = motion.to_body(x);
-        const Real r = m_particles.radius[k];
-        for (std::int32_t f = 0; f < features; ++f) {
+    m_wall_feature_begin.fill(0);
+    for (std::int32_t f = 0; f < features; ++f) {
+        m_wall_feature_begin[static_cast<std::size_t>(f)] = m_wall_candidates.size();
+        for (Index k = 0; k < n; ++k) {
             const WallCandidate here{static_cast<std::int32_t>(k), f};
-            while (old < old_count && (m_wall_candidates_swap[old].particle < here.particle ||
-                                       (m_wall_candidates_swap[old].particle == here.particle &&
-                                        m_wall_candidates_swap[old].feature < f))) {
+            while (old < old_count && (m_wall_candidates_swap[old].feature < f ||
+                                       (m_wall_candidates_swap[old].feature == f &&
+                                        m_wall_candidates_swap[old].particle < here.particle))) {
                 ++old;
             }
             const bool touched =
                 old < old_count && m_wall_candidates_swap[old].particle == here.particle &&
                 m_wall_candidates_swap[old].feature == f && m_wall_history_swap.active(old);
-            if (touched || wall_distance(m_container, planes, xb, f) < r + skin) {
+            const Vec3& xb = m_body_centre[static_cast<std::size_t>(k)];
+            if (touched ||
+                wall_distance(m_container, planes, xb, f) < m_particles.radius[k] + skin) {
                 m_wall_candidates.push_back(here);
                 m_wall_history.push_back(touched ? m_wall_history_swap.get(old) : ContactHistory{});
             }
         }
     }
-    m_wall_built_reach = reach;
+    for (std::size_t f = static_cast<std::size_t>(features); f < m_wall_feature_begin.size(); ++f) {
+        m_wall_feature_begin[f] = m_wall_candidates.size();
+    }
 }
 
 PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
@@ -419,9 +443,9 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
     Real* h_sliding = hist.sliding.data();
     const Vec3* x = m_particles.position.data();
     const Vec3* v = m_particles.velocity.data();
-    const Vec3* w = m_particles.angular_velocity.data();
     const Vec3* pv = m_predicted_velocity.data();
-    const Vec3* pw = m_predicted_spin.data();
+    const Vec3* rw = m_spin_arm.data();
+    const Vec3* rpw = m_predicted_spin_arm.data();
     const Real* r = m_particles.radius.data();
     Vec3* f = m_particles.force.data();
     Vec3* t = m_particles.torque.data();
@@ -456,8 +480,9 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
         pair_window_in(n, s, list_reach + c0, h_sx + c0, h_sy + c0, h_sz + c0, h_overlap + c0,
                        h_sliding + c0);
         // Contact-point velocities, relative: v = (v_i + w_i x arm_i) - (v_j + w_j x arm_j) with
-        // arm_i = -r_i n, arm_j = r_j n, and u likewise from the predicted velocities. A
-        // contact that ended loses what its springs held at its last step.
+        // arm_i = -r_i n, arm_j = r_j n, that is (v_i - v_j) - (r_i w_i + r_j w_j) x n, and u
+        // likewise from the predicted velocities. A contact that ended loses what its springs
+        // held at its last step.
         for (std::size_t b = 0; b < n; ++b) {
             const std::int32_t i = fi[b];
             const std::int32_t j = fj[b];
@@ -472,54 +497,43 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
             const Real nz = batch.normal_z[b];
             s.radius[b] = r[i];
             s.radius_b[b] = r[j];
-            const Real ri = -s.radius[b];
-            const Real rj = s.radius_b[b];
-            const Real aix = ri * nx, aiy = ri * ny, aiz = ri * nz;
-            const Real ajx = rj * nx, ajy = rj * ny, ajz = rj * nz;
             const Real* vi = v[i].data();
             const Real* vj = v[j].data();
-            const Real* wi = w[i].data();
-            const Real* wj = w[j].data();
-            const Cross ci = cross(wi[0], wi[1], wi[2], aix, aiy, aiz);
-            const Cross cj = cross(wj[0], wj[1], wj[2], ajx, ajy, ajz);
-            const Real vx = (vi[0] + ci.x) - (vj[0] + cj.x);
-            const Real vy = (vi[1] + ci.y) - (vj[1] + cj.y);
-            const Real vz = (vi[2] + ci.z) - (vj[2] + cj.z);
+            const Real* ai = rw[i].data();
+            const Real* aj = rw[j].data();
+            const Cross c = cross(ai[0] + aj[0], ai[1] + aj[1], ai[2] + aj[2], nx, ny, nz);
+            const Real vx = (vi[0] - vj[0]) - c.x;
+            const Real vy = (vi[1] - vj[1]) - c.y;
+            const Real vz = (vi[2] - vj[2]) - c.z;
             const Real* ui = pv[i].data();
             const Real* uj = pv[j].data();
-            const Real* qi = pw[i].data();
-            const Real* qj = pw[j].data();
-            const Cross di = cross(qi[0], qi[1], qi[2], aix, aiy, aiz);
-            const Cross dj = cross(qj[0], qj[1], qj[2], ajx, ajy, ajz);
+            const Real* qi = rpw[i].data();
+            const Real* qj = rpw[j].data();
+            const Cross d = cross(qi[0] + qj[0], qi[1] + qj[1], qi[2] + qj[2], nx, ny, nz);
             batch.velocity_x[b] = vx;
             batch.velocity_y[b] = vy;
             batch.velocity_z[b] = vz;
-            batch.correction_x[b] = ((ui[0] + di.x) - (uj[0] + dj.x)) - vx;
-            batch.correction_y[b] = ((ui[1] + di.y) - (uj[1] + dj.y)) - vy;
-            batch.correction_z[b] = ((ui[2] + di.z) - (uj[2] + dj.z)) - vz;
+            batch.correction_x[b] = ((ui[0] - uj[0]) - d.x) - vx;
+            batch.correction_y[b] = ((ui[1] - uj[1]) - d.y) - vy;
+            batch.correction_z[b] = ((ui[2] - uj[2]) - d.z) - vz;
         }
         batch.size = n;
         contact_forces(m_pair_params[static_cast<std::size_t>(window_kind)], batch, dt);
         batch.size = 0;
-        // In SIMD lanes: the torques arm_i x f_T and arm_j x f_T (i gains the first, j loses
-        // the second).
+        // In SIMD lanes: the torques arm_i x f_T = -r_i n x f_T and arm_j x f_T = r_j n x f_T
+        // (i gains the first, j loses the second).
         for (std::size_t b = 0; b < n; ++b) {
-            const Real nx = batch.normal_x[b];
-            const Real ny = batch.normal_y[b];
-            const Real nz = batch.normal_z[b];
-            const Real tx = batch.tangential_x[b];
-            const Real ty = batch.tangential_y[b];
-            const Real tz = batch.tangential_z[b];
-            const Real ri = -s.radius[b];  // arm_i = -r_i n, arm_j = r_j n
+            const Cross nt =
+                cross(batch.normal_x[b], batch.normal_y[b], batch.normal_z[b],
+                      batch.tangential_x[b], batch.tangential_y[b], batch.tangential_z[b]);
+            const Real ri = -s.radius[b];
             const Real rj = s.radius_b[b];
-            const Cross ti = cross(ri * nx, ri * ny, ri * nz, tx, ty, tz);
-            const Cross tj = cross(rj * nx, rj * ny, rj * nz, tx, ty, tz);
-            s.torque_a[0][b] = ti.x;
-            s.torque_a[1][b] = ti.y;
-            s.torque_a[2][b] = ti.z;
-            s.torque_b[0][b] = tj.x;
-            s.torque_b[1][b] = tj.y;
-            s.torque_b[2][b] = tj.z;
+            s.torque_a[0][b] = ri * nt.x;
+            s.torque_a[1][b] = ri * nt.y;
+            s.torque_a[2][b] = ri * nt.z;
+            s.torque_b[0][b] = rj * nt.x;
+            s.torque_b[1][b] = rj * nt.y;
+            s.torque_b[2][b] = rj * nt.z;
         }
         // The sums in local scalars (in registers: nothing the loop stores can alias them).
         Real normal_damping = energy.normal_damping;
@@ -602,6 +616,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     const bool moving = !(motion.velocity.isZero(0.0) && motion.angular_velocity.isZero(0.0) &&
                           before.velocity.isZero(0.0) && before.angular_velocity.isZero(0.0));
     const bool cylinder = m_container.shape == ContainerShape::cylinder;
+    const std::int32_t features = m_container.feature_count();
     // The planes' inward normals in world axes, once a step rather than once a contact.
     const std::array<WallPlane, 6> planes = wall_planes(m_container);
     std::array<Vec3, 6> plane_normal{};
@@ -612,9 +627,9 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     }
     const Vec3* x = m_particles.position.data();
     const Vec3* v = m_particles.velocity.data();
-    const Vec3* w = m_particles.angular_velocity.data();
     const Vec3* pv = m_predicted_velocity.data();
-    const Vec3* pw = m_predicted_spin.data();
+    const Vec3* rw = m_spin_arm.data();
+    const Vec3* rpw = m_predicted_spin_arm.data();
     const Real* radius = m_particles.radius.data();
     Vec3* force = m_particles.force.data();
     Vec3* torque = m_particles.torque.data();
@@ -627,7 +642,6 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     Real* h_sz = hist.spring_z.data();
     Real* h_overlap = hist.overlap.data();
     Real* h_sliding = hist.sliding.data();
-    const std::size_t count = m_wall_candidates.size();
     ContactEnergy energy;
     Wrench wrench;
     Real separation = 0.0;
@@ -635,50 +649,40 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     Index contacts = 0;
     Real worst = 0.0;
     // The motion's coefficients as scalars for the lanes.
-    const Real r00 = rot(0, 0), r01 = rot(0, 1), r02 = rot(0, 2);
-    const Real r10 = rot(1, 0), r11 = rot(1, 1), r12 = rot(1, 2);
-    const Real r20 = rot(2, 0), r21 = rot(2, 1), r22 = rot(2, 2);
     const Real px = motion.position.x(), py = motion.position.y(), pz = motion.position.z();
     const Real vel_x = motion.velocity.x(), vel_y = motion.velocity.y(),
                vel_z = motion.velocity.z();
     const Real ox = motion.angular_velocity.x(), oy = motion.angular_velocity.y(),
                oz = motion.angular_velocity.z();
-    const Real bp_x = before.position.x(), bp_y = before.position.y(), bp_z = before.position.z();
+    // The frame origin's shift over the step, for the wall point relative to where it was.
+    const Real shift_x = px - before.position.x(), shift_y = py - before.position.y(),
+               shift_z = pz - before.position.z();
     const Real bv_x = before.velocity.x(), bv_y = before.velocity.y(), bv_z = before.velocity.z();
     const Real bo_x = before.angular_velocity.x(), bo_y = before.angular_velocity.y(),
                bo_z = before.angular_velocity.z();
     // As pair_forces(): the wall contacts gathered into batches of one parameter set, the
     // kinematics and the law over each batch in SIMD lanes, the results scattered in contact
-    // order.
+    // order. s.point holds the wall point relative to the frame origin, q - p, world axes.
     detail::ContactScratch& s = m_scratch;
     ContactBatch& batch = s.batch;
     const ContactParameters* batch_params = nullptr;
     auto flush = [&](std::size_t lanes) {
         batch.size = lanes;
-        // In SIMD lanes (flattened into this function's clones): the wall point in the world
-        // frame, the wall's velocity there at the end of the step and over it (zero at rest),
-        // the relative contact-point velocities v and u - v. The operations are those of
-        // to_world(), velocity_at() and the Vec3 arithmetic of the scalar form, in Eigen's
-        // order (for the 3x3 product's rows 0 and 1 (a0 + a1) + a2, for row 2 a0 + (a1 + a2),
-        // as Eigen's SSE2 evaluation has them), so the lanes give the same bits.
+        // In SIMD lanes (flattened into this function's clones): the wall's velocity at the
+        // wall point at the end of the step and over it (zero at rest), the relative
+        // contact-point velocities v and u - v.
         for (std::size_t b = 0; b < lanes; ++b) {
-            const Real bx = s.point[0][b];
-            const Real by = s.point[1][b];
-            const Real bz = s.point[2][b];
-            const Real qx = px + ((r00 * bx + r01 * by) + r02 * bz);
-            const Real qy = py + ((r10 * bx + r11 * by) + r12 * bz);
-            const Real qz = pz + (r20 * bx + (r21 * by + r22 * bz));
-            s.point[0][b] = qx;
-            s.point[1][b] = qy;
-            s.point[2][b] = qz;
+            const Real qx = s.point[0][b];
+            const Real qy = s.point[1][b];
+            const Real qz = s.point[2][b];
             Real wvx = 0.0, wvy = 0.0, wvz = 0.0;  // at the end of the step
             Real wdx = 0.0, wdy = 0.0, wdz = 0.0;  // mean over the step
             if (moving) {
-                const Cross c = cross(ox, oy, oz, qx - px, qy - py, qz - pz);
+                const Cross c = cross(ox, oy, oz, qx, qy, qz);
                 wvx = vel_x + c.x;
                 wvy = vel_y + c.y;
                 wvz = vel_z + c.z;
-                const Cross d = cross(bo_x, bo_y, bo_z, qx - bp_x, qy - bp_y, qz - bp_z);
+                const Cross d = cross(bo_x, bo_y, bo_z, qx + shift_x, qy + shift_y, qz + shift_z);
                 wdx = 0.5 * (wvx + (bv_x + d.x));
                 wdy = 0.5 * (wvy + (bv_y + d.y));
                 wdz = 0.5 * (wvz + (bv_z + d.z));
@@ -686,15 +690,15 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
             s.wall_velocity[0][b] = wvx;
             s.wall_velocity[1][b] = wvy;
             s.wall_velocity[2][b] = wvz;
-            const Real arm = -s.radius[b];  // arm = -r n
-            const Real ax = arm * batch.normal_x[b];
-            const Real ay = arm * batch.normal_y[b];
-            const Real az = arm * batch.normal_z[b];
-            const Cross cw = cross(s.w[0][b], s.w[1][b], s.w[2][b], ax, ay, az);
+            // The contact point at arm -r n: w x (-r n) = n x (r w).
+            const Real nx = batch.normal_x[b];
+            const Real ny = batch.normal_y[b];
+            const Real nz = batch.normal_z[b];
+            const Cross cw = cross(nx, ny, nz, s.w[0][b], s.w[1][b], s.w[2][b]);
             const Real vx = (s.v[0][b] + cw.x) - wdx;
             const Real vy = (s.v[1][b] + cw.y) - wdy;
             const Real vz = (s.v[2][b] + cw.z) - wdz;
-            const Cross cq = cross(s.pw[0][b], s.pw[1][b], s.pw[2][b], ax, ay, az);
+            const Cross cq = cross(nx, ny, nz, s.pw[0][b], s.pw[1][b], s.pw[2][b]);
             batch.velocity_x[b] = vx;
             batch.velocity_y[b] = vy;
             batch.velocity_z[b] = vz;
@@ -703,21 +707,23 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
             batch.correction_z[b] = ((s.pv[2][b] + cq.z) - wvz) - vz;
         }
         contact_forces(*batch_params, batch, dt);
-        // In SIMD lanes: each contact's torque on its particle, arm x f_T with arm = -r n, and
-        // its moment on the container about the frame origin, (q - p) x (-f).
+        // In SIMD lanes: each contact's torque on its particle, arm x f_T = -r n x f_T, its
+        // moment on the container about the frame origin, (q - p) x (-f), and its overlap over
+        // the particle's radius.
         for (std::size_t b = 0; b < lanes; ++b) {
             const Real arm = -s.radius[b];
-            const Cross tq =
-                cross(arm * batch.normal_x[b], arm * batch.normal_y[b], arm * batch.normal_z[b],
+            const Cross nt =
+                cross(batch.normal_x[b], batch.normal_y[b], batch.normal_z[b],
                       batch.tangential_x[b], batch.tangential_y[b], batch.tangential_z[b]);
-            s.torque_a[0][b] = tq.x;
-            s.torque_a[1][b] = tq.y;
-            s.torque_a[2][b] = tq.z;
-            const Cross m = cross(s.point[0][b] - px, s.point[1][b] - py, s.point[2][b] - pz,
-                                  -batch.force_x[b], -batch.force_y[b], -batch.force_z[b]);
+            s.torque_a[0][b] = arm * nt.x;
+            s.torque_a[1][b] = arm * nt.y;
+            s.torque_a[2][b] = arm * nt.z;
+            const Cross m = cross(s.point[0][b], s.point[1][b], s.point[2][b], -batch.force_x[b],
+                                  -batch.force_y[b], -batch.force_z[b]);
             s.moment[0][b] = m.x;
             s.moment[1][b] = m.y;
             s.moment[2][b] = m.z;
+            s.overlap_ratio[b] = batch.overlap[b] / s.radius[b];
         }
         // The sums in local scalars (in registers: nothing the loop stores can alias them).
         Real wrench_fx = wrench.force.x(), wrench_fy = wrench.force.y(),
@@ -758,7 +764,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
             tangential_damping += batch.tangential_damping[b];
             friction += batch.friction[b];
             stiffening += batch.stiffening[b];
-            largest = std::max(largest, batch.overlap[b] / s.radius[b]);
+            largest = std::max(largest, s.overlap_ratio[b]);
         }
         wrench.force = Vec3(wrench_fx, wrench_fy, wrench_fz);
         wrench.moment = Vec3(wrench_mx, wrench_my, wrench_mz);
@@ -769,42 +775,19 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
         batch.size = 0;
     };
     std::size_t lanes = 0;
-    for (std::size_t c = 0; c < count; ++c) {
-        const std::int32_t k = candidate[c].particle;
-        const std::int32_t feature = candidate[c].feature;
-        const Real r = radius[k];
-        // motion.to_body(x), in scalars as Eigen evaluates it (rows of R^T as (a0 + a1) + a2),
-        // and the distance to the feature as wall_distance() has it, without a vector indexed
-        // by the axis (stored and reloaded at a run-time offset, which stalls the loop).
-        const Real* xk = x[k].data();
-        const Real d0 = xk[0] - px;
-        const Real d1 = xk[1] - py;
-        const Real d2 = xk[2] - pz;
-        const Real bx = (r00 * d0 + r10 * d1) + r20 * d2;
-        const Real by = (r01 * d0 + r11 * d1) + r21 * d2;
-        const Real bz = (r02 * d0 + r12 * d1) + r22 * d2;
-        const bool curved = feature == 0 && cylinder;
-        const WallPlane& plane = planes[static_cast<std::size_t>(feature)];
-        Real distance;
-        Real rho = 0.0;
-        if (curved) {
-            rho = std::hypot(bx, by);
-            distance = 0.5 * m_container.diameter - rho;
-        } else {
-            const Real along = plane.axis == 0 ? bx : (plane.axis == 1 ? by : bz);
-            distance = plane.half - plane.side * along;
+    // A candidate apart from its feature: a contact that ended loses what its springs held at
+    // its last step.
+    const auto apart = [&](std::size_t c, const ContactParameters& p) {
+        if (hist.active(c)) {
+            separation += pdamp::elastic_energy(p, h_overlap[c], Vec3(h_sx[c], h_sy[c], h_sz[c]));
+            hist.reset(c);
         }
-        const Real overlap = r - distance;
-        const ContactParameters* p = wall_params + species[k];
-        if (!(overlap > 0.0)) {
-            // A contact that ended loses what its springs held at its last step.
-            if (hist.active(c)) {
-                separation +=
-                    pdamp::elastic_energy(*p, h_overlap[c], Vec3(h_sx[c], h_sy[c], h_sz[c]));
-                hist.reset(c);
-            }
-            continue;
-        }
+    };
+    // A candidate touching its feature, into the next lane: its overlap, normal and wall point
+    // (q - p), its particle's velocities and its history (an inactive candidate's is the
+    // default one, zero spring, which the batch's rotation keeps zero).
+    const auto touching = [&](std::size_t c, std::int32_t k, const ContactParameters* p, Real r,
+                              Real overlap, Real nx, Real ny, Real nz, Real qx, Real qy, Real qz) {
         if (p != batch_params) {
             if (lanes > 0) {
                 flush(lanes);
@@ -812,30 +795,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
             }
             batch_params = p;
         }
-        // The normal and the wall point closest to the centre (body frame), as wall_contacts()
-        // has them.
         const std::size_t b = lanes;
-        Real nx, ny, nz;
-        Real qx = bx, qy = by, qz = bz;
-        if (curved) {
-            const Real wall = 0.5 * m_container.diameter;
-            const Vec3 body = rho > 0.0 ? Vec3(-bx / rho, -by / rho, 0.0) : Vec3(-1.0, 0.0, 0.0);
-            const Vec3 normal = rot * body;
-            nx = normal.x();
-            ny = normal.y();
-            nz = normal.z();
-            qx = -wall * body.x();
-            qy = -wall * body.y();
-        } else {
-            const Vec3& normal = plane_normal[static_cast<std::size_t>(feature)];
-            nx = normal.x();
-            ny = normal.y();
-            nz = normal.z();
-            const Real face = plane.side * plane.half;
-            qx = plane.axis == 0 ? face : bx;
-            qy = plane.axis == 1 ? face : by;
-            qz = plane.axis == 2 ? face : bz;
-        }
         s.point[0][b] = qx;
         s.point[1][b] = qy;
         s.point[2][b] = qz;
@@ -843,9 +803,9 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
         s.slot[b] = c;
         s.radius[b] = r;
         const Real* vk = v[k].data();
-        const Real* wk = w[k].data();
+        const Real* wk = rw[k].data();
         const Real* pvk = pv[k].data();
-        const Real* pwk = pw[k].data();
+        const Real* pwk = rpw[k].data();
         for (int a = 0; a < 3; ++a) {
             s.v[a][b] = vk[a];
             s.w[a][b] = wk[a];
@@ -856,8 +816,6 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
         batch.normal_x[b] = nx;
         batch.normal_y[b] = ny;
         batch.normal_z[b] = nz;
-        // An inactive candidate's history is the default one (zero spring, which the batch's
-        // rotation keeps zero).
         batch.spring_x[b] = h_sx[c];
         batch.spring_y[b] = h_sy[c];
         batch.spring_z[b] = h_sz[c];
@@ -867,6 +825,59 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
         if (lanes == detail::ContactScratch::capacity) {
             flush(lanes);
             lanes = 0;
+        }
+    };
+    // Feature by feature, over the feature's run of candidates (build_wall_candidates): a
+    // plane's normal and offset hold for the whole run.
+    for (std::int32_t feature = 0; feature < features; ++feature) {
+        const auto f = static_cast<std::size_t>(feature);
+        const std::size_t end = m_wall_feature_begin[f + 1];
+        if (cylinder && feature == 0) {
+            // The cylinder's wall, in the container frame as wall_contacts() has it: the centre
+            // motion.to_body(x), the normal towards it from the axis, the wall point at its foot.
+            const Real wall = 0.5 * m_container.diameter;
+            for (std::size_t c = m_wall_feature_begin[f]; c < end; ++c) {
+                const std::int32_t k = candidate[c].particle;
+                const Vec3 body = motion.to_body(x[k]);
+                const Real rho = std::hypot(body.x(), body.y());
+                const Real overlap = radius[k] - (wall - rho);
+                const ContactParameters* p = wall_params + species[k];
+                if (!(overlap > 0.0)) {
+                    apart(c, *p);
+                    continue;
+                }
+                const Vec3 radial =
+                    rho > 0.0 ? Vec3(-body.x() / rho, -body.y() / rho, 0.0) : Vec3(-1.0, 0.0, 0.0);
+                const Vec3 normal = rot * radial;
+                const Vec3 point = rot * Vec3(-wall * radial.x(), -wall * radial.y(), body.z());
+                touching(c, k, p, radius[k], overlap, normal.x(), normal.y(), normal.z(), point.x(),
+                         point.y(), point.z());
+            }
+            continue;
+        }
+        // A plane: the centre's distance inward is half + n . (x - p) (the same bits as the
+        // body frame's half - side x_axis: n is -side times a column of the rotation), and
+        // the wall point is the centre's foot on it, x - distance n.
+        const Real half = planes[f].half;
+        const Real nx = plane_normal[f].x();
+        const Real ny = plane_normal[f].y();
+        const Real nz = plane_normal[f].z();
+        for (std::size_t c = m_wall_feature_begin[f]; c < end; ++c) {
+            const std::int32_t k = candidate[c].particle;
+            const Real r = radius[k];
+            const Real* xk = x[k].data();
+            const Real d0 = xk[0] - px;
+            const Real d1 = xk[1] - py;
+            const Real d2 = xk[2] - pz;
+            const Real distance = half + ((nx * d0 + ny * d1) + nz * d2);
+            const Real overlap = r - distance;
+            const ContactParameters* p = wall_params + species[k];
+            if (!(overlap > 0.0)) {
+                apart(c, *p);
+                continue;
+            }
+            touching(c, k, p, r, overlap, nx, ny, nz, d0 - distance * nx, d1 - distance * ny,
+                     d2 - distance * nz);
         }
     }
     if (lanes > 0) {
@@ -940,6 +951,11 @@ void DemWorld::compute_forces(Real dt, bool reset) {
             m_particles.force[k] = m_particles.mass[k] * g;
             m_particles.torque[k] = Vec3::Zero();
         }
+    }
+    if (!m_particles.empty()) {
+        spin_arms(3 * static_cast<std::size_t>(m_particles.size()), m_radius3.data(),
+                  m_particles.angular_velocity.front().data(), m_predicted_spin.front().data(),
+                  m_spin_arm.front().data(), m_predicted_spin_arm.front().data());
     }
     pair_forces(dt);
     wall_forces(dt);

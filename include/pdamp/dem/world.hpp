@@ -88,8 +88,10 @@ struct ContactScratch {
     Real touching[capacity];       ///< a pair's lane: 1 if it touches now, else 0
     Real radius[capacity];         ///< r_i (a wall contact's particle radius)
     Real radius_b[capacity];       ///< r_j
-    // A wall contact's particle velocities, the wall point (body frame, then world) and the
-    // wall's velocity there at the end of the step.
+    Real overlap_ratio[capacity];  ///< a wall contact's overlap over its particle's radius
+    // A wall contact's particle velocity v, r w, the predicted u and r u_w, the wall point
+    // relative to the container frame's origin (world axes) and the wall's velocity there at
+    // the end of the step.
     Real v[3][capacity], w[3][capacity], pv[3][capacity], pw[3][capacity];
     Real point[3][capacity], wall_velocity[3][capacity];
     // Results besides the force: torque on i (or the wall contact's particle) and on j, and
@@ -221,22 +223,31 @@ class DemWorld {
     Real m_contact_skin_fraction = PairContacts::skin_fraction;  // of the neighbour list's skin
     Index m_contact_list_age = 0;  // force evaluations since the contact list's build
     detail::ContactScratch m_scratch{};
-    // Wall candidates: the (particle, feature) pairs, in that order, whose gap was under the
-    // skin when the neighbour list was last built, with the container where it was then
-    // (build_wall_candidates); each one's contact history (overlap 0: not touching last step).
+    // Wall candidates: the (particle, feature) pairs, feature by feature and in particle order
+    // within a feature (so that wall_forces() takes each feature's geometry once for its run),
+    // whose gap was under the skin when the neighbour list was last built, with the container
+    // where it was then (build_wall_candidates); each one's contact history (overlap 0: not
+    // touching last step). Feature f's run starts at m_wall_feature_begin[f] and ends at the
+    // next feature's start.
     struct WallCandidate {
         std::int32_t particle;
         std::int32_t feature;
     };
     std::vector<WallCandidate> m_wall_candidates, m_wall_candidates_swap;
     ContactHistories m_wall_history, m_wall_history_swap;
+    std::array<std::size_t, 7> m_wall_feature_begin{};
+    std::vector<Vec3> m_body_centre;  // build_wall_candidates()' scratch
     RigidMotion m_wall_built_motion;  // the container at the candidates' build
     Real m_wall_built_reach = 0.0;    // largest distance of a particle from its origin then
     // Velocities predicted a half kick on under the previous forces (v_{n+1/2} + dt/2 F_n/m):
     // what the dashpots see (contact_law.hpp, "Which velocity").
     std::vector<Vec3> m_predicted_velocity, m_predicted_spin;
-    // Per component of the particles' vectors (3 per particle): 1/m, 1/I and the weight m g.
-    std::vector<Real> m_inv_mass3, m_inv_inertia3, m_weight3;
+    // r w and r u_w (spin_arms(), each force evaluation): what the contact passes take of the
+    // spins.
+    std::vector<Vec3> m_spin_arm, m_predicted_spin_arm;
+    // Per component of the particles' vectors (3 per particle): 1/m, 1/I, the weight m g and
+    // the radius.
+    std::vector<Real> m_inv_mass3, m_inv_inertia3, m_weight3, m_radius3;
     RigidMotion m_previous_container_motion;
     Vec3 m_previous_plate_velocity = Vec3::Zero();
 

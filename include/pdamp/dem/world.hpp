@@ -83,11 +83,11 @@ namespace detail {
 struct ContactScratch {
     static constexpr std::size_t capacity = ContactBatch::capacity;
     ContactBatch batch;
-    std::size_t slot[capacity];    ///< a wall contact's candidate
     std::int32_t first[capacity];  ///< a wall contact's particle
-    Real touching[capacity];       ///< a pair's lane: 1 if it touches now, else 0
+    Real touching[capacity];       ///< 1 if the lane's contact touches now, else 0
     Real radius[capacity];         ///< r_i (a wall contact's particle radius)
     Real radius_b[capacity];       ///< r_j
+    Real plane_half[capacity];     ///< a wall contact's plane: its offset from the origin
     Real overlap_ratio[capacity];  ///< a wall contact's overlap over its particle's radius
     // A wall contact's particle velocity v, r w, the predicted u and r u_w, the wall point
     // relative to the container frame's origin (world axes) and the wall's velocity there at

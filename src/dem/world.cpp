@@ -182,13 +182,16 @@ PDAMP_VECTOR_CLONES void window_history_out(std::size_t n,
 // plain element-wise loops that vectorise without shuffles. The operations are those of the
 // Vec3 form in the same order.
 
-/// v += dt/2 F/m, the predicted velocity u = v + dt/2 F/m, x += dt v (and the same for the
-/// spin), then the force and torque reset to gravity and zero for the next evaluation.
+/// v += dt/2 F/m, the predicted velocity u = v + dt/2 F/m, x += dt v, and the same for the
+/// spin, of which the contact passes take r w and r u_w (a contact point at arm -r n moves by
+/// w x (-r n) = n x (r w), a pair's two ends by n x (r_i w_i + r_j w_j)); then the force and
+/// torque reset to gravity and zero for the next evaluation.
 PDAMP_VECTOR_CLONES void kick_and_drift(std::size_t n3, Real dt, Real* __restrict x,
                                         Real* __restrict v, Real* __restrict w, Real* __restrict f,
                                         Real* __restrict t, const Real* __restrict inv_m,
                                         const Real* __restrict inv_i, const Real* __restrict weight,
-                                        Real* __restrict pv, Real* __restrict pw) {
+                                        const Real* __restrict radius, Real* __restrict pv,
+                                        Real* __restrict rw, Real* __restrict rpw) {
     const Real half = 0.5 * dt;
     for (std::size_t e = 0; e < n3; ++e) {
         const Real dv = (half * inv_m[e]) * f[e];
@@ -198,7 +201,8 @@ PDAMP_VECTOR_CLONES void kick_and_drift(std::size_t n3, Real dt, Real* __restric
         v[e] = ve;
         w[e] = we;
         pv[e] = ve + dv;
-        pw[e] = we + dw;
+        rw[e] = radius[e] * we;
+        rpw[e] = radius[e] * (we + dw);
         x[e] += dt * ve;
         f[e] = weight[e];
         t[e] = 0.0;
@@ -221,17 +225,6 @@ PDAMP_VECTOR_CLONES bool kick(std::size_t n3, Real dt, const Real* __restrict x,
         finite &= (std::abs(x[e]) <= largest) & (std::abs(ve) <= largest);
     }
     return finite != 0;
-}
-
-/// r w and r u_w, the spins times the radius, for the contact passes: a contact point at arm
-/// -r n moves by w x (-r n) = n x (r w), and a pair's two ends by n x (r_i w_i + r_j w_j).
-PDAMP_VECTOR_CLONES void spin_arms(std::size_t n3, const Real* __restrict r,
-                                   const Real* __restrict w, const Real* __restrict pw,
-                                   Real* __restrict rw, Real* __restrict rpw) {
-    for (std::size_t e = 0; e < n3; ++e) {
-        rw[e] = r[e] * w[e];
-        rpw[e] = r[e] * pw[e];
-    }
 }
 
 /// What a contact's springs hold after its last step.
@@ -363,7 +356,6 @@ void DemWorld::sync_sizes() {
         }
     }
     m_predicted_velocity.resize(n, Vec3::Zero());
-    m_predicted_spin.resize(n, Vec3::Zero());
     m_spin_arm.resize(n, Vec3::Zero());
     m_predicted_spin_arm.resize(n, Vec3::Zero());
     if (m_options.skin <= 0.0 && !m_particles.empty() && n != m_sized_for) {
@@ -956,11 +948,6 @@ void DemWorld::compute_forces(Real dt, bool reset) {
             m_particles.torque[k] = Vec3::Zero();
         }
     }
-    if (!m_particles.empty()) {
-        spin_arms(3 * static_cast<std::size_t>(m_particles.size()), m_radius3.data(),
-                  m_particles.angular_velocity.front().data(), m_predicted_spin.front().data(),
-                  m_spin_arm.front().data(), m_predicted_spin_arm.front().data());
-    }
     pair_forces(dt);
     wall_forces(dt);
     impactor_force(dt);
@@ -971,8 +958,11 @@ void DemWorld::evaluate_forces() {
     // dt = 0: the springs do not advance and no energy is booked; the walls have not moved.
     sync_sizes();
     m_predicted_velocity.assign(m_particles.velocity.begin(), m_particles.velocity.end());
-    m_predicted_spin.assign(m_particles.angular_velocity.begin(),
-                            m_particles.angular_velocity.end());
+    for (Index k = 0; k < m_particles.size(); ++k) {
+        const Vec3 arm = m_particles.radius[k] * m_particles.angular_velocity[k];
+        m_spin_arm[static_cast<std::size_t>(k)] = arm;
+        m_predicted_spin_arm[static_cast<std::size_t>(k)] = arm;
+    }
     m_previous_container_motion = m_container_motion;
     m_previous_plate_velocity = m_plate_velocity;
     compute_forces(0.0);
@@ -1003,8 +993,8 @@ void DemWorld::step(Real dt) {
     const Real* inv_m = m_inv_mass3.data();
     const Real* inv_i = m_inv_inertia3.data();
     const std::size_t n3 = 3 * static_cast<std::size_t>(n);
-    kick_and_drift(n3, dt, x, v, w, f, t, inv_m, inv_i, m_weight3.data(),
-                   flat(m_predicted_velocity), flat(m_predicted_spin));
+    kick_and_drift(n3, dt, x, v, w, f, t, inv_m, inv_i, m_weight3.data(), m_radius3.data(),
+                   flat(m_predicted_velocity), flat(m_spin_arm), flat(m_predicted_spin_arm));
     if (m_impactor) {
         Impactor& imp = *m_impactor;
         imp.velocity += (half / imp.mass) * imp.force;

@@ -239,11 +239,10 @@ class DemWorld {
     std::vector<Vec3> m_body_centre;  // build_wall_candidates()' scratch
     RigidMotion m_wall_built_motion;  // the container at the candidates' build
     Real m_wall_built_reach = 0.0;    // largest distance of a particle from its origin then
-    // Velocities predicted a half kick on under the previous forces (v_{n+1/2} + dt/2 F_n/m):
-    // what the dashpots see (contact_law.hpp, "Which velocity").
-    std::vector<Vec3> m_predicted_velocity, m_predicted_spin;
-    // r w and r u_w (spin_arms(), each force evaluation): what the contact passes take of the
-    // spins.
+    // The velocity predicted a half kick on under the previous forces, u = v_{n+1/2} + dt/2
+    // F_n/m: what the dashpots see (contact_law.hpp, "Which velocity"); and of the spins what
+    // the contact passes take, r w_{n+1/2} and r u_w (kick_and_drift).
+    std::vector<Vec3> m_predicted_velocity;
     std::vector<Vec3> m_spin_arm, m_predicted_spin_arm;
     // Per component of the particles' vectors (3 per particle): 1/m, 1/I, the weight m g and
     // the radius.

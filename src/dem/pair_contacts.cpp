@@ -22,6 +22,8 @@ Real PairContacts::build(const Particles& particles, std::span<const NeighbourPa
     m_second.clear();
     m_kind.clear();
     m_reach.clear();
+    m_radius_first.clear();
+    m_radius_second.clear();
     m_history.clear();
     m_built_position.assign(particles.position.begin(), particles.position.end());
     m_skin = skin;
@@ -61,6 +63,8 @@ Real PairContacts::build(const Particles& particles, std::span<const NeighbourPa
             m_first.push_back(p.i);
             m_second.push_back(p.j);
             m_reach.push_back(reach);
+            m_radius_first.push_back(particles.radius[p.i]);
+            m_radius_second.push_back(particles.radius[p.j]);
             m_kind.push_back(static_cast<std::int32_t>(
                 static_cast<std::size_t>(species[static_cast<std::size_t>(p.i)]) * species_count +
                 static_cast<std::size_t>(species[static_cast<std::size_t>(p.j)])));

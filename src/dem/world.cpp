@@ -94,12 +94,14 @@ inline Cross cross(Real ux, Real uy, Real uz, Real wx, Real wy, Real wz) {
 /// In SIMD lanes, for a window of n entries of the contact list (pair_forces) whose centre
 /// offsets x_i - x_j the batch holds in normal_*: whether each pair touches now (in
 /// s.touching), its unit normal (x_i - x_j) / |x_i - x_j| and overlap reach - |x_i - x_j|,
-/// and its history from the list's arrays (from the window's first entry on) into the batch.
-/// A lane that does not touch is computed alike and ignored after the law.
+/// and its history and radii from the list's arrays (from the window's first entry on) into
+/// the lanes. A lane that does not touch is computed alike and ignored after the law.
 PDAMP_VECTOR_CLONES void pair_window_in(std::size_t n, detail::ContactScratch& __restrict s,
-                                        const Real* __restrict reach, const Real* __restrict sx,
-                                        const Real* __restrict sy, const Real* __restrict sz,
-                                        const Real* __restrict overlap,
+                                        const Real* __restrict reach,
+                                        const Real* __restrict radius_first,
+                                        const Real* __restrict radius_second,
+                                        const Real* __restrict sx, const Real* __restrict sy,
+                                        const Real* __restrict sz, const Real* __restrict overlap,
                                         const Real* __restrict sliding) {
     ContactBatch& batch = s.batch;
     for (std::size_t b = 0; b < n; ++b) {
@@ -114,6 +116,8 @@ PDAMP_VECTOR_CLONES void pair_window_in(std::size_t n, detail::ContactScratch& _
         batch.normal_y[b] = dy * inverse;
         batch.normal_z[b] = dz * inverse;
         batch.overlap[b] = reach[b] - dist;
+        s.radius[b] = radius_first[b];
+        s.radius_b[b] = radius_second[b];
         batch.spring_x[b] = sx[b];
         batch.spring_y[b] = sy[b];
         batch.spring_z[b] = sz[b];
@@ -122,31 +126,33 @@ PDAMP_VECTOR_CLONES void pair_window_in(std::size_t n, detail::ContactScratch& _
     }
 }
 
-/// In SIMD lanes, for a window of n wall candidates of plane features (wall_forces), each
-/// lane with its particle's offset d = x - p from the container frame's origin in s.point,
-/// its radius in s.radius and its plane's inward normal n (world axes) and offset in the
-/// batch's normal and s.plane_half: the centre's distance inward, half + n . d (the same bits
-/// as the body frame's half - side x_axis: n is -side times a column of the rotation),
-/// whether the sphere touches the plane (s.touching), its overlap, the wall point (the
+/// In SIMD lanes, for a window of n wall candidates of one plane (wall_forces), inward normal
+/// n (world axes) and offset `half`, whose particles' offsets d = x - p from the container
+/// frame's origin s.point holds: the centre's distance inward, half + n . d (the same bits as
+/// the body frame's half - side x_axis: n is -side times a column of the rotation), whether
+/// the sphere touches the plane (s.touching), its overlap and normal, the wall point (the
 /// centre's foot on the plane) relative to the origin, d - distance n, into s.point, and the
-/// window's history from the candidates' arrays into the batch. A lane that does not touch is
-/// computed alike and ignored after the law.
+/// window's radii and history from the candidates' arrays into the lanes. A lane that does not
+/// touch is computed alike and ignored after the law.
 PDAMP_VECTOR_CLONES void plane_window_in(std::size_t n, detail::ContactScratch& __restrict s,
-                                         const Real* __restrict sx, const Real* __restrict sy,
-                                         const Real* __restrict sz, const Real* __restrict overlap,
+                                         Real half, Real nx, Real ny, Real nz,
+                                         const Real* __restrict radius, const Real* __restrict sx,
+                                         const Real* __restrict sy, const Real* __restrict sz,
+                                         const Real* __restrict overlap,
                                          const Real* __restrict sliding) {
     ContactBatch& batch = s.batch;
     for (std::size_t b = 0; b < n; ++b) {
         const Real dx = s.point[0][b];
         const Real dy = s.point[1][b];
         const Real dz = s.point[2][b];
-        const Real nx = batch.normal_x[b];
-        const Real ny = batch.normal_y[b];
-        const Real nz = batch.normal_z[b];
-        const Real distance = s.plane_half[b] + ((nx * dx + ny * dy) + nz * dz);
-        const Real depth = s.radius[b] - distance;
+        const Real distance = half + ((nx * dx + ny * dy) + nz * dz);
+        const Real depth = radius[b] - distance;
         s.touching[b] = depth > 0.0 ? 1.0 : 0.0;
+        s.radius[b] = radius[b];
         batch.overlap[b] = depth;
+        batch.normal_x[b] = nx;
+        batch.normal_y[b] = ny;
+        batch.normal_z[b] = nz;
         s.point[0][b] = dx - distance * nx;
         s.point[1][b] = dy - distance * ny;
         s.point[2][b] = dz - distance * nz;
@@ -428,6 +434,7 @@ void DemWorld::build_wall_candidates() {
     m_wall_candidates.swap(m_wall_candidates_swap);
     m_wall_history.swap(m_wall_history_swap);
     m_wall_candidates.clear();
+    m_wall_radius.clear();
     m_wall_history.clear();
     const std::size_t old_count = m_wall_candidates_swap.size();
     std::size_t old = 0;
@@ -448,6 +455,7 @@ void DemWorld::build_wall_candidates() {
             if (touched ||
                 wall_distance(m_container, planes, xb, f) < m_particles.radius[k] + skin) {
                 m_wall_candidates.push_back(here);
+                m_wall_radius.push_back(m_particles.radius[k]);
                 m_wall_history.push_back(touched ? m_wall_history_swap.get(old) : ContactHistory{});
             }
         }
@@ -463,6 +471,8 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
     const std::int32_t* first = list.first();
     const std::int32_t* second = list.second();
     const Real* list_reach = list.reach();
+    const Real* radius_first = list.radius_first();
+    const Real* radius_second = list.radius_second();
     const std::int32_t* kind = list.kind();
     ContactHistories& hist = m_contact_list.history();
     Real* h_sx = hist.spring_x.data();
@@ -475,7 +485,6 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
     const Vec3* pv = m_predicted_velocity.data();
     const Vec3* rw = m_spin_arm.data();
     const Vec3* rpw = m_predicted_spin_arm.data();
-    const Real* r = m_particles.radius.data();
     Vec3* f = m_particles.force.data();
     Vec3* t = m_particles.torque.data();
     ContactEnergy energy;
@@ -506,8 +515,8 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
             batch.normal_y[b] = xi[1] - xj[1];
             batch.normal_z[b] = xi[2] - xj[2];
         }
-        pair_window_in(n, s, list_reach + c0, h_sx + c0, h_sy + c0, h_sz + c0, h_overlap + c0,
-                       h_sliding + c0);
+        pair_window_in(n, s, list_reach + c0, radius_first + c0, radius_second + c0, h_sx + c0,
+                       h_sy + c0, h_sz + c0, h_overlap + c0, h_sliding + c0);
         // Contact-point velocities, relative: v = (v_i + w_i x arm_i) - (v_j + w_j x arm_j) with
         // arm_i = -r_i n, arm_j = r_j n, that is (v_i - v_j) - (r_i w_i + r_j w_j) x n, and u
         // likewise from the predicted velocities. A contact that ended loses what its springs
@@ -524,8 +533,6 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
             const Real nx = batch.normal_x[b];
             const Real ny = batch.normal_y[b];
             const Real nz = batch.normal_z[b];
-            s.radius[b] = r[i];
-            s.radius_b[b] = r[j];
             const Real* vi = v[i].data();
             const Real* vj = v[j].data();
             const Real* ai = rw[i].data();
@@ -658,7 +665,6 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     const Vec3* pv = m_predicted_velocity.data();
     const Vec3* rw = m_spin_arm.data();
     const Vec3* rpw = m_predicted_spin_arm.data();
-    const Real* radius = m_particles.radius.data();
     Vec3* force = m_particles.force.data();
     Vec3* torque = m_particles.torque.data();
     const std::int32_t* species = m_species_of.data();
@@ -695,188 +701,186 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     // in candidate order.
     detail::ContactScratch& s = m_scratch;
     ContactBatch& batch = s.batch;
-    // The cylinder's wall is feature 0, its candidates first (they are feature by feature).
-    const std::size_t count = m_wall_candidates.size();
-    const std::size_t curved_end = cylinder ? m_wall_feature_begin[1] : 0;
-    for (std::size_t c0 = 0; c0 < count;) {
-        const bool curved = c0 < curved_end;
-        const std::size_t end = curved ? curved_end : count;
-        const std::int32_t window_species = species[candidate[c0].particle];
-        std::size_t n = 1;
-        while (n < detail::ContactScratch::capacity && c0 + n < end &&
-               species[candidate[c0 + n].particle] == window_species) {
-            ++n;
-        }
-        // Into the lanes, what the geometry and kinematics take of each candidate's
-        // particle, x - p, v, r w, u, r u_w and r, and of its plane the normal and offset.
-        for (std::size_t b = 0; b < n; ++b) {
-            const WallCandidate& here = candidate[c0 + b];
-            const std::int32_t k = here.particle;
-            const auto f = static_cast<std::size_t>(here.feature);
-            s.first[b] = k;
-            s.radius[b] = radius[k];
-            s.plane_half[b] = planes[f].half;
-            batch.normal_x[b] = plane_normal[f].x();
-            batch.normal_y[b] = plane_normal[f].y();
-            batch.normal_z[b] = plane_normal[f].z();
-            const Real* xk = x[k].data();
-            s.point[0][b] = xk[0] - px;
-            s.point[1][b] = xk[1] - py;
-            s.point[2][b] = xk[2] - pz;
-            const Real* vk = v[k].data();
-            const Real* wk = rw[k].data();
-            const Real* pvk = pv[k].data();
-            const Real* pwk = rpw[k].data();
-            for (int a = 0; a < 3; ++a) {
-                s.v[a][b] = vk[a];
-                s.w[a][b] = wk[a];
-                s.pv[a][b] = pvk[a];
-                s.pw[a][b] = pwk[a];
+    const Real* wall_radius = m_wall_radius.data();
+    for (std::int32_t feature = 0; feature < m_container.feature_count(); ++feature) {
+        const auto f = static_cast<std::size_t>(feature);
+        const bool curved = cylinder && feature == 0;
+        const std::size_t end = m_wall_feature_begin[f + 1];
+        for (std::size_t c0 = m_wall_feature_begin[f]; c0 < end;) {
+            const std::int32_t window_species = species[candidate[c0].particle];
+            std::size_t n = 1;
+            while (n < detail::ContactScratch::capacity && c0 + n < end &&
+                   species[candidate[c0 + n].particle] == window_species) {
+                ++n;
             }
-        }
-        Real* wsx = h_sx + c0;
-        Real* wsy = h_sy + c0;
-        Real* wsz = h_sz + c0;
-        Real* woverlap = h_overlap + c0;
-        Real* wsliding = h_sliding + c0;
-        if (curved) {
-            // The cylinder's wall, as wall_contacts() has it in the container frame: the
-            // normal towards the centre from the axis, the wall point at its foot.
-            const Real wall = 0.5 * m_container.diameter;
+            // Into the lanes, what the geometry and kinematics take of each candidate's
+            // particle: x - p, v, r w, u and r u_w.
             for (std::size_t b = 0; b < n; ++b) {
-                const Vec3 body =
-                    rot.transpose() * Vec3(s.point[0][b], s.point[1][b], s.point[2][b]);
-                const Real rho = std::hypot(body.x(), body.y());
-                const Real depth = s.radius[b] - (wall - rho);
-                const Vec3 radial =
-                    rho > 0.0 ? Vec3(-body.x() / rho, -body.y() / rho, 0.0) : Vec3(-1.0, 0.0, 0.0);
-                const Vec3 normal = rot * radial;
-                const Vec3 point = rot * Vec3(-wall * radial.x(), -wall * radial.y(), body.z());
-                s.touching[b] = depth > 0.0 ? 1.0 : 0.0;
-                batch.overlap[b] = depth;
-                batch.normal_x[b] = normal.x();
-                batch.normal_y[b] = normal.y();
-                batch.normal_z[b] = normal.z();
-                s.point[0][b] = point.x();
-                s.point[1][b] = point.y();
-                s.point[2][b] = point.z();
-                batch.spring_x[b] = wsx[b];
-                batch.spring_y[b] = wsy[b];
-                batch.spring_z[b] = wsz[b];
-                batch.last_overlap[b] = woverlap[b];
-                batch.sliding[b] = wsliding[b];
+                const std::int32_t k = candidate[c0 + b].particle;
+                const Real* xk = x[k].data();
+                s.point[0][b] = xk[0] - px;
+                s.point[1][b] = xk[1] - py;
+                s.point[2][b] = xk[2] - pz;
+                const Real* vk = v[k].data();
+                const Real* wk = rw[k].data();
+                const Real* pvk = pv[k].data();
+                const Real* pwk = rpw[k].data();
+                for (int a = 0; a < 3; ++a) {
+                    s.v[a][b] = vk[a];
+                    s.w[a][b] = wk[a];
+                    s.pv[a][b] = pvk[a];
+                    s.pw[a][b] = pwk[a];
+                }
             }
-        } else {
-            plane_window_in(n, s, wsx, wsy, wsz, woverlap, wsliding);
-        }
-        const ContactParameters& p = m_wall_params[static_cast<std::size_t>(window_species)];
-        // A contact that ended loses what its springs held at its last step.
-        for (std::size_t b = 0; b < n; ++b) {
-            if (s.touching[b] == 0.0 && woverlap[b] > 0.0) {
-                separation += pdamp::elastic_energy(p, woverlap[b], Vec3(wsx[b], wsy[b], wsz[b]));
+            Real* wsx = h_sx + c0;
+            Real* wsy = h_sy + c0;
+            Real* wsz = h_sz + c0;
+            Real* woverlap = h_overlap + c0;
+            Real* wsliding = h_sliding + c0;
+            if (curved) {
+                // The cylinder's wall, as wall_contacts() has it in the container frame: the
+                // normal towards the centre from the axis, the wall point at its foot.
+                const Real wall = 0.5 * m_container.diameter;
+                for (std::size_t b = 0; b < n; ++b) {
+                    const Vec3 body =
+                        rot.transpose() * Vec3(s.point[0][b], s.point[1][b], s.point[2][b]);
+                    const Real rho = std::hypot(body.x(), body.y());
+                    s.radius[b] = wall_radius[c0 + b];
+                    const Real depth = s.radius[b] - (wall - rho);
+                    const Vec3 radial = rho > 0.0 ? Vec3(-body.x() / rho, -body.y() / rho, 0.0)
+                                                  : Vec3(-1.0, 0.0, 0.0);
+                    const Vec3 normal = rot * radial;
+                    const Vec3 point = rot * Vec3(-wall * radial.x(), -wall * radial.y(), body.z());
+                    s.touching[b] = depth > 0.0 ? 1.0 : 0.0;
+                    batch.overlap[b] = depth;
+                    batch.normal_x[b] = normal.x();
+                    batch.normal_y[b] = normal.y();
+                    batch.normal_z[b] = normal.z();
+                    s.point[0][b] = point.x();
+                    s.point[1][b] = point.y();
+                    s.point[2][b] = point.z();
+                    batch.spring_x[b] = wsx[b];
+                    batch.spring_y[b] = wsy[b];
+                    batch.spring_z[b] = wsz[b];
+                    batch.last_overlap[b] = woverlap[b];
+                    batch.sliding[b] = wsliding[b];
+                }
+            } else {
+                const Vec3& normal = plane_normal[f];
+                plane_window_in(n, s, planes[f].half, normal.x(), normal.y(), normal.z(),
+                                wall_radius + c0, wsx, wsy, wsz, woverlap, wsliding);
             }
-        }
-        // In SIMD lanes (flattened into this function's clones): the wall's velocity at
-        // the wall point at the end of the step and over it (zero at rest), the relative
-        // contact-point velocities v and u - v.
-        for (std::size_t b = 0; b < n; ++b) {
-            const Real qx = s.point[0][b];
-            const Real qy = s.point[1][b];
-            const Real qz = s.point[2][b];
-            Real wvx = 0.0, wvy = 0.0, wvz = 0.0;  // at the end of the step
-            Real wdx = 0.0, wdy = 0.0, wdz = 0.0;  // mean over the step
-            if (moving) {
-                const Cross c = cross(ox, oy, oz, qx, qy, qz);
-                wvx = vel_x + c.x;
-                wvy = vel_y + c.y;
-                wvz = vel_z + c.z;
-                const Cross d = cross(bo_x, bo_y, bo_z, qx + shift_x, qy + shift_y, qz + shift_z);
-                wdx = 0.5 * (wvx + (bv_x + d.x));
-                wdy = 0.5 * (wvy + (bv_y + d.y));
-                wdz = 0.5 * (wvz + (bv_z + d.z));
+            const ContactParameters& p = m_wall_params[static_cast<std::size_t>(window_species)];
+            // A contact that ended loses what its springs held at its last step.
+            for (std::size_t b = 0; b < n; ++b) {
+                if (s.touching[b] == 0.0 && woverlap[b] > 0.0) {
+                    separation +=
+                        pdamp::elastic_energy(p, woverlap[b], Vec3(wsx[b], wsy[b], wsz[b]));
+                }
             }
-            s.wall_velocity[0][b] = wvx;
-            s.wall_velocity[1][b] = wvy;
-            s.wall_velocity[2][b] = wvz;
-            // The contact point at arm -r n: w x (-r n) = n x (r w).
-            const Real nx = batch.normal_x[b];
-            const Real ny = batch.normal_y[b];
-            const Real nz = batch.normal_z[b];
-            const Cross cw = cross(nx, ny, nz, s.w[0][b], s.w[1][b], s.w[2][b]);
-            const Real vx = (s.v[0][b] + cw.x) - wdx;
-            const Real vy = (s.v[1][b] + cw.y) - wdy;
-            const Real vz = (s.v[2][b] + cw.z) - wdz;
-            const Cross cq = cross(nx, ny, nz, s.pw[0][b], s.pw[1][b], s.pw[2][b]);
-            batch.velocity_x[b] = vx;
-            batch.velocity_y[b] = vy;
-            batch.velocity_z[b] = vz;
-            batch.correction_x[b] = ((s.pv[0][b] + cq.x) - wvx) - vx;
-            batch.correction_y[b] = ((s.pv[1][b] + cq.y) - wvy) - vy;
-            batch.correction_z[b] = ((s.pv[2][b] + cq.z) - wvz) - vz;
-        }
-        batch.size = n;
-        contact_forces(p, batch, dt);
-        batch.size = 0;
-        // In SIMD lanes: each contact's torque on its particle, arm x f_T = -r n x f_T, its
-        // moment on the container about the frame origin, (q - p) x (-f), and its overlap
-        // over the particle's radius.
-        for (std::size_t b = 0; b < n; ++b) {
-            const Real arm = -s.radius[b];
-            const Cross nt =
-                cross(batch.normal_x[b], batch.normal_y[b], batch.normal_z[b],
-                      batch.tangential_x[b], batch.tangential_y[b], batch.tangential_z[b]);
-            s.torque_a[0][b] = arm * nt.x;
-            s.torque_a[1][b] = arm * nt.y;
-            s.torque_a[2][b] = arm * nt.z;
-            const Cross m = cross(s.point[0][b], s.point[1][b], s.point[2][b], -batch.force_x[b],
-                                  -batch.force_y[b], -batch.force_z[b]);
-            s.moment[0][b] = m.x;
-            s.moment[1][b] = m.y;
-            s.moment[2][b] = m.z;
-            s.overlap_ratio[b] = batch.overlap[b] / s.radius[b];
-        }
-        // The sums in local scalars (in registers: nothing the loop stores can alias them).
-        Real normal_damping = energy.normal_damping;
-        Real tangential_damping = energy.tangential_damping;
-        Real friction = energy.friction;
-        Real stiffening = energy.tangential_stiffening;
-        Real wall_work = work;
-        Real largest = worst;
-        Index touching = 0;
-        for (std::size_t b = 0; b < n; ++b) {
-            if (s.touching[b] == 0.0) {
-                continue;
+            // In SIMD lanes (flattened into this function's clones): the wall's velocity at
+            // the wall point at the end of the step and over it (zero at rest), the relative
+            // contact-point velocities v and u - v.
+            for (std::size_t b = 0; b < n; ++b) {
+                const Real qx = s.point[0][b];
+                const Real qy = s.point[1][b];
+                const Real qz = s.point[2][b];
+                Real wvx = 0.0, wvy = 0.0, wvz = 0.0;  // at the end of the step
+                Real wdx = 0.0, wdy = 0.0, wdz = 0.0;  // mean over the step
+                if (moving) {
+                    const Cross c = cross(ox, oy, oz, qx, qy, qz);
+                    wvx = vel_x + c.x;
+                    wvy = vel_y + c.y;
+                    wvz = vel_z + c.z;
+                    const Cross d =
+                        cross(bo_x, bo_y, bo_z, qx + shift_x, qy + shift_y, qz + shift_z);
+                    wdx = 0.5 * (wvx + (bv_x + d.x));
+                    wdy = 0.5 * (wvy + (bv_y + d.y));
+                    wdz = 0.5 * (wvz + (bv_z + d.z));
+                }
+                s.wall_velocity[0][b] = wvx;
+                s.wall_velocity[1][b] = wvy;
+                s.wall_velocity[2][b] = wvz;
+                // The contact point at arm -r n: w x (-r n) = n x (r w).
+                const Real nx = batch.normal_x[b];
+                const Real ny = batch.normal_y[b];
+                const Real nz = batch.normal_z[b];
+                const Cross cw = cross(nx, ny, nz, s.w[0][b], s.w[1][b], s.w[2][b]);
+                const Real vx = (s.v[0][b] + cw.x) - wdx;
+                const Real vy = (s.v[1][b] + cw.y) - wdy;
+                const Real vz = (s.v[2][b] + cw.z) - wdz;
+                const Cross cq = cross(nx, ny, nz, s.pw[0][b], s.pw[1][b], s.pw[2][b]);
+                batch.velocity_x[b] = vx;
+                batch.velocity_y[b] = vy;
+                batch.velocity_z[b] = vz;
+                batch.correction_x[b] = ((s.pv[0][b] + cq.x) - wvx) - vx;
+                batch.correction_y[b] = ((s.pv[1][b] + cq.y) - wvy) - vy;
+                batch.correction_z[b] = ((s.pv[2][b] + cq.z) - wvz) - vz;
             }
-            const std::int32_t k = s.first[b];
-            const Real fx = batch.force_x[b];
-            const Real fy = batch.force_y[b];
-            const Real fz = batch.force_z[b];
-            add_to(force[k].data(), fx, fy, fz);
-            add_to(torque[k].data(), s.torque_a[0][b], s.torque_a[1][b], s.torque_a[2][b]);
-            wrench_fx -= fx;
-            wrench_fy -= fy;
-            wrench_fz -= fz;
-            wrench_mx += s.moment[0][b];
-            wrench_my += s.moment[1][b];
-            wrench_mz += s.moment[2][b];
-            if (moving) {
-                wall_work += ((fx * s.wall_velocity[0][b] + fy * s.wall_velocity[1][b]) +
-                              fz * s.wall_velocity[2][b]) *
-                             dt;
+            batch.size = n;
+            contact_forces(p, batch, dt);
+            batch.size = 0;
+            // In SIMD lanes: each contact's torque on its particle, arm x f_T = -r n x f_T, its
+            // moment on the container about the frame origin, (q - p) x (-f), and its overlap
+            // over the particle's radius.
+            for (std::size_t b = 0; b < n; ++b) {
+                const Real arm = -s.radius[b];
+                const Cross nt =
+                    cross(batch.normal_x[b], batch.normal_y[b], batch.normal_z[b],
+                          batch.tangential_x[b], batch.tangential_y[b], batch.tangential_z[b]);
+                s.torque_a[0][b] = arm * nt.x;
+                s.torque_a[1][b] = arm * nt.y;
+                s.torque_a[2][b] = arm * nt.z;
+                const Cross m = cross(s.point[0][b], s.point[1][b], s.point[2][b],
+                                      -batch.force_x[b], -batch.force_y[b], -batch.force_z[b]);
+                s.moment[0][b] = m.x;
+                s.moment[1][b] = m.y;
+                s.moment[2][b] = m.z;
+                s.overlap_ratio[b] = batch.overlap[b] / s.radius[b];
             }
-            normal_damping += batch.normal_damping[b];
-            tangential_damping += batch.tangential_damping[b];
-            friction += batch.friction[b];
-            stiffening += batch.stiffening[b];
-            largest = std::max(largest, s.overlap_ratio[b]);
-            ++touching;
+            // The sums in local scalars (in registers: nothing the loop stores can alias them).
+            Real normal_damping = energy.normal_damping;
+            Real tangential_damping = energy.tangential_damping;
+            Real friction = energy.friction;
+            Real stiffening = energy.tangential_stiffening;
+            Real wall_work = work;
+            Real largest = worst;
+            Index touching = 0;
+            for (std::size_t b = 0; b < n; ++b) {
+                if (s.touching[b] == 0.0) {
+                    continue;
+                }
+                const std::int32_t k = candidate[c0 + b].particle;
+                const Real fx = batch.force_x[b];
+                const Real fy = batch.force_y[b];
+                const Real fz = batch.force_z[b];
+                add_to(force[k].data(), fx, fy, fz);
+                add_to(torque[k].data(), s.torque_a[0][b], s.torque_a[1][b], s.torque_a[2][b]);
+                wrench_fx -= fx;
+                wrench_fy -= fy;
+                wrench_fz -= fz;
+                wrench_mx += s.moment[0][b];
+                wrench_my += s.moment[1][b];
+                wrench_mz += s.moment[2][b];
+                if (moving) {
+                    wall_work += ((fx * s.wall_velocity[0][b] + fy * s.wall_velocity[1][b]) +
+                                  fz * s.wall_velocity[2][b]) *
+                                 dt;
+                }
+                normal_damping += batch.normal_damping[b];
+                tangential_damping += batch.tangential_damping[b];
+                friction += batch.friction[b];
+                stiffening += batch.stiffening[b];
+                largest = std::max(largest, s.overlap_ratio[b]);
+                ++touching;
+            }
+            energy = {normal_damping, tangential_damping, friction, stiffening};
+            work = wall_work;
+            worst = largest;
+            contacts += touching;
+            window_history_out(n, s, wsx, wsy, wsz, woverlap, wsliding);
+            c0 += n;
         }
-        energy = {normal_damping, tangential_damping, friction, stiffening};
-        work = wall_work;
-        worst = largest;
-        contacts += touching;
-        window_history_out(n, s, wsx, wsy, wsz, woverlap, wsliding);
-        c0 += n;
     }
     m_wrench.force = Vec3(wrench_fx, wrench_fy, wrench_fz);
     m_wrench.moment = Vec3(wrench_mx, wrench_my, wrench_mz);

@@ -74,6 +74,9 @@ class PairContacts {
     [[nodiscard]] const std::int32_t* second() const { return m_second.data(); }  ///< j
     /// r_i + r_j.
     [[nodiscard]] const Real* reach() const { return m_reach.data(); }
+    /// r_i and r_j, for the contact pass's lanes (streamed, not gathered by particle).
+    [[nodiscard]] const Real* radius_first() const { return m_radius_first.data(); }
+    [[nodiscard]] const Real* radius_second() const { return m_radius_second.data(); }
     /// Index into the parameter table: species[i] * species_count + species[j].
     [[nodiscard]] const std::int32_t* kind() const { return m_kind.data(); }
     [[nodiscard]] ContactHistories& history() { return m_history; }
@@ -84,7 +87,7 @@ class PairContacts {
 
   private:
     std::vector<std::int32_t> m_first, m_second, m_kind;
-    std::vector<Real> m_reach;
+    std::vector<Real> m_reach, m_radius_first, m_radius_second;
     ContactHistories m_history;
     // The previous build's lists, kept for the merge.
     std::vector<std::int32_t> m_old_first, m_old_second;

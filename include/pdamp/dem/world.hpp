@@ -83,11 +83,9 @@ namespace detail {
 struct ContactScratch {
     static constexpr std::size_t capacity = ContactBatch::capacity;
     ContactBatch batch;
-    std::int32_t first[capacity];  ///< a wall contact's particle
     Real touching[capacity];       ///< 1 if the lane's contact touches now, else 0
     Real radius[capacity];         ///< r_i (a wall contact's particle radius)
     Real radius_b[capacity];       ///< r_j
-    Real plane_half[capacity];     ///< a wall contact's plane: its offset from the origin
     Real overlap_ratio[capacity];  ///< a wall contact's overlap over its particle's radius
     // A wall contact's particle velocity v, r w, the predicted u and r u_w, the wall point
     // relative to the container frame's origin (world axes) and the wall's velocity there at
@@ -234,6 +232,7 @@ class DemWorld {
         std::int32_t feature;
     };
     std::vector<WallCandidate> m_wall_candidates, m_wall_candidates_swap;
+    std::vector<Real> m_wall_radius;  // each candidate's particle radius, for the lanes
     ContactHistories m_wall_history, m_wall_history_swap;
     std::array<std::size_t, 7> m_wall_feature_begin{};
     std::vector<Vec3> m_body_centre;  // build_wall_candidates()' scratch

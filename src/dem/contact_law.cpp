@@ -102,7 +102,13 @@ inline Real dot3(Real ax, Real ay, Real az, Real bx, Real by, Real bz) {
 // contraction (-ffp-contract=off) every clone gives the same bits.
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-void contact_forces(const ContactParameters& p, ContactBatch& b, Real dt) {
+void contact_forces(const ContactParameters& p, ContactBatch& __restrict b,
+                    const ContactHistoryWindow& history, Real dt) {
+    Real* __restrict spring_x = history.spring_x;
+    Real* __restrict spring_y = history.spring_y;
+    Real* __restrict spring_z = history.spring_z;
+    Real* __restrict last_overlap = history.overlap;
+    Real* __restrict sliding = history.sliding;
     const Real k_n = p.normal_stiffness;
     const Real c_n = p.normal_damping;
     const Real k_t = p.tangential_stiffness;
@@ -120,9 +126,9 @@ void contact_forces(const ContactParameters& p, ContactBatch& b, Real dt) {
         const Real vz = b.velocity_z[k];
 
         // rotate_into_tangent_plane
-        Real sx = b.spring_x[k];
-        Real sy = b.spring_y[k];
-        Real sz = b.spring_z[k];
+        Real sx = spring_x[k];
+        Real sy = spring_y[k];
+        Real sz = spring_z[k];
         const Real length2 = dot3(sx, sy, sz, sx, sy, sz);
         const Real along = dot3(sx, sy, sz, nx, ny, nz);
         sx = sx - along * nx;
@@ -163,8 +169,8 @@ void contact_forces(const ContactParameters& p, ContactBatch& b, Real dt) {
         const Real trial_z = -stiffness * trial_sz - damping * damp_z;
         const Real trial2 = dot3(trial_x, trial_y, trial_z, trial_x, trial_y, trial_z);
         const Real normal_magnitude = std::abs(normal_force);
-        const Real limit = (b.sliding[k] != 0.0 ? mu_k : mu_s) * normal_magnitude;
-        const Real stiffening = 0.5 * k_t * (root_d - std::sqrt(b.last_overlap[k])) *
+        const Real limit = (sliding[k] != 0.0 ? mu_k : mu_s) * normal_magnitude;
+        const Real stiffening = 0.5 * k_t * (root_d - std::sqrt(last_overlap[k])) *
                                 dot3(sx, sy, sz, trial_sx, trial_sy, trial_sz);
         const bool sticks = trial2 <= limit * limit;
         // Sliding: the Coulomb force along the trial force, the spring shortened to carry it.
@@ -190,10 +196,12 @@ void contact_forces(const ContactParameters& p, ContactBatch& b, Real dt) {
         const Real ty = sticks ? trial_y : coulomb_y;
         const Real tz = sticks ? trial_z : coulomb_z;
 
-        b.spring_x[k] = sticks ? trial_sx : slid_x;
-        b.spring_y[k] = sticks ? trial_sy : slid_y;
-        b.spring_z[k] = sticks ? trial_sz : slid_z;
-        b.sliding[k] = sticks ? 0.0 : 1.0;
+        const bool touches = b.touching[k] != 0.0;
+        spring_x[k] = touches ? (sticks ? trial_sx : slid_x) : 0.0;
+        spring_y[k] = touches ? (sticks ? trial_sy : slid_y) : 0.0;
+        spring_z[k] = touches ? (sticks ? trial_sz : slid_z) : 0.0;
+        last_overlap[k] = touches ? d : 0.0;
+        sliding[k] = touches & !sticks ? 1.0 : 0.0;  // no branch
         b.tangential_x[k] = tx;
         b.tangential_y[k] = ty;
         b.tangential_z[k] = tz;

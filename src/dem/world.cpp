@@ -93,23 +93,20 @@ inline Cross cross(Real ux, Real uy, Real uz, Real wx, Real wy, Real wz) {
 
 /// In SIMD lanes, for a window of n entries of the contact list (pair_forces) whose centre
 /// offsets x_i - x_j the batch holds in normal_*: whether each pair touches now (in
-/// s.touching), its unit normal (x_i - x_j) / |x_i - x_j| and overlap reach - |x_i - x_j|,
-/// and its history and radii from the list's arrays (from the window's first entry on) into
-/// the lanes. A lane that does not touch is computed alike and ignored after the law.
+/// batch.touching), its unit normal (x_i - x_j) / |x_i - x_j| and overlap
+/// reach - |x_i - x_j|, and its radii from the list's arrays (from the window's first entry on)
+/// into the lanes. A lane that does not touch is computed alike and ignored after the law.
 PDAMP_VECTOR_CLONES void pair_window_in(std::size_t n, detail::ContactScratch& __restrict s,
                                         const Real* __restrict reach,
                                         const Real* __restrict radius_first,
-                                        const Real* __restrict radius_second,
-                                        const Real* __restrict sx, const Real* __restrict sy,
-                                        const Real* __restrict sz, const Real* __restrict overlap,
-                                        const Real* __restrict sliding) {
+                                        const Real* __restrict radius_second) {
     ContactBatch& batch = s.batch;
     for (std::size_t b = 0; b < n; ++b) {
         const Real dx = batch.normal_x[b];
         const Real dy = batch.normal_y[b];
         const Real dz = batch.normal_z[b];
         const Real distance2 = (dx * dx + dy * dy) + dz * dz;
-        s.touching[b] = distance2 < reach[b] * reach[b] ? 1.0 : 0.0;
+        batch.touching[b] = distance2 < reach[b] * reach[b] ? 1.0 : 0.0;
         const Real dist = std::sqrt(distance2);
         const Real inverse = 1.0 / dist;  // one division, not three
         batch.normal_x[b] = dx * inverse;
@@ -118,11 +115,6 @@ PDAMP_VECTOR_CLONES void pair_window_in(std::size_t n, detail::ContactScratch& _
         batch.overlap[b] = reach[b] - dist;
         s.radius[b] = radius_first[b];
         s.radius_b[b] = radius_second[b];
-        batch.spring_x[b] = sx[b];
-        batch.spring_y[b] = sy[b];
-        batch.spring_z[b] = sz[b];
-        batch.last_overlap[b] = overlap[b];
-        batch.sliding[b] = sliding[b];
     }
 }
 
@@ -130,16 +122,13 @@ PDAMP_VECTOR_CLONES void pair_window_in(std::size_t n, detail::ContactScratch& _
 /// n (world axes) and offset `half`, whose particles' offsets d = x - p from the container
 /// frame's origin s.point holds: the centre's distance inward, half + n . d (the same bits as
 /// the body frame's half - side x_axis: n is -side times a column of the rotation), whether
-/// the sphere touches the plane (s.touching), its overlap and normal, the wall point (the
+/// the sphere touches the plane (batch.touching), its overlap and normal, the wall point (the
 /// centre's foot on the plane) relative to the origin, d - distance n, into s.point, and the
-/// window's radii and history from the candidates' arrays into the lanes. A lane that does not
-/// touch is computed alike and ignored after the law.
+/// window's radii from the candidates' array into the lanes. A lane that does not touch is
+/// computed alike and ignored after the law.
 PDAMP_VECTOR_CLONES void plane_window_in(std::size_t n, detail::ContactScratch& __restrict s,
                                          Real half, Real nx, Real ny, Real nz,
-                                         const Real* __restrict radius, const Real* __restrict sx,
-                                         const Real* __restrict sy, const Real* __restrict sz,
-                                         const Real* __restrict overlap,
-                                         const Real* __restrict sliding) {
+                                         const Real* __restrict radius) {
     ContactBatch& batch = s.batch;
     for (std::size_t b = 0; b < n; ++b) {
         const Real dx = s.point[0][b];
@@ -147,7 +136,7 @@ PDAMP_VECTOR_CLONES void plane_window_in(std::size_t n, detail::ContactScratch& 
         const Real dz = s.point[2][b];
         const Real distance = half + ((nx * dx + ny * dy) + nz * dz);
         const Real depth = radius[b] - distance;
-        s.touching[b] = depth > 0.0 ? 1.0 : 0.0;
+        batch.touching[b] = depth > 0.0 ? 1.0 : 0.0;
         s.radius[b] = radius[b];
         batch.overlap[b] = depth;
         batch.normal_x[b] = nx;
@@ -156,30 +145,6 @@ PDAMP_VECTOR_CLONES void plane_window_in(std::size_t n, detail::ContactScratch& 
         s.point[0][b] = dx - distance * nx;
         s.point[1][b] = dy - distance * ny;
         s.point[2][b] = dz - distance * nz;
-        batch.spring_x[b] = sx[b];
-        batch.spring_y[b] = sy[b];
-        batch.spring_z[b] = sz[b];
-        batch.last_overlap[b] = overlap[b];
-        batch.sliding[b] = sliding[b];
-    }
-}
-
-/// In SIMD lanes, after the law: a window's history back into its list's arrays (the pairs'
-/// or the wall candidates'), the law's for a contact that touches, the default one (zero) for
-/// one that does not (a contact that ended, or none).
-PDAMP_VECTOR_CLONES void window_history_out(std::size_t n,
-                                            const detail::ContactScratch& __restrict s,
-                                            Real* __restrict sx, Real* __restrict sy,
-                                            Real* __restrict sz, Real* __restrict overlap,
-                                            Real* __restrict sliding) {
-    const ContactBatch& batch = s.batch;
-    for (std::size_t b = 0; b < n; ++b) {
-        const bool touches = s.touching[b] != 0.0;
-        sx[b] = touches ? batch.spring_x[b] : 0.0;
-        sy[b] = touches ? batch.spring_y[b] : 0.0;
-        sz[b] = touches ? batch.spring_z[b] : 0.0;
-        overlap[b] = touches ? batch.overlap[b] : 0.0;
-        sliding[b] = touches ? batch.sliding[b] : 0.0;
     }
 }
 
@@ -479,7 +444,6 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
     Real* h_sy = hist.spring_y.data();
     Real* h_sz = hist.spring_z.data();
     Real* h_overlap = hist.overlap.data();
-    Real* h_sliding = hist.sliding.data();
     const Vec3* x = m_particles.position.data();
     const Vec3* v = m_particles.velocity.data();
     const Vec3* pv = m_predicted_velocity.data();
@@ -515,8 +479,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
             batch.normal_y[b] = xi[1] - xj[1];
             batch.normal_z[b] = xi[2] - xj[2];
         }
-        pair_window_in(n, s, list_reach + c0, radius_first + c0, radius_second + c0, h_sx + c0,
-                       h_sy + c0, h_sz + c0, h_overlap + c0, h_sliding + c0);
+        pair_window_in(n, s, list_reach + c0, radius_first + c0, radius_second + c0);
         // Contact-point velocities, relative: v = (v_i + w_i x arm_i) - (v_j + w_j x arm_j) with
         // arm_i = -r_i n, arm_j = r_j n, that is (v_i - v_j) - (r_i w_i + r_j w_j) x n, and u
         // likewise from the predicted velocities. A contact that ended loses what its springs
@@ -524,7 +487,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
         for (std::size_t b = 0; b < n; ++b) {
             const std::int32_t i = fi[b];
             const std::int32_t j = fj[b];
-            if (s.touching[b] == 0.0 && h_overlap[c0 + b] > 0.0) {
+            if (batch.touching[b] == 0.0 && h_overlap[c0 + b] > 0.0) {
                 const std::size_t c = c0 + b;
                 separation +=
                     pdamp::elastic_energy(m_pair_params[static_cast<std::size_t>(window_kind)],
@@ -554,7 +517,8 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
             batch.correction_z[b] = ((ui[2] - uj[2]) - d.z) - vz;
         }
         batch.size = n;
-        contact_forces(m_pair_params[static_cast<std::size_t>(window_kind)], batch, dt);
+        contact_forces(m_pair_params[static_cast<std::size_t>(window_kind)], batch,
+                       history_window(hist, c0), dt);
         batch.size = 0;
         // In SIMD lanes: the torques arm_i x f_T = -r_i n x f_T and arm_j x f_T = r_j n x f_T
         // (i gains the first, j loses the second).
@@ -595,7 +559,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
             }
         };
         for (std::size_t b = 0; b < n; ++b) {
-            if (s.touching[b] == 0.0) {
+            if (batch.touching[b] == 0.0) {
                 continue;
             }
             const std::int32_t i = fi[b];
@@ -632,7 +596,6 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
         release();
         energy = {normal_damping, tangential_damping, friction, stiffening};
         contacts += touching;
-        window_history_out(n, s, h_sx + c0, h_sy + c0, h_sz + c0, h_overlap + c0, h_sliding + c0);
         c0 += n;
     }
     m_flows.normal_damping += energy.normal_damping;
@@ -674,7 +637,6 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     Real* h_sy = hist.spring_y.data();
     Real* h_sz = hist.spring_z.data();
     Real* h_overlap = hist.overlap.data();
-    Real* h_sliding = hist.sliding.data();
     ContactEnergy energy;
     Real separation = 0.0;
     Real work = 0.0;
@@ -736,7 +698,6 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
             Real* wsy = h_sy + c0;
             Real* wsz = h_sz + c0;
             Real* woverlap = h_overlap + c0;
-            Real* wsliding = h_sliding + c0;
             if (curved) {
                 // The cylinder's wall, as wall_contacts() has it in the container frame: the
                 // normal towards the centre from the axis, the wall point at its foot.
@@ -751,7 +712,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
                                                   : Vec3(-1.0, 0.0, 0.0);
                     const Vec3 normal = rot * radial;
                     const Vec3 point = rot * Vec3(-wall * radial.x(), -wall * radial.y(), body.z());
-                    s.touching[b] = depth > 0.0 ? 1.0 : 0.0;
+                    batch.touching[b] = depth > 0.0 ? 1.0 : 0.0;
                     batch.overlap[b] = depth;
                     batch.normal_x[b] = normal.x();
                     batch.normal_y[b] = normal.y();
@@ -759,21 +720,16 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
                     s.point[0][b] = point.x();
                     s.point[1][b] = point.y();
                     s.point[2][b] = point.z();
-                    batch.spring_x[b] = wsx[b];
-                    batch.spring_y[b] = wsy[b];
-                    batch.spring_z[b] = wsz[b];
-                    batch.last_overlap[b] = woverlap[b];
-                    batch.sliding[b] = wsliding[b];
                 }
             } else {
                 const Vec3& normal = plane_normal[f];
                 plane_window_in(n, s, planes[f].half, normal.x(), normal.y(), normal.z(),
-                                wall_radius + c0, wsx, wsy, wsz, woverlap, wsliding);
+                                wall_radius + c0);
             }
             const ContactParameters& p = m_wall_params[static_cast<std::size_t>(window_species)];
             // A contact that ended loses what its springs held at its last step.
             for (std::size_t b = 0; b < n; ++b) {
-                if (s.touching[b] == 0.0 && woverlap[b] > 0.0) {
+                if (batch.touching[b] == 0.0 && woverlap[b] > 0.0) {
                     separation +=
                         pdamp::elastic_energy(p, woverlap[b], Vec3(wsx[b], wsy[b], wsz[b]));
                 }
@@ -818,7 +774,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
                 batch.correction_z[b] = ((s.pv[2][b] + cq.z) - wvz) - vz;
             }
             batch.size = n;
-            contact_forces(p, batch, dt);
+            contact_forces(p, batch, history_window(hist, c0), dt);
             batch.size = 0;
             // In SIMD lanes: each contact's torque on its particle, arm x f_T = -r n x f_T, its
             // moment on the container about the frame origin, (q - p) x (-f), and its overlap
@@ -847,7 +803,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
             Real largest = worst;
             Index touching = 0;
             for (std::size_t b = 0; b < n; ++b) {
-                if (s.touching[b] == 0.0) {
+                if (batch.touching[b] == 0.0) {
                     continue;
                 }
                 const std::int32_t k = candidate[c0 + b].particle;
@@ -878,7 +834,6 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
             work = wall_work;
             worst = largest;
             contacts += touching;
-            window_history_out(n, s, wsx, wsy, wsz, woverlap, wsliding);
             c0 += n;
         }
     }

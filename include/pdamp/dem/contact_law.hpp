@@ -345,24 +345,41 @@ struct ContactForce {
     return result;
 }
 
+/// The histories of a window of consecutive contacts of a contact list, in place in the list's
+/// ContactHistories (from the window's first contact on): contact_forces() reads and writes
+/// them there, so that they stream through the law without a copy into the batch and back.
+struct ContactHistoryWindow {
+    Real* spring_x;
+    Real* spring_y;
+    Real* spring_z;
+    Real* overlap;
+    Real* sliding;
+};
+
+/// The window of `histories` that starts at contact `first`.
+[[nodiscard]] inline ContactHistoryWindow history_window(ContactHistories& histories,
+                                                         std::size_t first) {
+    return {histories.spring_x.data() + first, histories.spring_y.data() + first,
+            histories.spring_z.data() + first, histories.overlap.data() + first,
+            histories.sliding.data() + first};
+}
+
 /// Many contacts of one parameter set, x, y and z apart (structure of arrays), for
 /// contact_forces(): the DEM contact loops gather their contacts into a batch, the law runs
 /// over it several contacts to a SIMD register, and the loops scatter the results in contact
-/// order. Lane k holds what rotate_into_tangent_plane() and contact_force() take and give for
-/// contact k; the spring and sliding state are overwritten with those after the step.
+/// order. Lane k holds what contact_force() takes and gives for contact k but the history,
+/// which stays in its list (ContactHistoryWindow). A lane may be a candidate that does not
+/// touch (touching 0): its results are to be ignored, and its history comes back the default.
 struct ContactBatch {
     static constexpr std::size_t capacity = 64;
     std::size_t size = 0;
 
-    // ContactKinematics and ContactHistory. spring_*: as kept from the last step (not yet
-    // rotated; zero for a new contact); sliding: 1 or 0.
+    // ContactKinematics, and whether the lane touches (1) or not (0).
     Real overlap[capacity];
     Real normal_x[capacity], normal_y[capacity], normal_z[capacity];
     Real velocity_x[capacity], velocity_y[capacity], velocity_z[capacity];
     Real correction_x[capacity], correction_y[capacity], correction_z[capacity];
-    Real spring_x[capacity], spring_y[capacity], spring_z[capacity];
-    Real last_overlap[capacity];
-    Real sliding[capacity];
+    Real touching[capacity];
 
     // ContactForce (without the elastic energy).
     Real force_x[capacity], force_y[capacity], force_z[capacity];
@@ -373,8 +390,8 @@ struct ContactBatch {
 
     [[nodiscard]] bool full() const { return size == capacity; }
 
-    /// Appends a contact (the batch must not be full).
-    void push(const ContactKinematics& contact, const ContactHistory& history) {
+    /// Appends a contact that touches (the batch must not be full).
+    void push(const ContactKinematics& contact) {
         PDAMP_ASSERT(size < capacity);
         const std::size_t k = size++;
         overlap[k] = contact.overlap;
@@ -387,29 +404,26 @@ struct ContactBatch {
         correction_x[k] = contact.velocity_correction.x();
         correction_y[k] = contact.velocity_correction.y();
         correction_z[k] = contact.velocity_correction.z();
-        spring_x[k] = history.spring.x();
-        spring_y[k] = history.spring.y();
-        spring_z[k] = history.spring.z();
-        last_overlap[k] = history.overlap;
-        sliding[k] = history.sliding ? 1.0 : 0.0;
+        touching[k] = 1.0;
     }
 
     [[nodiscard]] Vec3 force(std::size_t k) const { return {force_x[k], force_y[k], force_z[k]}; }
     [[nodiscard]] Vec3 tangential_force(std::size_t k) const {
         return {tangential_x[k], tangential_y[k], tangential_z[k]};
     }
-    [[nodiscard]] ContactHistory history(std::size_t k) const {
-        return {Vec3(spring_x[k], spring_y[k], spring_z[k]), overlap[k], sliding[k] != 0.0};
-    }
     [[nodiscard]] ContactEnergy energy(std::size_t k) const {
         return {normal_damping[k], tangential_damping[k], friction[k], stiffening[k]};
     }
 };
 
-/// For every contact k of the batch: history.spring = rotate_into_tangent_plane(spring, n),
-/// then contact_force(p, contact, history, dt), bit for bit (the same operations in the same
-/// order, lane by lane; the sticking and sliding results are both computed and one selected).
-/// Empties nothing: the results stay in the batch until the caller resets its size.
-void contact_forces(const ContactParameters& p, ContactBatch& batch, Real dt);
+/// For every contact k of the batch, with history k of the window (the spring as kept from the
+/// last step, not yet rotated; zero for a new contact): history.spring =
+/// rotate_into_tangent_plane(spring, n), then contact_force(p, contact, history, dt), bit for
+/// bit (the same operations in the same order, lane by lane; the sticking and sliding results
+/// are both computed and one selected). History k is overwritten with the one after the step,
+/// or with the default one (zero) where the lane does not touch. Empties nothing: the results
+/// stay in the batch until the caller resets its size.
+void contact_forces(const ContactParameters& p, ContactBatch& batch,
+                    const ContactHistoryWindow& history, Real dt);
 
 }  // namespace pdamp

@@ -83,7 +83,6 @@ namespace detail {
 struct ContactScratch {
     static constexpr std::size_t capacity = ContactBatch::capacity;
     ContactBatch batch;
-    Real touching[capacity];       ///< 1 if the lane's contact touches now, else 0
     Real radius[capacity];         ///< r_i (a wall contact's particle radius)
     Real radius_b[capacity];       ///< r_j
     Real overlap_ratio[capacity];  ///< a wall contact's overlap over its particle's radius

@@ -281,6 +281,7 @@ TEST_F(RandomStates, BatchMatchesContactForceBitForBit) {
         return same(a.x(), b.x()) && same(a.y(), b.y()) && same(a.z(), b.z());
     };
     ContactBatch batch;
+    ContactHistories window;  // the batch's histories, in place as in a contact list
     std::vector<ContactKinematics> kinematics;
     std::vector<ContactHistory> histories;
     int sliding = 0;
@@ -288,6 +289,7 @@ TEST_F(RandomStates, BatchMatchesContactForceBitForBit) {
     const Real dt = 1e-7;
     for (int round = 0; round < 400; ++round) {
         batch.size = 0;
+        window.clear();
         kinematics.clear();
         histories.clear();
         const std::size_t fill = 1 + static_cast<std::size_t>(round) % ContactBatch::capacity;
@@ -312,15 +314,16 @@ TEST_F(RandomStates, BatchMatchesContactForceBitForBit) {
             }
             kinematics.push_back({d, n, v, correction});
             histories.push_back(h);
-            batch.push(kinematics.back(), h);
+            batch.push(kinematics.back());
+            window.push_back(h);
         }
-        contact_forces(p, batch, dt);
+        contact_forces(p, batch, history_window(window, 0), dt);
         ASSERT_EQ(batch.size, fill);
         for (std::size_t k = 0; k < fill; ++k) {
             ContactHistory h = histories[k];
             h.spring = rotate_into_tangent_plane(h.spring, kinematics[k].normal);
             const ContactForce c = contact_force(p, kinematics[k], h, dt);
-            const ContactHistory out = batch.history(k);
+            const ContactHistory out = window.get(k);
             const ContactEnergy e = batch.energy(k);
             EXPECT_TRUE(same3(batch.force(k), c.force)) << round << " " << k;
             EXPECT_TRUE(same3(batch.tangential_force(k), c.tangential_force)) << round << " " << k;
@@ -338,6 +341,38 @@ TEST_F(RandomStates, BatchMatchesContactForceBitForBit) {
     }
     EXPECT_GT(sliding, compared / 10);
     EXPECT_LT(sliding, compared - compared / 10);
+}
+
+// A lane that does not touch (a listed pair apart, a contact that ended) comes back with the
+// default history in its list, whatever it held, and leaves the lanes beside it as they were.
+TEST(ContactLaw, BatchLaneThatDoesNotTouchGetsTheDefaultHistory) {
+    const ContactParameters p = steel_pair({0.4, 0.5, 0.35});
+    const Real dt = 1e-7;
+    const ContactKinematics touching{2e-6, Vec3::UnitZ(), Vec3(0.1, 0.0, -0.2), Vec3::Zero()};
+    const ContactHistory held{Vec3(3e-7, -1e-7, 0.0), 1.9e-6, true};
+    ContactBatch batch;
+    ContactHistories window;
+    for (int k = 0; k < 3; ++k) {
+        batch.push(touching);
+        window.push_back(held);
+    }
+    batch.overlap[1] = -1e-6;  // apart
+    batch.touching[1] = 0.0;
+    contact_forces(p, batch, history_window(window, 0), dt);
+    const ContactHistory apart = window.get(1);
+    EXPECT_EQ(apart.spring, Vec3::Zero());
+    EXPECT_EQ(apart.overlap, 0.0);
+    EXPECT_FALSE(apart.sliding);
+    EXPECT_FALSE(window.active(1));
+    ContactHistory rotated = held;
+    rotated.spring = rotate_into_tangent_plane(held.spring, touching.normal);
+    const ContactForce c = contact_force(p, touching, rotated, dt);
+    for (std::size_t k : {std::size_t{0}, std::size_t{2}}) {
+        EXPECT_EQ(window.get(k).spring, c.history.spring) << k;
+        EXPECT_EQ(window.get(k).overlap, c.history.overlap) << k;
+        EXPECT_EQ(window.get(k).sliding, c.history.sliding) << k;
+        EXPECT_EQ(batch.force(k), c.force) << k;
+    }
 }
 
 // A golden table of contact_force() outputs (LAMMPS-style regression): computed once with

@@ -118,36 +118,6 @@ PDAMP_VECTOR_CLONES void pair_window_in(std::size_t n, detail::ContactScratch& _
     }
 }
 
-/// In SIMD lanes, for a window of n wall candidates of one plane (wall_forces), inward normal
-/// n (world axes) and offset `half`, whose particles' offsets d = x - p from the container
-/// frame's origin s.point holds: the centre's distance inward, half + n . d (the same bits as
-/// the body frame's half - side x_axis: n is -side times a column of the rotation), whether
-/// the sphere touches the plane (batch.touching), its overlap and normal, the wall point (the
-/// centre's foot on the plane) relative to the origin, d - distance n, into s.point, and the
-/// window's radii from the candidates' array into the lanes. A lane that does not touch is
-/// computed alike and ignored after the law.
-PDAMP_VECTOR_CLONES void plane_window_in(std::size_t n, detail::ContactScratch& __restrict s,
-                                         Real half, Real nx, Real ny, Real nz,
-                                         const Real* __restrict radius) {
-    ContactBatch& batch = s.batch;
-    for (std::size_t b = 0; b < n; ++b) {
-        const Real dx = s.point[0][b];
-        const Real dy = s.point[1][b];
-        const Real dz = s.point[2][b];
-        const Real distance = half + ((nx * dx + ny * dy) + nz * dz);
-        const Real depth = radius[b] - distance;
-        batch.touching[b] = depth > 0.0 ? 1.0 : 0.0;
-        s.radius[b] = radius[b];
-        batch.overlap[b] = depth;
-        batch.normal_x[b] = nx;
-        batch.normal_y[b] = ny;
-        batch.normal_z[b] = nz;
-        s.point[0][b] = dx - distance * nx;
-        s.point[1][b] = dy - distance * ny;
-        s.point[2][b] = dz - distance * nz;
-    }
-}
-
 // The integrator's loops run over the 3N components of the particles' vectors as one flat
 // array, with the per-particle factors repeated for each component (DemWorld::sync_sizes):
 // plain element-wise loops that vectorise without shuffles. The operations are those of the
@@ -399,7 +369,6 @@ void DemWorld::build_wall_candidates() {
     m_wall_candidates.swap(m_wall_candidates_swap);
     m_wall_history.swap(m_wall_history_swap);
     m_wall_candidates.clear();
-    m_wall_radius.clear();
     m_wall_history.clear();
     const std::size_t old_count = m_wall_candidates_swap.size();
     std::size_t old = 0;
@@ -420,7 +389,6 @@ void DemWorld::build_wall_candidates() {
             if (touched ||
                 wall_distance(m_container, planes, xb, f) < m_particles.radius[k] + skin) {
                 m_wall_candidates.push_back(here);
-                m_wall_radius.push_back(m_particles.radius[k]);
                 m_wall_history.push_back(touched ? m_wall_history_swap.get(old) : ContactHistory{});
             }
         }
@@ -615,6 +583,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     const bool moving = !(motion.velocity.isZero(0.0) && motion.angular_velocity.isZero(0.0) &&
                           before.velocity.isZero(0.0) && before.angular_velocity.isZero(0.0));
     const bool cylinder = m_container.shape == ContainerShape::cylinder;
+    const std::int32_t features = m_container.feature_count();
     // The planes' inward normals in world axes, once a step rather than once a contact.
     const std::array<WallPlane, 6> planes = wall_planes(m_container);
     std::array<Vec3, 6> plane_normal{};
@@ -628,22 +597,24 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     const Vec3* pv = m_predicted_velocity.data();
     const Vec3* rw = m_spin_arm.data();
     const Vec3* rpw = m_predicted_spin_arm.data();
+    const Real* radius = m_particles.radius.data();
     Vec3* force = m_particles.force.data();
     Vec3* torque = m_particles.torque.data();
     const std::int32_t* species = m_species_of.data();
+    const ContactParameters* wall_params = m_wall_params.data();
     const WallCandidate* candidate = m_wall_candidates.data();
     ContactHistories& hist = m_wall_history;
     Real* h_sx = hist.spring_x.data();
     Real* h_sy = hist.spring_y.data();
     Real* h_sz = hist.spring_z.data();
     Real* h_overlap = hist.overlap.data();
+    Real* h_sliding = hist.sliding.data();
     ContactEnergy energy;
+    Wrench wrench;
     Real separation = 0.0;
     Real work = 0.0;
     Index contacts = 0;
     Real worst = 0.0;
-    Real wrench_fx = 0.0, wrench_fy = 0.0, wrench_fz = 0.0;
-    Real wrench_mx = 0.0, wrench_my = 0.0, wrench_mz = 0.0;
     // The motion's coefficients as scalars for the lanes.
     const Real px = motion.position.x(), py = motion.position.y(), pz = motion.position.z();
     const Real vel_x = motion.velocity.x(), vel_y = motion.velocity.y(),
@@ -656,189 +627,232 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     const Real bv_x = before.velocity.x(), bv_y = before.velocity.y(), bv_z = before.velocity.z();
     const Real bo_x = before.angular_velocity.x(), bo_y = before.angular_velocity.y(),
                bo_z = before.angular_velocity.z();
-    // As pair_forces(): the candidates in windows of consecutive entries of one feature and
-    // one parameter set, one lane an entry (nearly every candidate of a bed touches), the
-    // geometry, kinematics and law over each window in SIMD lanes with the history streaming
-    // in and out of the candidates' arrays, the results of the candidates that touch scattered
-    // in candidate order.
+    // As pair_forces(): the wall contacts gathered into batches of one parameter set, the
+    // kinematics and the law over each batch in SIMD lanes, the results scattered in contact
+    // order. s.point holds the wall point relative to the frame origin, q - p, world axes.
     detail::ContactScratch& s = m_scratch;
     ContactBatch& batch = s.batch;
-    const Real* wall_radius = m_wall_radius.data();
-    for (std::int32_t feature = 0; feature < m_container.feature_count(); ++feature) {
+    const ContactParameters* batch_params = nullptr;
+    auto flush = [&](std::size_t lanes) {
+        batch.size = lanes;
+        // In SIMD lanes (flattened into this function's clones): the wall's velocity at the
+        // wall point at the end of the step and over it (zero at rest), the relative
+        // contact-point velocities v and u - v.
+        for (std::size_t b = 0; b < lanes; ++b) {
+            const Real qx = s.point[0][b];
+            const Real qy = s.point[1][b];
+            const Real qz = s.point[2][b];
+            Real wvx = 0.0, wvy = 0.0, wvz = 0.0;  // at the end of the step
+            Real wdx = 0.0, wdy = 0.0, wdz = 0.0;  // mean over the step
+            if (moving) {
+                const Cross c = cross(ox, oy, oz, qx, qy, qz);
+                wvx = vel_x + c.x;
+                wvy = vel_y + c.y;
+                wvz = vel_z + c.z;
+                const Cross d = cross(bo_x, bo_y, bo_z, qx + shift_x, qy + shift_y, qz + shift_z);
+                wdx = 0.5 * (wvx + (bv_x + d.x));
+                wdy = 0.5 * (wvy + (bv_y + d.y));
+                wdz = 0.5 * (wvz + (bv_z + d.z));
+            }
+            s.wall_velocity[0][b] = wvx;
+            s.wall_velocity[1][b] = wvy;
+            s.wall_velocity[2][b] = wvz;
+            // The contact point at arm -r n: w x (-r n) = n x (r w).
+            const Real nx = batch.normal_x[b];
+            const Real ny = batch.normal_y[b];
+            const Real nz = batch.normal_z[b];
+            const Cross cw = cross(nx, ny, nz, s.w[0][b], s.w[1][b], s.w[2][b]);
+            const Real vx = (s.v[0][b] + cw.x) - wdx;
+            const Real vy = (s.v[1][b] + cw.y) - wdy;
+            const Real vz = (s.v[2][b] + cw.z) - wdz;
+            const Cross cq = cross(nx, ny, nz, s.pw[0][b], s.pw[1][b], s.pw[2][b]);
+            batch.velocity_x[b] = vx;
+            batch.velocity_y[b] = vy;
+            batch.velocity_z[b] = vz;
+            batch.correction_x[b] = ((s.pv[0][b] + cq.x) - wvx) - vx;
+            batch.correction_y[b] = ((s.pv[1][b] + cq.y) - wvy) - vy;
+            batch.correction_z[b] = ((s.pv[2][b] + cq.z) - wvz) - vz;
+        }
+        contact_forces(*batch_params, batch,
+                       {s.spring[0], s.spring[1], s.spring[2], s.last_overlap, s.sliding}, dt);
+        // In SIMD lanes: each contact's torque on its particle, arm x f_T = -r n x f_T, its
+        // moment on the container about the frame origin, (q - p) x (-f), and its overlap over
+        // the particle's radius.
+        for (std::size_t b = 0; b < lanes; ++b) {
+            const Real arm = -s.radius[b];
+            const Cross nt =
+                cross(batch.normal_x[b], batch.normal_y[b], batch.normal_z[b],
+                      batch.tangential_x[b], batch.tangential_y[b], batch.tangential_z[b]);
+            s.torque_a[0][b] = arm * nt.x;
+            s.torque_a[1][b] = arm * nt.y;
+            s.torque_a[2][b] = arm * nt.z;
+            const Cross m = cross(s.point[0][b], s.point[1][b], s.point[2][b], -batch.force_x[b],
+                                  -batch.force_y[b], -batch.force_z[b]);
+            s.moment[0][b] = m.x;
+            s.moment[1][b] = m.y;
+            s.moment[2][b] = m.z;
+            s.overlap_ratio[b] = batch.overlap[b] / s.radius[b];
+        }
+        // The sums in local scalars (in registers: nothing the loop stores can alias them).
+        Real wrench_fx = wrench.force.x(), wrench_fy = wrench.force.y(),
+             wrench_fz = wrench.force.z();
+        Real wrench_mx = wrench.moment.x(), wrench_my = wrench.moment.y(),
+             wrench_mz = wrench.moment.z();
+        Real normal_damping = energy.normal_damping;
+        Real tangential_damping = energy.tangential_damping;
+        Real friction = energy.friction;
+        Real stiffening = energy.tangential_stiffening;
+        Real wall_work = work;
+        Real largest = worst;
+        for (std::size_t b = 0; b < lanes; ++b) {
+            const std::int32_t k = s.first[b];
+            const std::size_t c = s.slot[b];
+            const Real fx = batch.force_x[b];
+            const Real fy = batch.force_y[b];
+            const Real fz = batch.force_z[b];
+            add_to(force[k].data(), fx, fy, fz);
+            add_to(torque[k].data(), s.torque_a[0][b], s.torque_a[1][b], s.torque_a[2][b]);
+            wrench_fx -= fx;
+            wrench_fy -= fy;
+            wrench_fz -= fz;
+            wrench_mx += s.moment[0][b];
+            wrench_my += s.moment[1][b];
+            wrench_mz += s.moment[2][b];
+            if (moving) {
+                wall_work += ((fx * s.wall_velocity[0][b] + fy * s.wall_velocity[1][b]) +
+                              fz * s.wall_velocity[2][b]) *
+                             dt;
+            }
+            h_sx[c] = s.spring[0][b];
+            h_sy[c] = s.spring[1][b];
+            h_sz[c] = s.spring[2][b];
+            h_overlap[c] = batch.overlap[b];
+            h_sliding[c] = s.sliding[b];
+            normal_damping += batch.normal_damping[b];
+            tangential_damping += batch.tangential_damping[b];
+            friction += batch.friction[b];
+            stiffening += batch.stiffening[b];
+            largest = std::max(largest, s.overlap_ratio[b]);
+        }
+        wrench.force = Vec3(wrench_fx, wrench_fy, wrench_fz);
+        wrench.moment = Vec3(wrench_mx, wrench_my, wrench_mz);
+        energy = {normal_damping, tangential_damping, friction, stiffening};
+        work = wall_work;
+        worst = largest;
+        contacts += static_cast<Index>(lanes);
+        batch.size = 0;
+    };
+    std::size_t lanes = 0;
+    // A candidate apart from its feature: a contact that ended loses what its springs held at
+    // its last step.
+    const auto apart = [&](std::size_t c, const ContactParameters& p) {
+        if (hist.active(c)) {
+            separation += pdamp::elastic_energy(p, h_overlap[c], Vec3(h_sx[c], h_sy[c], h_sz[c]));
+            hist.reset(c);
+        }
+    };
+    // A candidate touching its feature, into the next lane: its overlap, normal and wall point
+    // (q - p), its particle's velocities and its history (an inactive candidate's is the
+    // default one, zero spring, which the batch's rotation keeps zero).
+    const auto touching = [&](std::size_t c, std::int32_t k, const ContactParameters* p, Real r,
+                              Real overlap, Real nx, Real ny, Real nz, Real qx, Real qy, Real qz) {
+        if (p != batch_params) {
+            if (lanes > 0) {
+                flush(lanes);
+                lanes = 0;
+            }
+            batch_params = p;
+        }
+        const std::size_t b = lanes;
+        s.point[0][b] = qx;
+        s.point[1][b] = qy;
+        s.point[2][b] = qz;
+        s.first[b] = k;
+        s.slot[b] = c;
+        s.radius[b] = r;
+        const Real* vk = v[k].data();
+        const Real* wk = rw[k].data();
+        const Real* pvk = pv[k].data();
+        const Real* pwk = rpw[k].data();
+        for (int a = 0; a < 3; ++a) {
+            s.v[a][b] = vk[a];
+            s.w[a][b] = wk[a];
+            s.pv[a][b] = pvk[a];
+            s.pw[a][b] = pwk[a];
+        }
+        batch.overlap[b] = overlap;
+        batch.normal_x[b] = nx;
+        batch.normal_y[b] = ny;
+        batch.normal_z[b] = nz;
+        batch.touching[b] = 1.0;
+        s.spring[0][b] = h_sx[c];
+        s.spring[1][b] = h_sy[c];
+        s.spring[2][b] = h_sz[c];
+        s.last_overlap[b] = h_overlap[c];
+        s.sliding[b] = h_sliding[c];
+        lanes = b + 1;
+        if (lanes == detail::ContactScratch::capacity) {
+            flush(lanes);
+            lanes = 0;
+        }
+    };
+    // Feature by feature, over the feature's run of candidates (build_wall_candidates): a
+    // plane's normal and offset hold for the whole run.
+    for (std::int32_t feature = 0; feature < features; ++feature) {
         const auto f = static_cast<std::size_t>(feature);
-        const bool curved = cylinder && feature == 0;
         const std::size_t end = m_wall_feature_begin[f + 1];
-        for (std::size_t c0 = m_wall_feature_begin[f]; c0 < end;) {
-            const std::int32_t window_species = species[candidate[c0].particle];
-            std::size_t n = 1;
-            while (n < detail::ContactScratch::capacity && c0 + n < end &&
-                   species[candidate[c0 + n].particle] == window_species) {
-                ++n;
-            }
-            // Into the lanes, what the geometry and kinematics take of each candidate's
-            // particle: x - p, v, r w, u and r u_w.
-            for (std::size_t b = 0; b < n; ++b) {
-                const std::int32_t k = candidate[c0 + b].particle;
-                const Real* xk = x[k].data();
-                s.point[0][b] = xk[0] - px;
-                s.point[1][b] = xk[1] - py;
-                s.point[2][b] = xk[2] - pz;
-                const Real* vk = v[k].data();
-                const Real* wk = rw[k].data();
-                const Real* pvk = pv[k].data();
-                const Real* pwk = rpw[k].data();
-                for (int a = 0; a < 3; ++a) {
-                    s.v[a][b] = vk[a];
-                    s.w[a][b] = wk[a];
-                    s.pv[a][b] = pvk[a];
-                    s.pw[a][b] = pwk[a];
-                }
-            }
-            Real* wsx = h_sx + c0;
-            Real* wsy = h_sy + c0;
-            Real* wsz = h_sz + c0;
-            Real* woverlap = h_overlap + c0;
-            if (curved) {
-                // The cylinder's wall, as wall_contacts() has it in the container frame: the
-                // normal towards the centre from the axis, the wall point at its foot.
-                const Real wall = 0.5 * m_container.diameter;
-                for (std::size_t b = 0; b < n; ++b) {
-                    const Vec3 body =
-                        rot.transpose() * Vec3(s.point[0][b], s.point[1][b], s.point[2][b]);
-                    const Real rho = std::hypot(body.x(), body.y());
-                    s.radius[b] = wall_radius[c0 + b];
-                    const Real depth = s.radius[b] - (wall - rho);
-                    const Vec3 radial = rho > 0.0 ? Vec3(-body.x() / rho, -body.y() / rho, 0.0)
-                                                  : Vec3(-1.0, 0.0, 0.0);
-                    const Vec3 normal = rot * radial;
-                    const Vec3 point = rot * Vec3(-wall * radial.x(), -wall * radial.y(), body.z());
-                    batch.touching[b] = depth > 0.0 ? 1.0 : 0.0;
-                    batch.overlap[b] = depth;
-                    batch.normal_x[b] = normal.x();
-                    batch.normal_y[b] = normal.y();
-                    batch.normal_z[b] = normal.z();
-                    s.point[0][b] = point.x();
-                    s.point[1][b] = point.y();
-                    s.point[2][b] = point.z();
-                }
-            } else {
-                const Vec3& normal = plane_normal[f];
-                plane_window_in(n, s, planes[f].half, normal.x(), normal.y(), normal.z(),
-                                wall_radius + c0);
-            }
-            const ContactParameters& p = m_wall_params[static_cast<std::size_t>(window_species)];
-            // A contact that ended loses what its springs held at its last step.
-            for (std::size_t b = 0; b < n; ++b) {
-                if (batch.touching[b] == 0.0 && woverlap[b] > 0.0) {
-                    separation +=
-                        pdamp::elastic_energy(p, woverlap[b], Vec3(wsx[b], wsy[b], wsz[b]));
-                }
-            }
-            // In SIMD lanes (flattened into this function's clones): the wall's velocity at
-            // the wall point at the end of the step and over it (zero at rest), the relative
-            // contact-point velocities v and u - v.
-            for (std::size_t b = 0; b < n; ++b) {
-                const Real qx = s.point[0][b];
-                const Real qy = s.point[1][b];
-                const Real qz = s.point[2][b];
-                Real wvx = 0.0, wvy = 0.0, wvz = 0.0;  // at the end of the step
-                Real wdx = 0.0, wdy = 0.0, wdz = 0.0;  // mean over the step
-                if (moving) {
-                    const Cross c = cross(ox, oy, oz, qx, qy, qz);
-                    wvx = vel_x + c.x;
-                    wvy = vel_y + c.y;
-                    wvz = vel_z + c.z;
-                    const Cross d =
-                        cross(bo_x, bo_y, bo_z, qx + shift_x, qy + shift_y, qz + shift_z);
-                    wdx = 0.5 * (wvx + (bv_x + d.x));
-                    wdy = 0.5 * (wvy + (bv_y + d.y));
-                    wdz = 0.5 * (wvz + (bv_z + d.z));
-                }
-                s.wall_velocity[0][b] = wvx;
-                s.wall_velocity[1][b] = wvy;
-                s.wall_velocity[2][b] = wvz;
-                // The contact point at arm -r n: w x (-r n) = n x (r w).
-                const Real nx = batch.normal_x[b];
-                const Real ny = batch.normal_y[b];
-                const Real nz = batch.normal_z[b];
-                const Cross cw = cross(nx, ny, nz, s.w[0][b], s.w[1][b], s.w[2][b]);
-                const Real vx = (s.v[0][b] + cw.x) - wdx;
-                const Real vy = (s.v[1][b] + cw.y) - wdy;
-                const Real vz = (s.v[2][b] + cw.z) - wdz;
-                const Cross cq = cross(nx, ny, nz, s.pw[0][b], s.pw[1][b], s.pw[2][b]);
-                batch.velocity_x[b] = vx;
-                batch.velocity_y[b] = vy;
-                batch.velocity_z[b] = vz;
-                batch.correction_x[b] = ((s.pv[0][b] + cq.x) - wvx) - vx;
-                batch.correction_y[b] = ((s.pv[1][b] + cq.y) - wvy) - vy;
-                batch.correction_z[b] = ((s.pv[2][b] + cq.z) - wvz) - vz;
-            }
-            batch.size = n;
-            contact_forces(p, batch, history_window(hist, c0), dt);
-            batch.size = 0;
-            // In SIMD lanes: each contact's torque on its particle, arm x f_T = -r n x f_T, its
-            // moment on the container about the frame origin, (q - p) x (-f), and its overlap
-            // over the particle's radius.
-            for (std::size_t b = 0; b < n; ++b) {
-                const Real arm = -s.radius[b];
-                const Cross nt =
-                    cross(batch.normal_x[b], batch.normal_y[b], batch.normal_z[b],
-                          batch.tangential_x[b], batch.tangential_y[b], batch.tangential_z[b]);
-                s.torque_a[0][b] = arm * nt.x;
-                s.torque_a[1][b] = arm * nt.y;
-                s.torque_a[2][b] = arm * nt.z;
-                const Cross m = cross(s.point[0][b], s.point[1][b], s.point[2][b],
-                                      -batch.force_x[b], -batch.force_y[b], -batch.force_z[b]);
-                s.moment[0][b] = m.x;
-                s.moment[1][b] = m.y;
-                s.moment[2][b] = m.z;
-                s.overlap_ratio[b] = batch.overlap[b] / s.radius[b];
-            }
-            // The sums in local scalars (in registers: nothing the loop stores can alias them).
-            Real normal_damping = energy.normal_damping;
-            Real tangential_damping = energy.tangential_damping;
-            Real friction = energy.friction;
-            Real stiffening = energy.tangential_stiffening;
-            Real wall_work = work;
-            Real largest = worst;
-            Index touching = 0;
-            for (std::size_t b = 0; b < n; ++b) {
-                if (batch.touching[b] == 0.0) {
+        if (cylinder && feature == 0) {
+            // The cylinder's wall, in the container frame as wall_contacts() has it: the centre
+            // motion.to_body(x), the normal towards it from the axis, the wall point at its foot.
+            const Real wall = 0.5 * m_container.diameter;
+            for (std::size_t c = m_wall_feature_begin[f]; c < end; ++c) {
+                const std::int32_t k = candidate[c].particle;
+                const Vec3 body = motion.to_body(x[k]);
+                const Real rho = std::hypot(body.x(), body.y());
+                const Real overlap = radius[k] - (wall - rho);
+                const ContactParameters* p = wall_params + species[k];
+                if (!(overlap > 0.0)) {
+                    apart(c, *p);
                     continue;
                 }
-                const std::int32_t k = candidate[c0 + b].particle;
-                const Real fx = batch.force_x[b];
-                const Real fy = batch.force_y[b];
-                const Real fz = batch.force_z[b];
-                add_to(force[k].data(), fx, fy, fz);
-                add_to(torque[k].data(), s.torque_a[0][b], s.torque_a[1][b], s.torque_a[2][b]);
-                wrench_fx -= fx;
-                wrench_fy -= fy;
-                wrench_fz -= fz;
-                wrench_mx += s.moment[0][b];
-                wrench_my += s.moment[1][b];
-                wrench_mz += s.moment[2][b];
-                if (moving) {
-                    wall_work += ((fx * s.wall_velocity[0][b] + fy * s.wall_velocity[1][b]) +
-                                  fz * s.wall_velocity[2][b]) *
-                                 dt;
-                }
-                normal_damping += batch.normal_damping[b];
-                tangential_damping += batch.tangential_damping[b];
-                friction += batch.friction[b];
-                stiffening += batch.stiffening[b];
-                largest = std::max(largest, s.overlap_ratio[b]);
-                ++touching;
+                const Vec3 radial =
+                    rho > 0.0 ? Vec3(-body.x() / rho, -body.y() / rho, 0.0) : Vec3(-1.0, 0.0, 0.0);
+                const Vec3 normal = rot * radial;
+                const Vec3 point = rot * Vec3(-wall * radial.x(), -wall * radial.y(), body.z());
+                touching(c, k, p, radius[k], overlap, normal.x(), normal.y(), normal.z(), point.x(),
+                         point.y(), point.z());
             }
-            energy = {normal_damping, tangential_damping, friction, stiffening};
-            work = wall_work;
-            worst = largest;
-            contacts += touching;
-            c0 += n;
+            continue;
+        }
+        // A plane: the centre's distance inward is half + n . (x - p) (the same bits as the
+        // body frame's half - side x_axis: n is -side times a column of the rotation), and
+        // the wall point is the centre's foot on it, x - distance n.
+        const Real half = planes[f].half;
+        const Real nx = plane_normal[f].x();
+        const Real ny = plane_normal[f].y();
+        const Real nz = plane_normal[f].z();
+        for (std::size_t c = m_wall_feature_begin[f]; c < end; ++c) {
+            const std::int32_t k = candidate[c].particle;
+            const Real r = radius[k];
+            const Real* xk = x[k].data();
+            const Real d0 = xk[0] - px;
+            const Real d1 = xk[1] - py;
+            const Real d2 = xk[2] - pz;
+            const Real distance = half + ((nx * d0 + ny * d1) + nz * d2);
+            const Real overlap = r - distance;
+            const ContactParameters* p = wall_params + species[k];
+            if (!(overlap > 0.0)) {
+                apart(c, *p);
+                continue;
+            }
+            touching(c, k, p, r, overlap, nx, ny, nz, d0 - distance * nx, d1 - distance * ny,
+                     d2 - distance * nz);
         }
     }
-    m_wrench.force = Vec3(wrench_fx, wrench_fy, wrench_fz);
-    m_wrench.moment = Vec3(wrench_mx, wrench_my, wrench_mz);
+    if (lanes > 0) {
+        flush(lanes);
+    }
+    m_wrench = wrench;
     m_flows.normal_damping += energy.normal_damping;
     m_flows.tangential_damping += energy.tangential_damping;
     m_flows.friction += energy.friction;

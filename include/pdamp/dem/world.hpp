@@ -83,6 +83,8 @@ namespace detail {
 struct ContactScratch {
     static constexpr std::size_t capacity = ContactBatch::capacity;
     ContactBatch batch;
+    std::size_t slot[capacity];    ///< a wall contact's candidate
+    std::int32_t first[capacity];  ///< a wall contact's particle
     Real radius[capacity];         ///< r_i (a wall contact's particle radius)
     Real radius_b[capacity];       ///< r_j
     Real overlap_ratio[capacity];  ///< a wall contact's overlap over its particle's radius
@@ -91,6 +93,9 @@ struct ContactScratch {
     // the end of the step.
     Real v[3][capacity], w[3][capacity], pv[3][capacity], pw[3][capacity];
     Real point[3][capacity], wall_velocity[3][capacity];
+    // A wall contact's history, gathered from its candidate's slot and scattered back after the
+    // law (the wall pass takes only the candidates that touch into its lanes).
+    Real spring[3][capacity], last_overlap[capacity], sliding[capacity];
     // Results besides the force: torque on i (or the wall contact's particle) and on j, and
     // a wall contact's moment on the container.
     Real torque_a[3][capacity], torque_b[3][capacity], moment[3][capacity];
@@ -231,7 +236,6 @@ class DemWorld {
         std::int32_t feature;
     };
     std::vector<WallCandidate> m_wall_candidates, m_wall_candidates_swap;
-    std::vector<Real> m_wall_radius;  // each candidate's particle radius, for the lanes
     ContactHistories m_wall_history, m_wall_history_swap;
     std::array<std::size_t, 7> m_wall_feature_begin{};
     std::vector<Vec3> m_body_centre;  // build_wall_candidates()' scratch

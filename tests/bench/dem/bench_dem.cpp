@@ -1,8 +1,8 @@
 // Speed of the DEM step on settled beds (issue 4): particle-steps per second for 150, 2 000 and
 // 20 000 steel spheres of 4 mm resting under gravity in an aluminium box, dt = 1e-6 s, one
-// thread. Each bed is filled (two close-packed layers, a cavity 8.5 mm high as in the study,
-// the floor square sized for the count) and settled once, outside the timing; the timed loop
-// then steps the resting bed.
+// thread; and on a shaken sparse layer (BM_ShakenLayer, below). Each bed is filled (two
+// close-packed layers, a cavity 8.5 mm high as in the study, the floor square sized for the count)
+// and settled once, outside the timing; the timed loop then steps the resting bed.
 //
 //     bench_dem --benchmark_counters_tabular=true
 //
@@ -96,6 +96,46 @@ void BM_SettledBed(benchmark::State& state) {
 }
 
 BENCHMARK(BM_SettledBed)->Arg(150)->Arg(2000)->Arg(20000)->Unit(benchmark::kMicrosecond);
+
+// The study's own case (configs/default.toml): a sparse layer of 4 mm spheres in the 60 x 60 x
+// 8.5 mm box, the container shaken vertically as the struck plate shakes it (77 Hz, 0.05 mm:
+// 1.2 g, so that the spheres hop and many wall candidates are apart at a step), dt = 1e-6 s.
+// The settled beds above have nearly every candidate touching; this one guards the passes'
+// cost when few do.
+void BM_ShakenLayer(benchmark::State& state) {
+    const Index count = state.range(0);
+    const ContainerGeometry box = ContainerGeometry::box(0.06, 0.06, height);
+    const MaterialTable materials = load_materials(PDAMP_SOURCE_DIR "/configs/materials.toml");
+    DemWorld world(materials, box, "aluminium");
+    world.fill(count, radius, "steel", 1);
+    (void)settle(world, {.dt = 2e-6, .max_time = 0.05, .kinetic_fraction = 1e-7});
+    const Real omega = 2.0 * 3.141592653589793 * 77.0;
+    const Real amplitude = 5e-5;
+    const Real dt = 1e-6;
+    Real t = 0.0;
+    const auto shake = [&]() {
+        t += dt;
+        RigidMotion m;
+        m.position = Vec3(0.0, 0.0, amplitude * std::sin(omega * t));
+        m.velocity = Vec3(0.0, 0.0, amplitude * omega * std::cos(omega * t));
+        world.set_container_motion(m);
+        world.step(dt);
+    };
+    for (int s = 0; s < 20000; ++s) {  // a few cycles, so that the layer is bouncing
+        shake();
+    }
+    Index steps = 0;
+    for (auto _ : state) {
+        shake();
+        ++steps;
+    }
+    state.counters["particle_steps/s"] = benchmark::Counter(
+        static_cast<Real>(count) * static_cast<Real>(steps), benchmark::Counter::kIsRate);
+    state.counters["wall_contacts/particle"] =
+        static_cast<Real>(world.wall_contacts_now()) / static_cast<Real>(count);
+}
+
+BENCHMARK(BM_ShakenLayer)->Arg(150)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace pdamp

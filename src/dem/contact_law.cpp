@@ -208,7 +208,6 @@ void contact_forces(const ContactParameters& p, ContactBatch& __restrict b,
         b.force_x[k] = normal_force * nx + tx;
         b.force_y[k] = normal_force * ny + ty;
         b.force_z[k] = normal_force * nz + tz;
-        b.normal_force[k] = normal_force;
         b.normal_damping[k] = normal_damping * approach_rate * dt;
         const Real dashpot = damping * dot3(damp_x, damp_y, damp_z, damp_x, damp_y, damp_z) * dt;
         b.tangential_damping[k] = sticks ? dashpot : 0.0;

@@ -381,10 +381,9 @@ struct ContactBatch {
     Real correction_x[capacity], correction_y[capacity], correction_z[capacity];
     Real touching[capacity];
 
-    // ContactForce (without the elastic energy).
+    // ContactForce (without the normal force, which is force . n, and the elastic energy).
     Real force_x[capacity], force_y[capacity], force_z[capacity];
     Real tangential_x[capacity], tangential_y[capacity], tangential_z[capacity];
-    Real normal_force[capacity];
     Real normal_damping[capacity], tangential_damping[capacity], friction[capacity],
         stiffening[capacity];
 

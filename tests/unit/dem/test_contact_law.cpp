@@ -327,7 +327,6 @@ TEST_F(RandomStates, BatchMatchesContactForceBitForBit) {
             const ContactEnergy e = batch.energy(k);
             EXPECT_TRUE(same3(batch.force(k), c.force)) << round << " " << k;
             EXPECT_TRUE(same3(batch.tangential_force(k), c.tangential_force)) << round << " " << k;
-            EXPECT_TRUE(same(batch.normal_force[k], c.normal_force));
             EXPECT_TRUE(same3(out.spring, c.history.spring)) << round << " " << k;
             EXPECT_TRUE(same(out.overlap, c.history.overlap));
             EXPECT_EQ(out.sliding, c.history.sliding);

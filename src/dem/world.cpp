@@ -424,8 +424,9 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
     Index contacts = 0;
     // The contact list in windows of consecutive entries of one parameter set, one lane an
     // entry: nearly every entry of a bed touches, so the lanes are the list's own order and
-    // the history streams in and out of its arrays with no index. The law runs over a window
-    // in SIMD lanes (contact_forces), and the results of the pairs that touch are scattered in
+    // the law reads and writes the history in place in the list's arrays (no index, no copy).
+    // The law runs over a window in SIMD lanes (contact_forces), and the results of the pairs
+    // that touch are scattered in
     // contact order (the sums over contacts keep their order: bit-identical to one contact at
     // a time).
     detail::ContactScratch& s = m_scratch;
@@ -439,7 +440,8 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
         }
         const std::int32_t* fi = first + c0;
         const std::int32_t* fj = second + c0;
-        // The centre offsets; then the normals, overlaps and history in SIMD lanes.
+        // The centre offsets; then whether each pair touches, its normal, overlap and radii in
+        // SIMD lanes.
         for (std::size_t b = 0; b < n; ++b) {
             const Real* xi = x[fi[b]].data();
             const Real* xj = x[fj[b]].data();
@@ -661,11 +663,11 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
             const Real nx = batch.normal_x[b];
             const Real ny = batch.normal_y[b];
             const Real nz = batch.normal_z[b];
-            const Cross cw = cross(nx, ny, nz, s.w[0][b], s.w[1][b], s.w[2][b]);
+            const Cross cw = cross(nx, ny, nz, s.rw[0][b], s.rw[1][b], s.rw[2][b]);
             const Real vx = (s.v[0][b] + cw.x) - wdx;
             const Real vy = (s.v[1][b] + cw.y) - wdy;
             const Real vz = (s.v[2][b] + cw.z) - wdz;
-            const Cross cq = cross(nx, ny, nz, s.pw[0][b], s.pw[1][b], s.pw[2][b]);
+            const Cross cq = cross(nx, ny, nz, s.rpw[0][b], s.rpw[1][b], s.rpw[2][b]);
             batch.velocity_x[b] = vx;
             batch.velocity_y[b] = vy;
             batch.velocity_z[b] = vz;
@@ -776,9 +778,9 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
         const Real* pwk = rpw[k].data();
         for (int a = 0; a < 3; ++a) {
             s.v[a][b] = vk[a];
-            s.w[a][b] = wk[a];
+            s.rw[a][b] = wk[a];
             s.pv[a][b] = pvk[a];
-            s.pw[a][b] = pwk[a];
+            s.rpw[a][b] = pwk[a];
         }
         batch.overlap[b] = overlap;
         batch.normal_x[b] = nx;

@@ -167,7 +167,7 @@ struct ContactHistory {
 /// spring is then zero and sliding 0, so that a new contact starts from the default history.
 struct ContactHistories {
     std::vector<Real> spring_x, spring_y, spring_z, overlap;
-    std::vector<Real> sliding;  ///< 1 or 0, as ContactBatch has it
+    std::vector<Real> sliding;  ///< 1 or 0, as contact_forces() reads and writes it
 
     [[nodiscard]] std::size_t size() const { return overlap.size(); }
     [[nodiscard]] bool active(std::size_t k) const { return overlap[k] > 0.0; }
@@ -345,9 +345,12 @@ struct ContactForce {
     return result;
 }
 
-/// The histories of a window of consecutive contacts of a contact list, in place in the list's
-/// ContactHistories (from the window's first contact on): contact_forces() reads and writes
-/// them there, so that they stream through the law without a copy into the batch and back.
+/// The histories of a batch's contacts, one array per component, contact k at index k: a
+/// window of consecutive contacts in place in their list's ContactHistories (history_window(),
+/// the pair pass: they stream through the law without a copy into the batch and back), or a
+/// scratch the caller gathered them into (the wall pass, which takes only the candidates that
+/// touch). The five arrays must not overlap each other or the batch, and each must hold the
+/// batch's size of entries.
 struct ContactHistoryWindow {
     Real* spring_x;
     Real* spring_y;
@@ -368,8 +371,8 @@ struct ContactHistoryWindow {
 /// contact_forces(): the DEM contact loops gather their contacts into a batch, the law runs
 /// over it several contacts to a SIMD register, and the loops scatter the results in contact
 /// order. Lane k holds what contact_force() takes and gives for contact k but the history,
-/// which stays in its list (ContactHistoryWindow). A lane may be a candidate that does not
-/// touch (touching 0): its results are to be ignored, and its history comes back the default.
+/// which contact_forces() takes apart (ContactHistoryWindow). A lane may be a candidate that does
+/// not touch (touching 0): its results are to be ignored, and its history comes back the default.
 struct ContactBatch {
     static constexpr std::size_t capacity = 64;
     std::size_t size = 0;
@@ -381,7 +384,8 @@ struct ContactBatch {
     Real correction_x[capacity], correction_y[capacity], correction_z[capacity];
     Real touching[capacity];
 
-    // ContactForce (without the normal force, which is force . n, and the elastic energy).
+    // ContactForce (without the normal force, force . n up to rounding, and the elastic
+    // energy).
     Real force_x[capacity], force_y[capacity], force_z[capacity];
     Real tangential_x[capacity], tangential_y[capacity], tangential_z[capacity];
     Real normal_damping[capacity], tangential_damping[capacity], friction[capacity],
@@ -420,8 +424,9 @@ struct ContactBatch {
 /// rotate_into_tangent_plane(spring, n), then contact_force(p, contact, history, dt), bit for
 /// bit (the same operations in the same order, lane by lane; the sticking and sliding results
 /// are both computed and one selected). History k is overwritten with the one after the step,
-/// or with the default one (zero) where the lane does not touch. Empties nothing: the results
-/// stay in the batch until the caller resets its size.
+/// or with the default one (zero) where the lane does not touch; entries of the window past
+/// the batch's size are not touched. Empties nothing: the results stay in the batch until the
+/// caller resets its size.
 void contact_forces(const ContactParameters& p, ContactBatch& batch,
                     const ContactHistoryWindow& history, Real dt);
 

@@ -28,8 +28,9 @@
 // Contacts: particle-particle from a two-level Verlet list (dem/neighbour_list.hpp, and from
 // it the pairs near contact, dem/pair_contacts.hpp, which keeps each contact's history, the
 // tangential spring and sliding flag, and carries it across rebuilds);
-// particle-wall per wall feature of the container (dem/container.hpp), computed in the
-// container frame, with the wall point's velocity v + omega x r; impactor-plate against the
+// particle-wall per wall feature of the container (dem/container.hpp), a plane's in world axes
+// from its normal and offset, the cylinder's wall in the container frame, with the wall
+// point's velocity v + omega x r; impactor-plate against the
 // plane through the plate surface point with normal +z. The impactor touches only the plate
 // (it falls on the top face; the particles are below it, inside the container).
 //
@@ -91,7 +92,7 @@ struct ContactScratch {
     // A wall contact's particle velocity v, r w, the predicted u and r u_w, the wall point
     // relative to the container frame's origin (world axes) and the wall's velocity there at
     // the end of the step.
-    Real v[3][capacity], w[3][capacity], pv[3][capacity], pw[3][capacity];
+    Real v[3][capacity], rw[3][capacity], pv[3][capacity], rpw[3][capacity];
     Real point[3][capacity], wall_velocity[3][capacity];
     // A wall contact's history, gathered from its candidate's slot and scattered back after the
     // law (the wall pass takes only the candidates that touch into its lanes).

@@ -272,7 +272,8 @@ TEST_F(RandomStates, DissipationIsNeverNegativeAndTheSplitIsExact) {
 
 // The batch kernel against rotate_into_tangent_plane() + contact_force(), bit for bit, over
 // random states with new, kept (off the tangent plane: the normal turned) and axial springs,
-// sticking and sliding, in batches of every fill.
+// sticking and sliding, in batches of every fill, with lanes that do not touch among them
+// (those come back with the default history) and the histories in place in a longer list.
 TEST_F(RandomStates, BatchMatchesContactForceBitForBit) {
     const ContactParameters p = steel_pair({0.4, 0.5, 0.35});
     std::uniform_real_distribution<Real> log_overlap(std::log(1e-9), std::log(1e-5));
@@ -292,6 +293,10 @@ TEST_F(RandomStates, BatchMatchesContactForceBitForBit) {
         window.clear();
         kinematics.clear();
         histories.clear();
+        // The batch's histories from entry 1 of a list whose first and last entries are
+        // another window's: the law must leave them as they were.
+        const ContactHistory outside{Vec3(1e-7, 2e-7, -3e-7), 4e-6, true};
+        window.push_back(outside);
         const std::size_t fill = 1 + static_cast<std::size_t>(round) % ContactBatch::capacity;
         for (std::size_t k = 0; k < fill; ++k) {
             const Real d = std::exp(log_overlap(rng));
@@ -316,14 +321,29 @@ TEST_F(RandomStates, BatchMatchesContactForceBitForBit) {
             histories.push_back(h);
             batch.push(kinematics.back());
             window.push_back(h);
+            if (k % 7 == 3) {
+                batch.touching[k] = 0.0;  // a listed pair apart: its lane is ignored
+            }
         }
-        contact_forces(p, batch, history_window(window, 0), dt);
+        window.push_back(outside);
+        contact_forces(p, batch, history_window(window, 1), dt);
         ASSERT_EQ(batch.size, fill);
+        for (const std::size_t k : {std::size_t{0}, fill + 1}) {
+            EXPECT_EQ(window.get(k).spring, outside.spring);
+            EXPECT_EQ(window.get(k).overlap, outside.overlap);
+            EXPECT_EQ(window.get(k).sliding, outside.sliding);
+        }
         for (std::size_t k = 0; k < fill; ++k) {
+            const ContactHistory out = window.get(k + 1);
+            if (batch.touching[k] == 0.0) {
+                EXPECT_EQ(out.spring, Vec3::Zero());
+                EXPECT_EQ(out.overlap, 0.0);
+                EXPECT_FALSE(out.sliding);
+                continue;
+            }
             ContactHistory h = histories[k];
             h.spring = rotate_into_tangent_plane(h.spring, kinematics[k].normal);
             const ContactForce c = contact_force(p, kinematics[k], h, dt);
-            const ContactHistory out = window.get(k);
             const ContactEnergy e = batch.energy(k);
             EXPECT_TRUE(same3(batch.force(k), c.force)) << round << " " << k;
             EXPECT_TRUE(same3(batch.tangential_force(k), c.tangential_force)) << round << " " << k;

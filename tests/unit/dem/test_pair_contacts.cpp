@@ -84,6 +84,15 @@ TEST(PairContacts, KeepsFindingEveryContactWhileParticlesMove) {
             ASSERT_LT(before,
                       std::make_pair(lists.contacts.first()[c], lists.contacts.second()[c]));
         }
+        // Each entry's radii (the spheres are of different sizes), as the contact pass streams
+        // them into its lanes.
+        for (std::size_t c = 0; c < lists.contacts.size(); ++c) {
+            const Real ri = p.radius[lists.contacts.first()[c]];
+            const Real rj = p.radius[lists.contacts.second()[c]];
+            ASSERT_EQ(lists.contacts.radius_first()[c], ri);
+            ASSERT_EQ(lists.contacts.radius_second()[c], rj);
+            ASSERT_EQ(lists.contacts.reach()[c], ri + rj);
+        }
     }
     // The thin list is rebuilt more often than the neighbour list and holds fewer pairs.
     EXPECT_GT(lists.contacts.builds(), 2 * lists.neighbours.builds());

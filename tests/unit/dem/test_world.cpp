@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "pdamp/core/constants.hpp"
+#include "pdamp/dem/contact_law.hpp"
 #include "pdamp/dem/fill.hpp"
 #include "pdamp/dem/random.hpp"
 #include "pdamp/dem/settle.hpp"
@@ -131,6 +132,70 @@ TEST(DemWorld, ElasticFrictionlessRunConservesEnergyToSecondOrder) {
     const Real ratio = coarse / fine;
     EXPECT_GT(ratio, 3.0) << coarse << " " << fine;
     EXPECT_LT(ratio, 5.5) << coarse << " " << fine;
+}
+
+// The forces of spinning, moving spheres in contact, as the world's passes compute them (the
+// contact points' velocities from v and r w, n x (r w) for a sphere's point at -r n, the
+// torques from n x f_T), against contact_force() on the contact's own kinematics: sphere a
+// pressed into the floor and sphere b pressed onto a, both spinning about tilted axes, the
+// forces evaluated at dt = 0 (u = v, the springs still empty: the dashpots carry the
+// tangential force, so a contact point's velocity in error shows; the springs' drift is the
+// energy ledger's to check).
+TEST(DemWorld, SpinningContactsGiveTheForcesOfTheContactLaw) {
+    const MaterialTable table = materials(0.6, 0.4, 0.3);
+    DemWorld world(table, ContainerGeometry::box(0.02, 0.02, 0.0085), "aluminium");
+    const Vec3 xa(1e-3, -2e-3, -0.5 * 0.0085 + radius - 1e-6);
+    const Vec3 axis = Vec3(0.2, -0.1, 1.0).normalized();
+    const Vec3 xb = xa + (2.0 * radius - 5e-7) * axis;
+    world.add_particle(xa, radius, "steel");
+    world.add_particle(xb, radius, "steel");
+    Particles& p = world.particles();
+    p.velocity[0] = Vec3(0.01, 0.02, -0.03);
+    p.velocity[1] = Vec3(-0.02, 0.005, 0.01);
+    p.angular_velocity[0] = Vec3(30.0, -20.0, 10.0);
+    p.angular_velocity[1] = Vec3(-5.0, 15.0, 40.0);
+    world.evaluate_forces();
+    ASSERT_EQ(world.pair_contacts(), 1);
+    ASSERT_EQ(world.wall_contacts_now(), 1);
+
+    // b on a: the normal from b towards a, overlap 0.5 um.
+    const Vec3 n = (xa - xb).normalized();
+    const Vec3 va = p.velocity[0] + p.angular_velocity[0].cross(-radius * n);
+    const Vec3 vb = p.velocity[1] + p.angular_velocity[1].cross(radius * n);
+    const ContactForce pair = contact_force(
+        world.pair_parameters(0, 1), {2.0 * radius - (xa - xb).norm(), n, va - vb, Vec3::Zero()},
+        ContactHistory{}, 0.0);
+    // a on the floor: overlap 1 um, the floor at rest.
+    const Vec3 up = Vec3::UnitZ();
+    const ContactParameters floor_params = make_contact_parameters(
+        sphere_body(table.material("steel"), radius), wall_body(table.material("aluminium")),
+        table.pair("steel", "aluminium"));
+    const ContactForce floor =
+        contact_force(floor_params,
+                      {radius - (xa.z() + 0.5 * 0.0085), up,
+                       p.velocity[0] + p.angular_velocity[0].cross(-radius * up), Vec3::Zero()},
+                      ContactHistory{}, 0.0);
+    const Vec3 weight = p.mass[0] * world.options().gravity;
+    const Vec3 force_a = weight + pair.force + floor.force;
+    const Vec3 torque_a =
+        (-radius * n).cross(pair.tangential_force) + (-radius * up).cross(floor.tangential_force);
+    const Vec3 force_b = weight - pair.force;
+    const Vec3 torque_b = (radius * n).cross(-pair.tangential_force);
+    ASSERT_GT(pair.tangential_force.norm(), 1e-3 * pair.normal_force);  // the spins matter
+    ASSERT_GT(floor.tangential_force.norm(), 1e-3 * floor.normal_force);
+    const auto near = [](const Vec3& a, const Vec3& b) {
+        return (a - b).norm() <= 1e-12 * std::max(a.norm(), b.norm());
+    };
+    EXPECT_TRUE(near(p.force[0], force_a))
+        << p.force[0].transpose() << " / " << force_a.transpose();
+    EXPECT_TRUE(near(p.torque[0], torque_a))
+        << p.torque[0].transpose() << " / " << torque_a.transpose();
+    EXPECT_TRUE(near(p.force[1], force_b))
+        << p.force[1].transpose() << " / " << force_b.transpose();
+    EXPECT_TRUE(near(p.torque[1], torque_b))
+        << p.torque[1].transpose() << " / " << torque_b.transpose();
+    // The floor's reaction on the container: the opposite of a's floor force.
+    EXPECT_TRUE(near(world.container_wrench().force, -floor.force));
 }
 
 TEST(DemWorld, SameSeedGivesBitIdenticalTrajectories) {

@@ -94,21 +94,23 @@ inline Real dot3(Real ax, Real ay, Real az, Real bx, Real by, Real bz) {
 
 }  // namespace
 
+namespace {
+
 // One straight-line body per lane, no branch: every select is a blend, so the compiler runs
 // the loop in SIMD registers. The operations and their order are those of
 // rotate_into_tangent_plane(), contact_force() and tangential_force() (the test compares).
+// The history arrays come as restrict parameters: GCC does not trust restrict pointers copied
+// from a struct, and without them vectorises the loop only behind run-time overlap checks, a
+// limited number of which it will emit.
 #if defined(__GNUC__) && defined(__x86_64__) && defined(__ELF__)
 // One clone per vector width, the widest the processor has chosen at load time; without FMA
 // contraction (-ffp-contract=off) every clone gives the same bits.
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-void contact_forces(const ContactParameters& p, ContactBatch& __restrict b,
-                    const ContactHistoryWindow& history, Real dt) {
-    Real* __restrict spring_x = history.spring_x;
-    Real* __restrict spring_y = history.spring_y;
-    Real* __restrict spring_z = history.spring_z;
-    Real* __restrict last_overlap = history.overlap;
-    Real* __restrict sliding = history.sliding;
+void contact_lanes(const ContactParameters& p, ContactBatch& __restrict b,
+                   Real* __restrict spring_x, Real* __restrict spring_y,
+                   Real* __restrict spring_z, Real* __restrict last_overlap,
+                   Real* __restrict sliding, Real dt) {
     const Real k_n = p.normal_stiffness;
     const Real c_n = p.normal_damping;
     const Real k_t = p.tangential_stiffness;
@@ -214,6 +216,14 @@ void contact_forces(const ContactParameters& p, ContactBatch& __restrict b,
         b.friction[k] = sticks ? 0.0 : friction;
         b.stiffening[k] = stiffening;
     }
+}
+
+}  // namespace
+
+void contact_forces(const ContactParameters& p, ContactBatch& batch,
+                    const ContactHistoryWindow& history, Real dt) {
+    contact_lanes(p, batch, history.spring_x, history.spring_y, history.spring_z, history.overlap,
+                  history.sliding, dt);
 }
 
 }  // namespace pdamp

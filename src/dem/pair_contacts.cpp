@@ -40,8 +40,7 @@ Real PairContacts::build(const Particles& particles, std::span<const NeighbourPa
                 static_cast<std::size_t>(species[static_cast<std::size_t>(m_old_first[k])]) *
                     species_count +
                 static_cast<std::size_t>(species[static_cast<std::size_t>(m_old_second[k])]);
-            const ContactHistory h = m_old_history.get(k);
-            lost += elastic_energy(parameters[kind], h.overlap, h.spring);
+            lost += m_old_history.stored_energy(parameters[kind], k);
         }
     };
     for (const NeighbourPair& p : listed) {

@@ -408,10 +408,6 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
     const Real* radius_second = list.radius_second();
     const std::int32_t* kind = list.kind();
     ContactHistories& hist = m_contact_list.history();
-    Real* h_sx = hist.spring_x.data();
-    Real* h_sy = hist.spring_y.data();
-    Real* h_sz = hist.spring_z.data();
-    Real* h_overlap = hist.overlap.data();
     const Vec3* x = m_particles.position.data();
     const Vec3* v = m_particles.velocity.data();
     const Vec3* pv = m_predicted_velocity.data();
@@ -426,9 +422,8 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
     // entry: nearly every entry of a bed touches, so the lanes are the list's own order and
     // the law reads and writes the history in place in the list's arrays (no index, no copy).
     // The law runs over a window in SIMD lanes (contact_forces), and the results of the pairs
-    // that touch are scattered in
-    // contact order (the sums over contacts keep their order: bit-identical to one contact at
-    // a time).
+    // that touch are scattered in contact order (the sums over contacts keep their order:
+    // bit-identical to one contact at a time).
     detail::ContactScratch& s = m_scratch;
     ContactBatch& batch = s.batch;
     for (std::size_t c0 = 0; c0 < count;) {
@@ -457,11 +452,9 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
         for (std::size_t b = 0; b < n; ++b) {
             const std::int32_t i = fi[b];
             const std::int32_t j = fj[b];
-            if (batch.touching[b] == 0.0 && h_overlap[c0 + b] > 0.0) {
-                const std::size_t c = c0 + b;
-                separation +=
-                    pdamp::elastic_energy(m_pair_params[static_cast<std::size_t>(window_kind)],
-                                          h_overlap[c], Vec3(h_sx[c], h_sy[c], h_sz[c]));
+            if (batch.touching[b] == 0.0 && hist.active(c0 + b)) {
+                separation += hist.stored_energy(
+                    m_pair_params[static_cast<std::size_t>(window_kind)], c0 + b);
             }
             const Real nx = batch.normal_x[b];
             const Real ny = batch.normal_y[b];
@@ -749,7 +742,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     // its last step.
     const auto apart = [&](std::size_t c, const ContactParameters& p) {
         if (hist.active(c)) {
-            separation += pdamp::elastic_energy(p, h_overlap[c], Vec3(h_sx[c], h_sy[c], h_sz[c]));
+            separation += hist.stored_energy(p, c);
             hist.reset(c);
         }
     };
@@ -1002,17 +995,13 @@ Real DemWorld::elastic_energy() const {
     Real u = 0.0;
     const ContactHistories& pairs = m_contact_list.history();
     for (std::size_t c = 0; c < pairs.size(); ++c) {
-        if (pairs.active(c)) {
-            u += elastic_energy_of(
-                m_pair_params[static_cast<std::size_t>(m_contact_list.kind()[c])], pairs.get(c));
-        }
+        u += pairs.stored_energy(m_pair_params[static_cast<std::size_t>(m_contact_list.kind()[c])],
+                                 c);
     }
     for (std::size_t c = 0; c < m_wall_candidates.size(); ++c) {
-        if (m_wall_history.active(c)) {
-            const auto k = static_cast<std::size_t>(m_wall_candidates[c].particle);
-            u += elastic_energy_of(m_wall_params[static_cast<std::size_t>(m_species_of[k])],
-                                   m_wall_history.get(c));
-        }
+        const auto k = static_cast<std::size_t>(m_wall_candidates[c].particle);
+        u += m_wall_history.stored_energy(m_wall_params[static_cast<std::size_t>(m_species_of[k])],
+                                          c);
     }
     if (m_impactor && m_plate_active) {
         u += elastic_energy_of(m_plate_params, m_plate_history);

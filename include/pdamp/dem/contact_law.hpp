@@ -186,6 +186,9 @@ struct ContactHistories {
     [[nodiscard]] ContactHistory get(std::size_t k) const {
         return {Vec3(spring_x[k], spring_y[k], spring_z[k]), overlap[k], sliding[k] != 0.0};
     }
+    /// What contact k's springs hold after its last step, elastic_energy(); 0 if it was not
+    /// touching. (Defined below elastic_energy().)
+    [[nodiscard]] Real stored_energy(const ContactParameters& p, std::size_t k) const;
     /// Back to the default history (the contact ended).
     void reset(std::size_t k) {
         spring_x[k] = 0.0;
@@ -314,6 +317,11 @@ struct ContactForce {
     const Real root_d = std::sqrt(overlap);
     return 0.4 * p.normal_stiffness * overlap * overlap * root_d +
            0.5 * p.tangential_stiffness * root_d * spring.squaredNorm();
+}
+
+inline Real ContactHistories::stored_energy(const ContactParameters& p, std::size_t k) const {
+    return active(k) ? elastic_energy(p, overlap[k], Vec3(spring_x[k], spring_y[k], spring_z[k]))
+                     : 0.0;
 }
 
 /// The Tsuji contact force on a over one step of length dt (overlap > 0).

@@ -622,52 +622,15 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     const Real bv_x = before.velocity.x(), bv_y = before.velocity.y(), bv_z = before.velocity.z();
     const Real bo_x = before.angular_velocity.x(), bo_y = before.angular_velocity.y(),
                bo_z = before.angular_velocity.z();
-    // As pair_forces(): the wall contacts gathered into batches of one parameter set, the
-    // kinematics and the law over each batch in SIMD lanes, the results scattered in contact
-    // order. s.point holds the wall point relative to the frame origin, q - p, world axes.
+    // As pair_forces(): the wall contacts gathered into batches of one parameter set with
+    // their kinematics, the law over each batch in SIMD lanes, the results scattered in
+    // contact order. s.point holds the wall point relative to the frame origin, q - p, world
+    // axes.
     detail::ContactScratch& s = m_scratch;
     ContactBatch& batch = s.batch;
     const ContactParameters* batch_params = nullptr;
     auto flush = [&](std::size_t lanes) {
         batch.size = lanes;
-        // In SIMD lanes (flattened into this function's clones): the wall's velocity at the
-        // wall point at the end of the step and over it (zero at rest), the relative
-        // contact-point velocities v and u - v.
-        for (std::size_t b = 0; b < lanes; ++b) {
-            const Real qx = s.point[0][b];
-            const Real qy = s.point[1][b];
-            const Real qz = s.point[2][b];
-            Real wvx = 0.0, wvy = 0.0, wvz = 0.0;  // at the end of the step
-            Real wdx = 0.0, wdy = 0.0, wdz = 0.0;  // mean over the step
-            if (moving) {
-                const Cross c = cross(ox, oy, oz, qx, qy, qz);
-                wvx = vel_x + c.x;
-                wvy = vel_y + c.y;
-                wvz = vel_z + c.z;
-                const Cross d = cross(bo_x, bo_y, bo_z, qx + shift_x, qy + shift_y, qz + shift_z);
-                wdx = 0.5 * (wvx + (bv_x + d.x));
-                wdy = 0.5 * (wvy + (bv_y + d.y));
-                wdz = 0.5 * (wvz + (bv_z + d.z));
-            }
-            s.wall_velocity[0][b] = wvx;
-            s.wall_velocity[1][b] = wvy;
-            s.wall_velocity[2][b] = wvz;
-            // The contact point at arm -r n: w x (-r n) = n x (r w).
-            const Real nx = batch.normal_x[b];
-            const Real ny = batch.normal_y[b];
-            const Real nz = batch.normal_z[b];
-            const Cross cw = cross(nx, ny, nz, s.rw[0][b], s.rw[1][b], s.rw[2][b]);
-            const Real vx = (s.v[0][b] + cw.x) - wdx;
-            const Real vy = (s.v[1][b] + cw.y) - wdy;
-            const Real vz = (s.v[2][b] + cw.z) - wdz;
-            const Cross cq = cross(nx, ny, nz, s.rpw[0][b], s.rpw[1][b], s.rpw[2][b]);
-            batch.velocity_x[b] = vx;
-            batch.velocity_y[b] = vy;
-            batch.velocity_z[b] = vz;
-            batch.correction_x[b] = ((s.pv[0][b] + cq.x) - wvx) - vx;
-            batch.correction_y[b] = ((s.pv[1][b] + cq.y) - wvy) - vy;
-            batch.correction_z[b] = ((s.pv[2][b] + cq.z) - wvz) - vz;
-        }
         contact_forces(*batch_params, batch,
                        {s.spring[0], s.spring[1], s.spring[2], s.last_overlap, s.sliding}, dt);
         // In SIMD lanes: each contact's torque on its particle, arm x f_T = -r n x f_T, its
@@ -747,7 +710,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
         }
     };
     // A candidate touching its feature, into the next lane: its overlap, normal and wall point
-    // (q - p), its particle's velocities and its history (an inactive candidate's is the
+    // (q - p), its contact-point velocities and its history (an inactive candidate's is the
     // default one, zero spring, which the batch's rotation keeps zero).
     const auto touching = [&](std::size_t c, std::int32_t k, const ContactParameters* p, Real r,
                               Real overlap, Real nx, Real ny, Real nz, Real qx, Real qy, Real qz) {
@@ -765,16 +728,41 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
         s.first[b] = k;
         s.slot[b] = c;
         s.radius[b] = r;
-        const Real* vk = v[k].data();
-        const Real* wk = rw[k].data();
-        const Real* pvk = pv[k].data();
-        const Real* pwk = rpw[k].data();
-        for (int a = 0; a < 3; ++a) {
-            s.v[a][b] = vk[a];
-            s.rw[a][b] = wk[a];
-            s.pv[a][b] = pvk[a];
-            s.rpw[a][b] = pwk[a];
+        // The wall's velocity at the wall point at the end of the step and over it (zero at
+        // rest), and the relative contact-point velocities v and u - v: the contact point at
+        // arm -r n moves by w x (-r n) = n x (r w). Computed here from the particle's arrays
+        // rather than from copies of them in lanes: the lane stores, not this arithmetic, bound
+        // the pass (1.07x on the settled beds).
+        Real wvx = 0.0, wvy = 0.0, wvz = 0.0;  // at the end of the step
+        Real wdx = 0.0, wdy = 0.0, wdz = 0.0;  // mean over the step
+        if (moving) {
+            const Cross now = cross(ox, oy, oz, qx, qy, qz);
+            wvx = vel_x + now.x;
+            wvy = vel_y + now.y;
+            wvz = vel_z + now.z;
+            const Cross then = cross(bo_x, bo_y, bo_z, qx + shift_x, qy + shift_y, qz + shift_z);
+            wdx = 0.5 * (wvx + (bv_x + then.x));
+            wdy = 0.5 * (wvy + (bv_y + then.y));
+            wdz = 0.5 * (wvz + (bv_z + then.z));
+            s.wall_velocity[0][b] = wvx;
+            s.wall_velocity[1][b] = wvy;
+            s.wall_velocity[2][b] = wvz;
         }
+        const Real* vk = v[k].data();
+        const Real* pvk = pv[k].data();
+        const Real* wk = rw[k].data();
+        const Real* pwk = rpw[k].data();
+        const Cross cw = cross(nx, ny, nz, wk[0], wk[1], wk[2]);
+        const Real vx = (vk[0] + cw.x) - wdx;
+        const Real vy = (vk[1] + cw.y) - wdy;
+        const Real vz = (vk[2] + cw.z) - wdz;
+        const Cross cq = cross(nx, ny, nz, pwk[0], pwk[1], pwk[2]);
+        batch.velocity_x[b] = vx;
+        batch.velocity_y[b] = vy;
+        batch.velocity_z[b] = vz;
+        batch.correction_x[b] = ((pvk[0] + cq.x) - wvx) - vx;
+        batch.correction_y[b] = ((pvk[1] + cq.y) - wvy) - vy;
+        batch.correction_z[b] = ((pvk[2] + cq.z) - wvz) - vz;
         batch.overlap[b] = overlap;
         batch.normal_x[b] = nx;
         batch.normal_y[b] = ny;

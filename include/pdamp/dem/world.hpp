@@ -89,10 +89,8 @@ struct ContactScratch {
     Real radius[capacity];         ///< r_i (a wall contact's particle radius)
     Real radius_b[capacity];       ///< r_j
     Real overlap_ratio[capacity];  ///< a wall contact's overlap over its particle's radius
-    // A wall contact's particle velocity v, r w, the predicted u and r u_w, the wall point
-    // relative to the container frame's origin (world axes) and the wall's velocity there at
-    // the end of the step.
-    Real v[3][capacity], rw[3][capacity], pv[3][capacity], rpw[3][capacity];
+    // A wall contact's wall point relative to the container frame's origin (world axes) and
+    // the wall's velocity there at the end of the step (set only while the container moves).
     Real point[3][capacity], wall_velocity[3][capacity];
     // A wall contact's history, gathered from its candidate's slot and scattered back after the
     // law (the wall pass takes only the candidates that touch into its lanes).

@@ -61,6 +61,18 @@ std::unique_ptr<DemWorld> settled_bed(Index count) {
     return world;
 }
 
+// The share of the touching listed pairs that slide (the law's Coulomb branch).
+Real sliding_fraction(const DemWorld& world) {
+    const ContactHistories& h = world.contact_list().history();
+    Index touching = 0;
+    Index sliding = 0;
+    for (std::size_t k = 0; k < h.overlap.size(); ++k) {
+        touching += h.active(k) ? 1 : 0;
+        sliding += h.active(k) && h.sliding[k] != 0.0 ? 1 : 0;
+    }
+    return touching > 0 ? static_cast<Real>(sliding) / static_cast<Real>(touching) : 0.0;
+}
+
 DemWorld& bed(Index count) {
     static std::map<Index, std::unique_ptr<DemWorld>> beds;
     auto& slot = beds[count];
@@ -89,6 +101,7 @@ void BM_SettledBed(benchmark::State& state) {
     state.counters["wall_contacts/particle"] = static_cast<Real>(world.wall_contacts_now()) / n;
     state.counters["pairs/particle"] = static_cast<Real>(world.neighbours().pairs().size()) / n;
     state.counters["near/particle"] = static_cast<Real>(world.contact_list().size()) / n;
+    state.counters["sliding/contact"] = sliding_fraction(world);
     state.counters["kinetic_ratio"] = kinetic_ratio(world);
     state.counters["rebuilds"] = static_cast<Real>(world.neighbours().builds() - builds_before);
     state.counters["near_rebuilds"] =
@@ -133,6 +146,7 @@ void BM_ShakenLayer(benchmark::State& state) {
         static_cast<Real>(count) * static_cast<Real>(steps), benchmark::Counter::kIsRate);
     state.counters["wall_contacts/particle"] =
         static_cast<Real>(world.wall_contacts_now()) / static_cast<Real>(count);
+    state.counters["sliding/contact"] = sliding_fraction(world);
 }
 
 BENCHMARK(BM_ShakenLayer)->Arg(150)->Unit(benchmark::kMicrosecond);

@@ -599,11 +599,6 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     const ContactParameters* wall_params = m_wall_params.data();
     const WallCandidate* candidate = m_wall_candidates.data();
     ContactHistories& hist = m_wall_history;
-    Real* h_sx = hist.spring_x.data();
-    Real* h_sy = hist.spring_y.data();
-    Real* h_sz = hist.spring_z.data();
-    Real* h_overlap = hist.overlap.data();
-    Real* h_sliding = hist.sliding.data();
     ContactEnergy energy;
     Wrench wrench;
     Real separation = 0.0;
@@ -628,16 +623,24 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     // axes.
     detail::ContactScratch& s = m_scratch;
     ContactBatch& batch = s.batch;
+    // A batch is a window of consecutive candidates, lane b candidate window_first + b, so that
+    // the law reads and writes their history in place (no gather into lanes and scatter back).
+    // A candidate apart inside the window is a lane that does not touch: the law gives it the
+    // default history it has already (apart()) and the scatter skips it. A gap of more than
+    // max_gap such candidates closes the window instead (the sparse, hopping layer of the
+    // study's case, where most candidates are apart, takes its few contacts without them).
+    constexpr std::size_t max_gap = 4;
     const ContactParameters* batch_params = nullptr;
+    Real batch_radius = 0.0;  // one parameter set, one species: one radius
+    std::size_t window_first = 0;
     auto flush = [&](std::size_t lanes) {
         batch.size = lanes;
-        contact_forces(*batch_params, batch,
-                       {s.spring[0], s.spring[1], s.spring[2], s.last_overlap, s.sliding}, dt);
+        contact_forces(*batch_params, batch, history_window(hist, window_first), dt);
         // In SIMD lanes: each contact's torque on its particle, arm x f_T = -r n x f_T, its
         // moment on the container about the frame origin, (q - p) x (-f), and its overlap over
         // the particle's radius.
+        const Real arm = -batch_radius;
         for (std::size_t b = 0; b < lanes; ++b) {
-            const Real arm = -s.radius[b];
             const Cross nt =
                 cross(batch.normal_x[b], batch.normal_y[b], batch.normal_z[b],
                       batch.tangential_x[b], batch.tangential_y[b], batch.tangential_z[b]);
@@ -649,7 +652,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
             s.moment[0][b] = m.x;
             s.moment[1][b] = m.y;
             s.moment[2][b] = m.z;
-            s.overlap_ratio[b] = batch.overlap[b] / s.radius[b];
+            s.overlap_ratio[b] = batch.overlap[b] / batch_radius;
         }
         // The sums in local scalars (in registers: nothing the loop stores can alias them).
         Real wrench_fx = wrench.force.x(), wrench_fy = wrench.force.y(),
@@ -662,9 +665,12 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
         Real stiffening = energy.tangential_stiffening;
         Real wall_work = work;
         Real largest = worst;
+        Index touching_lanes = 0;
         for (std::size_t b = 0; b < lanes; ++b) {
+            if (batch.touching[b] == 0.0) {
+                continue;
+            }
             const std::int32_t k = s.first[b];
-            const std::size_t c = s.slot[b];
             const Real fx = batch.force_x[b];
             const Real fy = batch.force_y[b];
             const Real fz = batch.force_z[b];
@@ -681,23 +687,19 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
                               fz * s.wall_velocity[2][b]) *
                              dt;
             }
-            h_sx[c] = s.spring[0][b];
-            h_sy[c] = s.spring[1][b];
-            h_sz[c] = s.spring[2][b];
-            h_overlap[c] = batch.overlap[b];
-            h_sliding[c] = s.sliding[b];
             normal_damping += batch.normal_damping[b];
             tangential_damping += batch.tangential_damping[b];
             friction += batch.friction[b];
             stiffening += batch.stiffening[b];
             largest = std::max(largest, s.overlap_ratio[b]);
+            ++touching_lanes;
         }
         wrench.force = Vec3(wrench_fx, wrench_fy, wrench_fz);
         wrench.moment = Vec3(wrench_mx, wrench_my, wrench_mz);
         energy = {normal_damping, tangential_damping, friction, stiffening};
         work = wall_work;
         worst = largest;
-        contacts += static_cast<Index>(lanes);
+        contacts += touching_lanes;
         batch.size = 0;
     };
     std::size_t lanes = 0;
@@ -709,25 +711,29 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
             hist.reset(c);
         }
     };
-    // A candidate touching its feature, into the next lane: its overlap, normal and wall point
-    // (q - p), its contact-point velocities and its history (an inactive candidate's is the
-    // default one, zero spring, which the batch's rotation keeps zero).
+    // A candidate touching its feature, into its lane: its overlap, normal and wall point
+    // (q - p) and its contact-point velocities (its history is read in place: an inactive
+    // candidate's is the default one, zero spring, which the batch's rotation keeps zero).
     const auto touching = [&](std::size_t c, std::int32_t k, const ContactParameters* p, Real r,
                               Real overlap, Real nx, Real ny, Real nz, Real qx, Real qy, Real qz) {
-        if (p != batch_params) {
-            if (lanes > 0) {
-                flush(lanes);
-                lanes = 0;
-            }
+        if (lanes > 0 && (p != batch_params || c - (window_first + lanes) > max_gap ||
+                          c - window_first >= detail::ContactScratch::capacity)) {
+            flush(lanes);
+            lanes = 0;
+        }
+        if (lanes == 0) {
             batch_params = p;
+            batch_radius = r;
+            window_first = c;
+        }
+        for (; window_first + lanes < c; ++lanes) {
+            batch.touching[lanes] = 0.0;
         }
         const std::size_t b = lanes;
         s.point[0][b] = qx;
         s.point[1][b] = qy;
         s.point[2][b] = qz;
         s.first[b] = k;
-        s.slot[b] = c;
-        s.radius[b] = r;
         // The wall's velocity at the wall point at the end of the step and over it (zero at
         // rest), and the relative contact-point velocities v and u - v: the contact point at
         // arm -r n moves by w x (-r n) = n x (r w). Computed here from the particle's arrays
@@ -768,11 +774,6 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
         batch.normal_y[b] = ny;
         batch.normal_z[b] = nz;
         batch.touching[b] = 1.0;
-        s.spring[0][b] = h_sx[c];
-        s.spring[1][b] = h_sy[c];
-        s.spring[2][b] = h_sz[c];
-        s.last_overlap[b] = h_overlap[c];
-        s.sliding[b] = h_sliding[c];
         lanes = b + 1;
         if (lanes == detail::ContactScratch::capacity) {
             flush(lanes);

@@ -84,17 +84,13 @@ namespace detail {
 struct ContactScratch {
     static constexpr std::size_t capacity = ContactBatch::capacity;
     ContactBatch batch;
-    std::size_t slot[capacity];    ///< a wall contact's candidate
     std::int32_t first[capacity];  ///< a wall contact's particle
-    Real radius[capacity];         ///< r_i (a wall contact's particle radius)
+    Real radius[capacity];         ///< r_i
     Real radius_b[capacity];       ///< r_j
     Real overlap_ratio[capacity];  ///< a wall contact's overlap over its particle's radius
     // A wall contact's wall point relative to the container frame's origin (world axes) and
     // the wall's velocity there at the end of the step (set only while the container moves).
     Real point[3][capacity], wall_velocity[3][capacity];
-    // A wall contact's history, gathered from its candidate's slot and scattered back after the
-    // law (the wall pass takes only the candidates that touch into its lanes).
-    Real spring[3][capacity], last_overlap[capacity], sliding[capacity];
     // Results besides the force: torque on i (or the wall contact's particle) and on j, and
     // a wall contact's moment on the container.
     Real torque_a[3][capacity], torque_b[3][capacity], moment[3][capacity];

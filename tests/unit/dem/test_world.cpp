@@ -1,5 +1,7 @@
 #include <cmath>
 #include <cstring>
+#include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -196,6 +198,86 @@ TEST(DemWorld, SpinningContactsGiveTheForcesOfTheContactLaw) {
         << p.torque[1].transpose() << " / " << torque_b.transpose();
     // The floor's reaction on the container: the opposite of a's floor force.
     EXPECT_TRUE(near(world.container_wrench().force, -floor.force));
+}
+
+// The wall pass takes a window of consecutive candidates into its lanes and reads their
+// history in place; candidates apart inside a window are lanes that do not touch, and a longer
+// gap, another species or a full batch closes the window. Spheres in a row on the floor of a
+// moving, turning box, spread apart so that no two meet, touching or hovering in runs of every
+// length, two sizes, more than a batch: each one must move, bit for bit, as it does alone.
+TEST(DemWorld, WallContactsAmongApartCandidatesMoveAsLoneSpheres) {
+    const MaterialTable table = materials(0.5, 0.4, 0.3);
+    const ContainerGeometry box = ContainerGeometry::box(0.6, 0.02, 0.0085);
+    const Real floor_z = -0.5 * 0.0085;
+    struct Sphere {
+        Vec3 x, v, w;
+        Real r;
+    };
+    std::vector<Sphere> spheres;
+    const int gaps[] = {0, 1, 3, 4, 5, 8, 2};
+    Real along = -0.29;
+    Index resting = 0;
+    for (int group = 0; spheres.size() < 100; ++group) {
+        const int gap = gaps[group % 7];
+        for (int a = 0; a <= gap; ++a) {
+            const Real r = spheres.size() % 9 == 4 ? 0.0015 : radius;
+            // The first of a group rests on the floor (10 nm, about its weight's overlap), the
+            // rest hover 3 um above it (inside the skin: candidates apart until they land).
+            const Real height = a == 0 ? r - 1e-8 : r + 3e-6;
+            resting += a == 0 ? 1 : 0;
+            const auto k = static_cast<Real>(spheres.size());
+            spheres.push_back({Vec3(along, 0.0, floor_z + height),
+                               Vec3(0.01 * std::sin(k), 0.02 * std::cos(3.0 * k), 0.0),
+                               Vec3(40.0 * std::cos(k), 25.0 * std::sin(2.0 * k), 5.0), r});
+            along += 0.0055;
+        }
+    }
+    ASSERT_LT(along, 0.29);
+    const auto motion_at = [](Real t) {
+        RigidMotion m;
+        m.velocity = Vec3(0.002, -0.001, 0.0005);
+        m.angular_velocity = Vec3(0.0, 0.0, 0.02);
+        m.position = t * m.velocity;
+        m.rotation = Eigen::AngleAxis<Real>(0.02 * t, Vec3::UnitZ()).toRotationMatrix();
+        return m;
+    };
+    // The world after 1.5 ms, and its wall contacts summed over the steps.
+    const auto run = [&](std::size_t first, std::size_t count) {
+        auto world = std::make_unique<DemWorld>(table, box, "aluminium");
+        for (std::size_t k = first; k < first + count; ++k) {
+            world->add_particle(spheres[k].x, spheres[k].r, "steel");
+            world->particles().velocity.back() = spheres[k].v;
+            world->particles().angular_velocity.back() = spheres[k].w;
+        }
+        const Real dt = 1e-6;
+        Index contacts = 0;
+        for (int step = 1; step <= 1500; ++step) {
+            world->set_container_motion(motion_at(step * dt));
+            world->step(dt);
+            contacts += world->wall_contacts_now();
+            EXPECT_EQ(world->pair_contacts(), 0);
+        }
+        return std::make_pair(std::move(world), contacts);
+    };
+    const auto [all, all_contacts] = run(0, spheres.size());
+    Index lone_contacts = 0;
+    for (std::size_t k = 0; k < spheres.size(); ++k) {
+        const auto [lone, contacts] = run(k, 1);
+        lone_contacts += contacts;
+        const Particles& a = all->particles();
+        const Particles& b = lone->particles();
+        const auto i = static_cast<Index>(k);
+        for (int c = 0; c < 3; ++c) {
+            ASSERT_EQ(a.position[i][c], b.position[0][c]) << "sphere " << k;
+            ASSERT_EQ(a.velocity[i][c], b.velocity[0][c]) << "sphere " << k;
+            ASSERT_EQ(a.angular_velocity[i][c], b.angular_velocity[0][c]) << "sphere " << k;
+        }
+    }
+    EXPECT_EQ(all_contacts, lone_contacts);
+    // The resting spheres touch throughout, the hovering ones only after they land (3 um falls
+    // in 0.8 ms, and they bounce): the windows hold apart candidates between contacts.
+    EXPECT_GE(lone_contacts, resting * 1500);
+    EXPECT_LT(lone_contacts, (resting + static_cast<Index>(spheres.size())) * 1500 / 2);
 }
 
 TEST(DemWorld, SameSeedGivesBitIdenticalTrajectories) {

@@ -94,13 +94,10 @@ inline Cross cross(Real ux, Real uy, Real uz, Real wx, Real wy, Real wz) {
 /// In SIMD lanes, for a window of n entries of the contact list (pair_forces) whose centre
 /// offsets x_i - x_j the batch holds in normal_*: whether each pair touches now (in
 /// batch.touching), its unit normal (x_i - x_j) / |x_i - x_j| and overlap
-/// reach - |x_i - x_j|, and its radii from the list's arrays (from the window's first entry on)
-/// into the lanes. A lane that does not touch is computed alike and ignored after the law.
-PDAMP_VECTOR_CLONES void pair_window_in(std::size_t n, detail::ContactScratch& __restrict s,
-                                        const Real* __restrict reach,
-                                        const Real* __restrict radius_first,
-                                        const Real* __restrict radius_second) {
-    ContactBatch& batch = s.batch;
+/// reach - |x_i - x_j| (reach from the window's first entry on). A lane that does not touch is
+/// computed alike and ignored after the law.
+PDAMP_VECTOR_CLONES void pair_window_in(std::size_t n, ContactBatch& __restrict batch,
+                                        const Real* __restrict reach) {
     for (std::size_t b = 0; b < n; ++b) {
         const Real dx = batch.normal_x[b];
         const Real dy = batch.normal_y[b];
@@ -113,8 +110,6 @@ PDAMP_VECTOR_CLONES void pair_window_in(std::size_t n, detail::ContactScratch& _
         batch.normal_y[b] = dy * inverse;
         batch.normal_z[b] = dz * inverse;
         batch.overlap[b] = reach[b] - dist;
-        s.radius[b] = radius_first[b];
-        s.radius_b[b] = radius_second[b];
     }
 }
 
@@ -444,7 +439,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
             batch.normal_y[b] = xi[1] - xj[1];
             batch.normal_z[b] = xi[2] - xj[2];
         }
-        pair_window_in(n, s, list_reach + c0, radius_first + c0, radius_second + c0);
+        pair_window_in(n, batch, list_reach + c0);
         // Contact-point velocities, relative: v = (v_i + w_i x arm_i) - (v_j + w_j x arm_j) with
         // arm_i = -r_i n, arm_j = r_j n, that is (v_i - v_j) - (r_i w_i + r_j w_j) x n, and u
         // likewise from the predicted velocities. A contact that ended loses what its springs
@@ -489,8 +484,8 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
             const Cross nt =
                 cross(batch.normal_x[b], batch.normal_y[b], batch.normal_z[b],
                       batch.tangential_x[b], batch.tangential_y[b], batch.tangential_z[b]);
-            const Real ri = -s.radius[b];
-            const Real rj = s.radius_b[b];
+            const Real ri = -radius_first[c0 + b];
+            const Real rj = radius_second[c0 + b];
             s.torque_a[0][b] = ri * nt.x;
             s.torque_a[1][b] = ri * nt.y;
             s.torque_a[2][b] = ri * nt.z;

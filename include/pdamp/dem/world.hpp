@@ -85,8 +85,6 @@ struct ContactScratch {
     static constexpr std::size_t capacity = ContactBatch::capacity;
     ContactBatch batch;
     std::int32_t first[capacity];  ///< a wall contact's particle
-    Real radius[capacity];         ///< r_i
-    Real radius_b[capacity];       ///< r_j
     Real overlap_ratio[capacity];  ///< a wall contact's overlap over its particle's radius
     // A wall contact's wall point relative to the container frame's origin (world axes) and
     // the wall's velocity there at the end of the step (set only while the container moves).

@@ -31,6 +31,20 @@ namespace detail {
 
 PDAMP_VECTOR_CLONES bool moved_beyond(std::size_t n, const Real* __restrict x,
                                       const Real* __restrict x0, Real limit2) {
+    // A particle that moved more than the limit moved more than limit/sqrt(3) along some axis.
+    // A flat pass over the 3n components (contiguous, SIMD without the shuffles of a stride
+    // of 3) finds no such component in the common case, and then none moved beyond. The
+    // factor just under 1/3 keeps the test conservative through the rounding of the exact
+    // pass's sum of three squares.
+    const Real axis_limit2 = limit2 * 0.3333;
+    int along_axis = 0;
+    for (std::size_t e = 0; e < 3 * n; ++e) {
+        const Real d = x[e] - x0[e];
+        along_axis |= d * d > axis_limit2 ? 1 : 0;
+    }
+    if (along_axis == 0) {
+        return false;
+    }
     int beyond = 0;
     for (std::size_t k = 0; k < n; ++k) {
         const Real dx = x[3 * k] - x0[3 * k];

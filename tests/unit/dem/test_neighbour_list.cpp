@@ -1,6 +1,8 @@
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -25,6 +27,55 @@ PairSet touching(const Particles& p, std::span<const NeighbourPair> candidates) 
         }
     }
     return out;
+}
+
+// moved_beyond() skips its exact pass when no component moved more than the limit over
+// sqrt(3): it must give the answer of the exact test whatever the displacements, those along a
+// diagonal (where the shortcut is tightest) and those a rounding away from the limit included.
+TEST(NeighbourList, MovedBeyondGivesTheExactDisplacementTest) {
+    const Real limit = 1e-4;
+    const Real limit2 = limit * limit;
+    Random random(7);
+    const std::size_t n = 37;
+    std::vector<Real> x0(3 * n);
+    for (Real& c : x0) {
+        c = random.uniform(-0.01, 0.01);
+    }
+    const auto exact = [&](const std::vector<Real>& x) {
+        for (std::size_t k = 0; k < n; ++k) {
+            const Real dx = x[3 * k] - x0[3 * k];
+            const Real dy = x[3 * k + 1] - x0[3 * k + 1];
+            const Real dz = x[3 * k + 2] - x0[3 * k + 2];
+            if ((dx * dx + dy * dy) + dz * dz > limit2) {
+                return true;
+            }
+        }
+        return false;
+    };
+    int beyond = 0;
+    int within = 0;
+    for (int trial = 0; trial < 4000; ++trial) {
+        std::vector<Real> x = x0;
+        // Every particle a little, one of them close to the limit: along a random direction,
+        // or a diagonal, scaled by a factor within a few roundings of 1 or within 10 %.
+        for (Real& c : x) {
+            c += random.uniform(-0.3, 0.3) * limit / std::sqrt(3.0);
+        }
+        const auto k = static_cast<std::size_t>(random.uniform() * static_cast<Real>(n));
+        Vec3 direction = trial % 2 == 0 ? random.in_unit_ball().normalized()
+                                        : Vec3(trial % 3 == 0 ? -1.0 : 1.0, 1.0, 1.0).normalized();
+        const Real scale = trial % 4 < 2 ? 1.0 + (trial % 9 - 4) * 1e-16 : random.uniform(0.9, 1.1);
+        for (int a = 0; a < 3; ++a) {
+            x[3 * k + static_cast<std::size_t>(a)] =
+                x0[3 * k + static_cast<std::size_t>(a)] + scale * limit * direction[a];
+        }
+        const bool expected = exact(x);
+        (expected ? beyond : within) += 1;
+        ASSERT_EQ(detail::moved_beyond(n, x.data(), x0.data(), limit2), expected)
+            << "trial " << trial;
+    }
+    EXPECT_GT(beyond, 1000);
+    EXPECT_GT(within, 1000);
 }
 
 TEST(NeighbourList, MatchesBruteForceOnRandomClouds) {

@@ -6,6 +6,8 @@
 #include <limits>
 #include <utility>
 
+#include <fmt/core.h>
+
 #include "pdamp/core/error.hpp"
 #include "pdamp/dem/fill.hpp"
 #include "pdamp/dem/hertz.hpp"
@@ -121,14 +123,16 @@ PDAMP_VECTOR_CLONES void pair_window_in(std::size_t n, ContactBatch& __restrict 
 /// v += dt/2 F/m, the predicted velocity u = v + dt/2 F/m, x += dt v, and the same for the
 /// spin, of which the contact passes take r w and r u_w (a contact point at arm -r n moves by
 /// w x (-r n) = n x (r w), a pair's two ends by n x (r_i w_i + r_j w_j)); then the force and
-/// torque reset to gravity and zero for the next evaluation.
-PDAMP_VECTOR_CLONES void kick_and_drift(std::size_t n3, Real dt, Real* __restrict x,
+/// torque reset to gravity and zero for the next evaluation; false if a position is not finite.
+PDAMP_VECTOR_CLONES bool kick_and_drift(std::size_t n3, Real dt, Real* __restrict x,
                                         Real* __restrict v, Real* __restrict w, Real* __restrict f,
                                         Real* __restrict t, const Real* __restrict inv_m,
                                         const Real* __restrict inv_i, const Real* __restrict weight,
                                         const Real* __restrict radius, Real* __restrict pv,
                                         Real* __restrict rw, Real* __restrict rpw) {
     const Real half = 0.5 * dt;
+    const Real largest = std::numeric_limits<Real>::max();
+    int finite = 1;
     for (std::size_t e = 0; e < n3; ++e) {
         const Real dv = (half * inv_m[e]) * f[e];
         const Real dw = (half * inv_i[e]) * t[e];
@@ -139,17 +143,19 @@ PDAMP_VECTOR_CLONES void kick_and_drift(std::size_t n3, Real dt, Real* __restric
         pv[e] = ve + dv;
         rw[e] = radius[e] * we;
         rpw[e] = radius[e] * (we + dw);
-        x[e] += dt * ve;
+        const Real xe = x[e] + dt * ve;
+        x[e] = xe;
         f[e] = weight[e];
         t[e] = 0.0;
+        finite &= std::abs(xe) <= largest ? 1 : 0;  // false for NaN as for infinity
     }
+    return finite != 0;
 }
 
-/// v += dt/2 F/m and the same for the spin; false if a position or velocity is not finite.
-PDAMP_VECTOR_CLONES bool kick(std::size_t n3, Real dt, const Real* __restrict x, Real* __restrict v,
-                              Real* __restrict w, const Real* __restrict f,
-                              const Real* __restrict t, const Real* __restrict inv_m,
-                              const Real* __restrict inv_i) {
+/// v += dt/2 F/m and the same for the spin; false if a velocity is not finite.
+PDAMP_VECTOR_CLONES bool kick(std::size_t n3, Real dt, Real* __restrict v, Real* __restrict w,
+                              const Real* __restrict f, const Real* __restrict t,
+                              const Real* __restrict inv_m, const Real* __restrict inv_i) {
     const Real half = 0.5 * dt;
     const Real largest = std::numeric_limits<Real>::max();
     int finite = 1;
@@ -157,8 +163,7 @@ PDAMP_VECTOR_CLONES bool kick(std::size_t n3, Real dt, const Real* __restrict x,
         const Real ve = v[e] + (half * inv_m[e]) * f[e];
         v[e] = ve;
         w[e] += (half * inv_i[e]) * t[e];
-        // false for NaN as for infinity
-        finite &= (std::abs(x[e]) <= largest) & (std::abs(ve) <= largest);
+        finite &= std::abs(ve) <= largest ? 1 : 0;  // false for NaN as for infinity
     }
     return finite != 0;
 }
@@ -945,8 +950,9 @@ void DemWorld::step(Real dt) {
     const Real* inv_m = m_inv_mass3.data();
     const Real* inv_i = m_inv_inertia3.data();
     const std::size_t n3 = 3 * static_cast<std::size_t>(n);
-    kick_and_drift(n3, dt, x, v, w, f, t, inv_m, inv_i, m_weight3.data(), m_radius3.data(),
-                   flat(m_predicted_velocity), flat(m_spin_arm), flat(m_predicted_spin_arm));
+    const bool placed =
+        kick_and_drift(n3, dt, x, v, w, f, t, inv_m, inv_i, m_weight3.data(), m_radius3.data(),
+                       flat(m_predicted_velocity), flat(m_spin_arm), flat(m_predicted_spin_arm));
     if (m_impactor) {
         Impactor& imp = *m_impactor;
         imp.velocity += (half / imp.mass) * imp.force;
@@ -954,7 +960,7 @@ void DemWorld::step(Real dt) {
         imp.position += dt * imp.velocity;
     }
     compute_forces(dt, false);
-    const bool finite = kick(n3, dt, x, v, w, f, t, inv_m, inv_i);
+    const bool finite = kick(n3, dt, v, w, f, t, inv_m, inv_i) && placed;
     if (m_impactor) {
         Impactor& imp = *m_impactor;
         imp.velocity += (half / imp.mass) * imp.force;
@@ -967,8 +973,10 @@ void DemWorld::step(Real dt) {
     if (!finite) {
         for (Index k = 0; k < n; ++k) {
             if (!std::isfinite(m_particles.position[k].sum() + m_particles.velocity[k].sum())) {
-                throw RunError("DEM: particle " + std::to_string(k) +
-                               " left the finite numbers (time step too large?)");
+                throw RunError(fmt::format(
+                    "DEM: particle {} left the finite numbers at step {} (t = {:.9g} s, "
+                    "dt = {:g} s): time step too large?",
+                    k, m_steps, m_time, dt));
             }
         }
     }

@@ -1,6 +1,8 @@
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -278,6 +280,37 @@ TEST(DemWorld, WallContactsAmongApartCandidatesMoveAsLoneSpheres) {
     // in 0.8 ms, and they bounce): the windows hold apart candidates between contacts.
     EXPECT_GE(lone_contacts, resting * 1500);
     EXPECT_LT(lone_contacts, (resting + static_cast<Index>(spheres.size())) * 1500 / 2);
+}
+
+// A blow-up stops the run at the step it happens, naming the particle, the step and the time.
+TEST(DemWorld, ParticleLeavingTheFiniteNumbersStopsTheRunWithStepTimeAndIndex) {
+    DemWorld world(materials(0.5, 0.4, 0.3), ContainerGeometry::box(0.02, 0.02, 0.0085),
+                   "aluminium");
+    for (int k = 0; k < 4; ++k) {
+        world.add_particle(Vec3(-0.006 + 0.004 * k, 0.0, 0.0), radius, "steel");
+    }
+    for (int s = 0; s < 5; ++s) {
+        world.step(1e-6);
+    }
+    // Particle 2 at the largest finite speed: it is far outside the box after the step's
+    // drift, and the wall's force on it overflows; a NaN speed (particle 3, below) as well.
+    world.particles().velocity[2] = Vec3(0.0, std::numeric_limits<Real>::max(), 0.0);
+    try {
+        world.step(1e-6);
+        FAIL() << "no error";
+    } catch (const RunError& error) {
+        const std::string message = error.what();
+        EXPECT_NE(message.find("particle 2 "), std::string::npos) << message;
+        EXPECT_NE(message.find("step 6 "), std::string::npos) << message;
+        EXPECT_NE(message.find("t = 6e-06 s"), std::string::npos) << message;
+    }
+    DemWorld other(materials(0.5, 0.4, 0.3), ContainerGeometry::box(0.02, 0.02, 0.0085),
+                   "aluminium");
+    for (int k = 0; k < 4; ++k) {
+        other.add_particle(Vec3(-0.006 + 0.004 * k, 0.0, 0.0), radius, "steel");
+    }
+    other.particles().velocity[3] = Vec3(std::numeric_limits<Real>::quiet_NaN(), 0.0, 0.0);
+    EXPECT_THROW(other.step(1e-6), RunError);
 }
 
 TEST(DemWorld, SameSeedGivesBitIdenticalTrajectories) {

@@ -2,15 +2,17 @@
 // 20 000 steel spheres of 4 mm resting under gravity in an aluminium box, dt = 1e-6 s, one
 // thread; and on a shaken sparse layer (BM_ShakenLayer, below). Each bed is filled (two
 // close-packed layers, a cavity 8.5 mm high as in the study, the floor square sized for the count)
-// and settled once, outside the timing; the timed loop then steps the resting bed.
+// and settled once, outside the timing; each run then steps a copy of the resting bed a fixed
+// number of steps (the same steps for every run and every build compared).
 //
-//     bench_dem --benchmark_counters_tabular=true
+//     bench_dem --benchmark_counters_tabular=true --benchmark_repetitions=3
 //
 // Counters: particle_steps/s (the target figure), contacts/particle (particle-particle
 // contacts counted at both ends, plus wall contacts, per particle), wall_contacts/particle,
 // pairs/particle (listed neighbour pairs), near/particle (entries of the contact list drawn
-// from them, dem/pair_contacts.hpp), kinetic_ratio (the bed is at rest), rebuilds
-// (neighbour-list builds during the timed steps), near_rebuilds (contact-list builds).
+// from them, dem/pair_contacts.hpp), sliding/contact (the share of touching listed pairs on
+// the Coulomb limit), kinetic_ratio (the bed is at rest), rebuilds (neighbour-list builds
+// during the timed steps), near_rebuilds (contact-list builds), all after the run's steps.
 
 #include <cmath>
 #include <map>
@@ -73,7 +75,7 @@ Real sliding_fraction(const DemWorld& world) {
     return touching > 0 ? static_cast<Real>(sliding) / static_cast<Real>(touching) : 0.0;
 }
 
-DemWorld& bed(Index count) {
+const DemWorld& bed(Index count) {
     static std::map<Index, std::unique_ptr<DemWorld>> beds;
     auto& slot = beds[count];
     if (!slot) {
@@ -84,7 +86,11 @@ DemWorld& bed(Index count) {
 
 void BM_SettledBed(benchmark::State& state) {
     const Index count = state.range(0);
-    DemWorld& world = bed(count);
+    // Each run steps its own copy of the settled bed a fixed number of steps (below): the bed
+    // still creeps (kinetic_ratio about 1e-6) and its state, the contacts that slide and the
+    // lists' rebuilds, changes over a few 1e5 steps, so every run and every build measured
+    // takes the same steps from the same state.
+    DemWorld world = bed(count);
     const Index builds_before = world.neighbours().builds();
     const Index near_builds_before = world.contact_list().builds();
     Index steps = 0;
@@ -108,7 +114,10 @@ void BM_SettledBed(benchmark::State& state) {
         static_cast<Real>(world.contact_list().builds() - near_builds_before);
 }
 
-BENCHMARK(BM_SettledBed)->Arg(150)->Arg(2000)->Arg(20000)->Unit(benchmark::kMicrosecond);
+// A fixed number of steps for each size, about half a second on this machine.
+BENCHMARK(BM_SettledBed)->Arg(150)->Iterations(100000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SettledBed)->Arg(2000)->Iterations(8000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SettledBed)->Arg(20000)->Iterations(800)->Unit(benchmark::kMicrosecond);
 
 // The study's own case (configs/default.toml): a sparse layer of 4 mm spheres in the 60 x 60 x
 // 8.5 mm box, the container shaken vertically as the struck plate shakes it (77 Hz, 0.05 mm:
@@ -149,7 +158,7 @@ void BM_ShakenLayer(benchmark::State& state) {
     state.counters["sliding/contact"] = sliding_fraction(world);
 }
 
-BENCHMARK(BM_ShakenLayer)->Arg(150)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ShakenLayer)->Arg(150)->Iterations(500000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace pdamp

@@ -9,6 +9,7 @@
 //
 // Counters: particle_steps/s (the target figure), contacts/particle (particle-particle
 // contacts counted at both ends, plus wall contacts, per particle), wall_contacts/particle,
+// coordination (particle-particle contacts per particle, the walls' left out),
 // pairs/particle (listed neighbour pairs), near/particle (entries of the contact list drawn
 // from them, dem/pair_contacts.hpp), sliding/contact (the share of touching listed pairs on
 // the Coulomb limit), kinetic_ratio (the bed is at rest), rebuilds (neighbour-list builds
@@ -105,6 +106,7 @@ void BM_SettledBed(benchmark::State& state) {
                                            static_cast<Real>(world.wall_contacts_now())) /
                                           n;
     state.counters["wall_contacts/particle"] = static_cast<Real>(world.wall_contacts_now()) / n;
+    state.counters["coordination"] = 2.0 * static_cast<Real>(world.pair_contacts()) / n;
     state.counters["pairs/particle"] = static_cast<Real>(world.neighbours().pairs().size()) / n;
     state.counters["near/particle"] = static_cast<Real>(world.contact_list().size()) / n;
     state.counters["sliding/contact"] = sliding_fraction(world);

@@ -29,30 +29,46 @@ namespace detail {
 #define PDAMP_VECTOR_CLONES
 #endif
 
-PDAMP_VECTOR_CLONES bool moved_beyond(std::size_t n, const Real* __restrict x,
-                                      const Real* __restrict x0, Real limit2) {
-    // A particle that moved more than the limit moved more than limit/sqrt(3) along some axis.
-    // A flat pass over the 3n components (contiguous, SIMD without the shuffles of a stride
-    // of 3) finds no such component in the common case, and then none moved beyond. The
-    // factor just under 1/3 keeps the test conservative through the rounding of the exact
-    // pass's sum of three squares.
-    const Real axis_limit2 = limit2 * 0.3333;
-    int along_axis = 0;
-    for (std::size_t e = 0; e < 3 * n; ++e) {
-        const Real d = x[e] - x0[e];
-        along_axis |= d * d > axis_limit2 ? 1 : 0;
-    }
-    if (along_axis == 0) {
-        return false;
-    }
-    int beyond = 0;
-    for (std::size_t k = 0; k < n; ++k) {
+namespace {
+
+/// The exact test for particles [k0, k1): some |x - x0|^2 > limit2.
+inline bool any_beyond(std::size_t k0, std::size_t k1, const Real* x, const Real* x0, Real limit2) {
+    for (std::size_t k = k0; k < k1; ++k) {
         const Real dx = x[3 * k] - x0[3 * k];
         const Real dy = x[3 * k + 1] - x0[3 * k + 1];
         const Real dz = x[3 * k + 2] - x0[3 * k + 2];
-        beyond |= ((dx * dx + dy * dy) + dz * dz) > limit2 ? 1 : 0;
+        if ((dx * dx + dy * dy) + dz * dz > limit2) {
+            return true;
+        }
     }
-    return beyond != 0;
+    return false;
+}
+
+}  // namespace
+
+PDAMP_VECTOR_CLONES bool moved_beyond(std::size_t n, const Real* __restrict x,
+                                      const Real* __restrict x0, Real limit2) {
+    // A particle that moved more than the limit moved more than limit/sqrt(3) along some axis.
+    // Blocks of 8 particles are screened for such a component by a flat pass over their 24
+    // components (contiguous, SIMD without the shuffles of a stride of 3); only a block that
+    // has one takes the exact test, particle by particle. Where particles fly (the study's
+    // hopping layer) a few fast ones are near the limit for most of a list's life, the rest
+    // far from it. The factor just under 1/3 keeps the screen conservative through the
+    // rounding of the exact test's sum of three squares.
+    const Real axis_limit2 = limit2 * 0.3333;
+    constexpr std::size_t block = 8;
+    const std::size_t whole = n - n % block;
+    for (std::size_t k0 = 0; k0 < whole; k0 += block) {
+        int along_axis = 0;
+        for (std::size_t e = 0; e < 3 * block; ++e) {
+            const Real d = x[3 * k0 + e] - x0[3 * k0 + e];
+            along_axis |= d * d > axis_limit2 ? 1 : 0;
+        }
+        if (along_axis != 0 && any_beyond(k0, k0 + block, x, x0, limit2)) {
+            return true;
+        }
+    }
+    return any_beyond(whole, n, x, x0, limit2);
 }
 
 }  // namespace detail

@@ -6,9 +6,9 @@ pdamp_add_module(dem
 # The DEM contact loops: sqrt without errno lets the compiler share the law's repeated
 # sqrt(d) and drop the ones whose results the loop does not use (no pdamp code reads errno).
 # world.cpp also has loops cloned for AVX2 and AVX-512 (with FMA): no contraction into FMA,
-# so that every clone, and the scalar code, gives the same bits. The loops that copy a window's
-# radii into the lanes stay loops (not memcpy calls, which cost more than the copy of a window;
-# memcpy took 1.8 % of a settled bed's step when the history was copied too).
+# so that every clone, and the scalar code, gives the same bits. Short loops that copy or fill
+# lanes stay loops (not memcpy or memset calls, which cost more than a window's few lanes:
+# memcpy took 1.8 % of a settled bed's step when the passes copied the history into lanes).
 set_source_files_properties(world.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off;-fno-tree-loop-distribute-patterns")
 # The batched contact law (contact_forces): without trapping math GCC turns its selects into
 # blends and runs the loop in SIMD lanes; neither option changes a result (IEEE values, no

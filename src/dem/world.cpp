@@ -435,8 +435,8 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
         }
         const std::int32_t* fi = first + c0;
         const std::int32_t* fj = second + c0;
-        // The centre offsets; then whether each pair touches, its normal, overlap and radii in
-        // SIMD lanes.
+        // The centre offsets; then whether each pair touches, its normal and overlap in SIMD
+        // lanes.
         for (std::size_t b = 0; b < n; ++b) {
             const Real* xi = x[fi[b]].data();
             const Real* xj = x[fj[b]].data();
@@ -605,7 +605,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     Real work = 0.0;
     Index contacts = 0;
     Real worst = 0.0;
-    // The motion's coefficients as scalars for the lanes.
+    // The motion's coefficients as scalars, for the contact-point velocities.
     const Real px = motion.position.x(), py = motion.position.y(), pz = motion.position.z();
     const Real vel_x = motion.velocity.x(), vel_y = motion.velocity.y(),
                vel_z = motion.velocity.z();
@@ -617,14 +617,14 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
     const Real bv_x = before.velocity.x(), bv_y = before.velocity.y(), bv_z = before.velocity.z();
     const Real bo_x = before.angular_velocity.x(), bo_y = before.angular_velocity.y(),
                bo_z = before.angular_velocity.z();
-    // As pair_forces(): the wall contacts gathered into batches of one parameter set with
-    // their kinematics, the law over each batch in SIMD lanes, the results scattered in
-    // contact order. s.point holds the wall point relative to the frame origin, q - p, world
-    // axes.
+    // As pair_forces(): the candidates that touch put their kinematics into a batch of one
+    // parameter set, the law runs over the batch in SIMD lanes, the results are scattered to
+    // the particles and the container in contact order. s.point holds the wall point relative
+    // to the frame origin, q - p, world axes.
     detail::ContactScratch& s = m_scratch;
     ContactBatch& batch = s.batch;
     // A batch is a window of consecutive candidates, lane b candidate window_first + b, so that
-    // the law reads and writes their history in place (no gather into lanes and scatter back).
+    // the law reads and writes their history in place (no copy into lanes and back).
     // A candidate apart inside the window is a lane that does not touch: the law gives it the
     // default history it has already (apart()) and the scatter skips it. A gap of more than
     // max_gap such candidates closes the window instead (the sparse, hopping layer of the
@@ -726,6 +726,8 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
             batch_radius = r;
             window_first = c;
         }
+        // A parameter set is a species, a (material, radius) pair (species_index()).
+        PDAMP_ASSERT(r == batch_radius);
         for (; window_first + lanes < c; ++lanes) {
             batch.touching[lanes] = 0.0;
         }
@@ -736,9 +738,8 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::wall_forces(Real dt) {
         s.first[b] = k;
         // The wall's velocity at the wall point at the end of the step and over it (zero at
         // rest), and the relative contact-point velocities v and u - v: the contact point at
-        // arm -r n moves by w x (-r n) = n x (r w). Computed here from the particle's arrays
-        // rather than from copies of them in lanes: the lane stores, not this arithmetic, bound
-        // the pass (1.07x on the settled beds).
+        // arm -r n moves by w x (-r n) = n x (r w). Computed here, in scalars, from the
+        // particle's arrays: the stores into lanes, not this arithmetic, bound the pass.
         Real wvx = 0.0, wvy = 0.0, wvz = 0.0;  // at the end of the step
         Real wdx = 0.0, wdy = 0.0, wdz = 0.0;  // mean over the step
         if (moving) {
@@ -937,6 +938,21 @@ void DemWorld::step(Real dt) {
     }
     const Index n = m_particles.size();
     const Real half = 0.5 * dt;
+    // The step's number and end time name a particle that left the finite numbers, in the
+    // drift (before the neighbour grid takes its position) or in the final kick.
+    const auto stop_if_not_finite = [&](bool finite) {
+        if (finite) {
+            return;
+        }
+        for (Index k = 0; k < n; ++k) {
+            if (!std::isfinite(m_particles.position[k].sum() + m_particles.velocity[k].sum())) {
+                throw RunError(fmt::format(
+                    "DEM: particle {} left the finite numbers at step {} (t = {:.9g} s, "
+                    "dt = {:g} s): time step too large?",
+                    k, m_steps + 1, m_time + dt, dt));
+            }
+        }
+    };
     // The particle arrays as flat x, y, z reals; none without particles (an empty vector's
     // data() may be null, and reading a member through it is undefined).
     const auto flat = [](std::vector<Vec3>& vectors) {
@@ -950,9 +966,9 @@ void DemWorld::step(Real dt) {
     const Real* inv_m = m_inv_mass3.data();
     const Real* inv_i = m_inv_inertia3.data();
     const std::size_t n3 = 3 * static_cast<std::size_t>(n);
-    const bool placed =
-        kick_and_drift(n3, dt, x, v, w, f, t, inv_m, inv_i, m_weight3.data(), m_radius3.data(),
-                       flat(m_predicted_velocity), flat(m_spin_arm), flat(m_predicted_spin_arm));
+    stop_if_not_finite(kick_and_drift(n3, dt, x, v, w, f, t, inv_m, inv_i, m_weight3.data(),
+                                      m_radius3.data(), flat(m_predicted_velocity),
+                                      flat(m_spin_arm), flat(m_predicted_spin_arm)));
     if (m_impactor) {
         Impactor& imp = *m_impactor;
         imp.velocity += (half / imp.mass) * imp.force;
@@ -960,7 +976,7 @@ void DemWorld::step(Real dt) {
         imp.position += dt * imp.velocity;
     }
     compute_forces(dt, false);
-    const bool finite = kick(n3, dt, v, w, f, t, inv_m, inv_i) && placed;
+    stop_if_not_finite(kick(n3, dt, v, w, f, t, inv_m, inv_i));
     if (m_impactor) {
         Impactor& imp = *m_impactor;
         imp.velocity += (half / imp.mass) * imp.force;
@@ -970,16 +986,6 @@ void DemWorld::step(Real dt) {
     m_previous_plate_velocity = m_plate_velocity;
     m_time += dt;
     ++m_steps;
-    if (!finite) {
-        for (Index k = 0; k < n; ++k) {
-            if (!std::isfinite(m_particles.position[k].sum() + m_particles.velocity[k].sum())) {
-                throw RunError(fmt::format(
-                    "DEM: particle {} left the finite numbers at step {} (t = {:.9g} s, "
-                    "dt = {:g} s): time step too large?",
-                    k, m_steps, m_time, dt));
-            }
-        }
-    }
 }
 
 Real DemWorld::elastic_energy() const {

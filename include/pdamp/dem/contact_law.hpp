@@ -354,10 +354,9 @@ inline Real ContactHistories::stored_energy(const ContactParameters& p, std::siz
 }
 
 /// The histories of a batch's contacts, one array per component, contact k at index k: a
-/// window of consecutive contacts in place in their list's ContactHistories (history_window(),
-/// the pair pass: they stream through the law without a copy into the batch and back), or a
-/// scratch the caller gathered them into (the wall pass, which takes only the candidates that
-/// touch). The five arrays must not overlap each other or the batch, and each must hold the
+/// window of consecutive contacts in place in their list's ContactHistories (history_window():
+/// the pair and wall passes stream them through the law without a copy into the batch and
+/// back). The five arrays must not overlap each other or the batch, and each must hold the
 /// batch's size of entries.
 struct ContactHistoryWindow {
     Real* spring_x;

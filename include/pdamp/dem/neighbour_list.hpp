@@ -81,9 +81,10 @@ class NeighbourList {
 
 namespace detail {
 /// Whether some particle moved more than sqrt(limit2) from where it was (x, x0: flat x, y, z of
-/// n particles), in SIMD lanes without an early exit (the check runs every step and almost
-/// always finds none); cloned per vector width without FMA contraction, so that it gives the
-/// same answer on every processor.
+/// n particles): a screen of the components in SIMD lanes, block by block, and the exact test
+/// for a block the screen does not clear (the check runs every step and almost always finds
+/// none); cloned per vector width without FMA contraction, so that it gives the same answer on
+/// every processor.
 [[nodiscard]] bool moved_beyond(std::size_t n, const Real* x, const Real* x0, Real limit2);
 }  // namespace detail
 

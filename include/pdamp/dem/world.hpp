@@ -78,9 +78,9 @@ struct Impactor {
 
 namespace detail {
 
-/// The contact passes' scratch (DemWorld): a batch for the law and, per lane, what the
-/// kinematics before it and the scatter after it need. One object, so that the compiler sees
-/// every array apart from the others and runs the passes over the lanes in SIMD registers.
+/// The contact passes' scratch (DemWorld): a batch for the law and, per lane, what the loops
+/// after it (torques, moments, the scatter) need. One object, so that the compiler sees every
+/// array apart from the others and runs those loops over the lanes in SIMD registers.
 struct ContactScratch {
     static constexpr std::size_t capacity = ContactBatch::capacity;
     ContactBatch batch;

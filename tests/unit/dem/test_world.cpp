@@ -206,23 +206,22 @@ TEST(DemWorld, SpinningContactsGiveTheForcesOfTheContactLaw) {
 // history in place; candidates apart inside a window are lanes that do not touch, and a longer
 // gap, another species or a full batch closes the window. Spheres in a row on the floor of a
 // moving, turning box, spread apart so that no two meet, touching or hovering in runs of every
-// length, two sizes, more than a batch: each one must move, bit for bit, as it does alone.
+// length: first a stretch of one size whose gaps keep one window open past a full batch, then
+// gaps that close it and spheres of a second size. Each one must move, bit for bit, as it does
+// alone, and the world's sums must be those of the lone spheres.
 TEST(DemWorld, WallContactsAmongApartCandidatesMoveAsLoneSpheres) {
     const MaterialTable table = materials(0.5, 0.4, 0.3);
-    const ContainerGeometry box = ContainerGeometry::box(0.6, 0.02, 0.0085);
+    const ContainerGeometry box = ContainerGeometry::box(0.9, 0.02, 0.0085);
     const Real floor_z = -0.5 * 0.0085;
     struct Sphere {
         Vec3 x, v, w;
         Real r;
     };
     std::vector<Sphere> spheres;
-    const int gaps[] = {0, 1, 3, 4, 5, 8, 2};
-    Real along = -0.29;
     Index resting = 0;
-    for (int group = 0; spheres.size() < 100; ++group) {
-        const int gap = gaps[group % 7];
+    Real along = -0.44;
+    const auto add_group = [&](int gap, Real r) {
         for (int a = 0; a <= gap; ++a) {
-            const Real r = spheres.size() % 9 == 4 ? 0.0015 : radius;
             // The first of a group rests on the floor (10 nm, about its weight's overlap), the
             // rest hover 3 um above it (inside the skin: candidates apart until they land).
             const Real height = a == 0 ? r - 1e-8 : r + 3e-6;
@@ -233,8 +232,21 @@ TEST(DemWorld, WallContactsAmongApartCandidatesMoveAsLoneSpheres) {
                                Vec3(40.0 * std::cos(k), 25.0 * std::sin(2.0 * k), 5.0), r});
             along += 0.0055;
         }
+    };
+    // Gaps of at most the pass's max_gap (4): one window until it spans a batch. Sphere 63
+    // hovers and 64 rests (the leading sphere shifts the cycle by one), so that the window
+    // closes on the span of the gap (lane 64), not on a full batch.
+    add_group(0, radius);
+    const int short_gaps[] = {0, 1, 3, 4, 2};
+    for (int group = 0; spheres.size() < 90; ++group) {
+        add_group(short_gaps[group % 5], radius);
     }
-    ASSERT_LT(along, 0.29);
+    const int gaps[] = {5, 0, 8, 1, 3, 6, 2};
+    for (int group = 0; spheres.size() < 150; ++group) {
+        add_group(gaps[group % 7], group % 3 == 1 ? 0.0015 : radius);
+    }
+    ASSERT_LT(along, 0.44);
+
     const auto motion_at = [](Real t) {
         RigidMotion m;
         m.velocity = Vec3(0.002, -0.001, 0.0005);
@@ -243,31 +255,41 @@ TEST(DemWorld, WallContactsAmongApartCandidatesMoveAsLoneSpheres) {
         m.rotation = Eigen::AngleAxis<Real>(0.02 * t, Vec3::UnitZ()).toRotationMatrix();
         return m;
     };
-    // The world after 1.5 ms, and its wall contacts summed over the steps.
-    const auto run = [&](std::size_t first, std::size_t count) {
+    const auto world_of = [&](std::size_t first, std::size_t count) {
         auto world = std::make_unique<DemWorld>(table, box, "aluminium");
         for (std::size_t k = first; k < first + count; ++k) {
             world->add_particle(spheres[k].x, spheres[k].r, "steel");
             world->particles().velocity.back() = spheres[k].v;
             world->particles().angular_velocity.back() = spheres[k].w;
         }
-        const Real dt = 1e-6;
-        Index contacts = 0;
-        for (int step = 1; step <= 1500; ++step) {
+        return world;
+    };
+    const auto all = world_of(0, spheres.size());
+    std::vector<std::unique_ptr<DemWorld>> lone;
+    for (std::size_t k = 0; k < spheres.size(); ++k) {
+        lone.push_back(world_of(k, 1));
+    }
+    const Real dt = 1e-6;
+    Index contacts = 0;
+    for (int step = 1; step <= 1500; ++step) {
+        all->set_container_motion(motion_at(step * dt));
+        all->step(dt);
+        ASSERT_EQ(all->pair_contacts(), 0);
+        Index lone_contacts = 0;
+        Real worst = 0.0;
+        for (auto& world : lone) {
             world->set_container_motion(motion_at(step * dt));
             world->step(dt);
-            contacts += world->wall_contacts_now();
-            EXPECT_EQ(world->pair_contacts(), 0);
+            lone_contacts += world->wall_contacts_now();
+            worst = std::max(worst, world->max_wall_overlap_ratio());
         }
-        return std::make_pair(std::move(world), contacts);
-    };
-    const auto [all, all_contacts] = run(0, spheres.size());
-    Index lone_contacts = 0;
+        ASSERT_EQ(all->wall_contacts_now(), lone_contacts) << "step " << step;
+        ASSERT_EQ(all->max_wall_overlap_ratio(), worst) << "step " << step;
+        contacts += lone_contacts;
+    }
+    const Particles& a = all->particles();
     for (std::size_t k = 0; k < spheres.size(); ++k) {
-        const auto [lone, contacts] = run(k, 1);
-        lone_contacts += contacts;
-        const Particles& a = all->particles();
-        const Particles& b = lone->particles();
+        const Particles& b = lone[k]->particles();
         const auto i = static_cast<Index>(k);
         for (int c = 0; c < 3; ++c) {
             ASSERT_EQ(a.position[i][c], b.position[0][c]) << "sphere " << k;
@@ -275,42 +297,80 @@ TEST(DemWorld, WallContactsAmongApartCandidatesMoveAsLoneSpheres) {
             ASSERT_EQ(a.angular_velocity[i][c], b.angular_velocity[0][c]) << "sphere " << k;
         }
     }
-    EXPECT_EQ(all_contacts, lone_contacts);
+    // The sums over contacts, in another order than the lone worlds' sum of them.
+    EnergyLedger sum;
+    Wrench wrench;
+    for (const auto& world : lone) {
+        const EnergyLedger e = world->energy();
+        sum.normal_damping += e.normal_damping;
+        sum.tangential_damping += e.tangential_damping;
+        sum.friction += e.friction;
+        sum.tangential_stiffening += e.tangential_stiffening;
+        sum.separation += e.separation;
+        sum.wall_work += e.wall_work;
+        wrench.force += world->container_wrench().force;
+        wrench.moment += world->container_wrench().moment;
+    }
+    const EnergyLedger e = all->energy();
+    const auto near = [](Real x, Real y) { return std::abs(x - y) <= 1e-12 * std::abs(y); };
+    EXPECT_TRUE(near(e.normal_damping, sum.normal_damping));
+    EXPECT_TRUE(near(e.tangential_damping, sum.tangential_damping));
+    EXPECT_TRUE(near(e.friction, sum.friction));
+    EXPECT_TRUE(near(e.tangential_stiffening, sum.tangential_stiffening));
+    EXPECT_TRUE(near(e.separation, sum.separation));
+    EXPECT_TRUE(near(e.wall_work, sum.wall_work));
+    EXPECT_LE((all->container_wrench().force - wrench.force).norm(), 1e-12 * wrench.force.norm());
+    EXPECT_LE((all->container_wrench().moment - wrench.moment).norm(),
+              1e-12 * wrench.moment.norm());
+    EXPECT_GT(sum.friction, 0.0);    // some slide
+    EXPECT_GT(sum.separation, 0.0);  // the landing spheres bounce off again
+    EXPECT_GT(sum.wall_work, 0.0);   // the walls move
     // The resting spheres touch throughout, the hovering ones only after they land (3 um falls
     // in 0.8 ms, and they bounce): the windows hold apart candidates between contacts.
-    EXPECT_GE(lone_contacts, resting * 1500);
-    EXPECT_LT(lone_contacts, (resting + static_cast<Index>(spheres.size())) * 1500 / 2);
+    EXPECT_GE(contacts, resting * 1500);
+    EXPECT_LT(contacts, (resting + static_cast<Index>(spheres.size())) * 1500 / 2);
 }
 
-// A blow-up stops the run at the step it happens, naming the particle, the step and the time.
+// A blow-up stops the run at the step it happens, naming the particle, the step and the time:
+// a speed that overflows (the final kick's check) and a position that does (the drift's,
+// before the neighbour grid takes it).
 TEST(DemWorld, ParticleLeavingTheFiniteNumbersStopsTheRunWithStepTimeAndIndex) {
-    DemWorld world(materials(0.5, 0.4, 0.3), ContainerGeometry::box(0.02, 0.02, 0.0085),
-                   "aluminium");
-    for (int k = 0; k < 4; ++k) {
-        world.add_particle(Vec3(-0.006 + 0.004 * k, 0.0, 0.0), radius, "steel");
-    }
-    for (int s = 0; s < 5; ++s) {
-        world.step(1e-6);
-    }
-    // Particle 2 at the largest finite speed: it is far outside the box after the step's
-    // drift, and the wall's force on it overflows; a NaN speed (particle 3, below) as well.
-    world.particles().velocity[2] = Vec3(0.0, std::numeric_limits<Real>::max(), 0.0);
-    try {
-        world.step(1e-6);
-        FAIL() << "no error";
-    } catch (const RunError& error) {
-        const std::string message = error.what();
-        EXPECT_NE(message.find("particle 2 "), std::string::npos) << message;
-        EXPECT_NE(message.find("step 6 "), std::string::npos) << message;
-        EXPECT_NE(message.find("t = 6e-06 s"), std::string::npos) << message;
-    }
-    DemWorld other(materials(0.5, 0.4, 0.3), ContainerGeometry::box(0.02, 0.02, 0.0085),
-                   "aluminium");
-    for (int k = 0; k < 4; ++k) {
-        other.add_particle(Vec3(-0.006 + 0.004 * k, 0.0, 0.0), radius, "steel");
-    }
-    other.particles().velocity[3] = Vec3(std::numeric_limits<Real>::quiet_NaN(), 0.0, 0.0);
-    EXPECT_THROW(other.step(1e-6), RunError);
+    const auto world_of_four = [] {
+        auto world = std::make_unique<DemWorld>(
+            materials(0.5, 0.4, 0.3), ContainerGeometry::box(0.02, 0.02, 0.0085), "aluminium");
+        for (int k = 0; k < 4; ++k) {
+            world->add_particle(Vec3(-0.006 + 0.004 * k, 0.0, 0.0), radius, "steel");
+        }
+        for (int s = 0; s < 5; ++s) {
+            world->step(1e-6);
+        }
+        return world;
+    };
+    const auto expect_stop = [](DemWorld& world, const char* particle) {
+        try {
+            world.step(1e-6);
+            ADD_FAILURE() << "no error";
+        } catch (const RunError& error) {
+            const std::string message = error.what();
+            EXPECT_NE(message.find(particle), std::string::npos) << message;
+            EXPECT_NE(message.find("step 6 "), std::string::npos) << message;
+            EXPECT_NE(message.find("t = 6e-06 s"), std::string::npos) << message;
+            EXPECT_NE(message.find("dt = 1e-06 s"), std::string::npos) << message;
+        }
+    };
+    const Real largest = std::numeric_limits<Real>::max();
+    // At the largest finite speed particle 2 drifts far out of the box, still a finite
+    // position, and the wall's force on it overflows its speed.
+    const auto fast = world_of_four();
+    fast->particles().velocity[2] = Vec3(0.0, largest, 0.0);
+    expect_stop(*fast, "particle 2 ");
+    // At the largest position, particle 3's drift overflows it at a finite speed.
+    const auto far = world_of_four();
+    far->particles().position[3] = Vec3(largest, 0.0, 0.0);
+    far->particles().velocity[3] = Vec3(1e300, 0.0, 0.0);
+    expect_stop(*far, "particle 3 ");
+    EXPECT_TRUE(std::isinf(far->particles().position[3].x()));
+    EXPECT_TRUE(std::isfinite(far->particles().velocity[3].x()));
 }
 
 TEST(DemWorld, SameSeedGivesBitIdenticalTrajectories) {

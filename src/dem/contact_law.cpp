@@ -92,10 +92,6 @@ inline Real dot3(Real ax, Real ay, Real az, Real bx, Real by, Real bz) {
     return (ax * bx + ay * by) + az * bz;
 }
 
-}  // namespace
-
-namespace {
-
 // One straight-line body per lane, no branch: every select is a blend, so the compiler runs
 // the loop in SIMD registers. The operations and their order are those of
 // rotate_into_tangent_plane(), contact_force() and tangential_force() (the test compares).

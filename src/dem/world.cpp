@@ -452,7 +452,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES void DemWorld::pair_forces(Real dt) {
         for (std::size_t b = 0; b < n; ++b) {
             const std::int32_t i = fi[b];
             const std::int32_t j = fj[b];
-            if (batch.touching[b] == 0.0 && hist.active(c0 + b)) {
+            if (batch.touching[b] == 0.0) {
                 separation += hist.stored_energy(
                     m_pair_params[static_cast<std::size_t>(window_kind)], c0 + b);
             }

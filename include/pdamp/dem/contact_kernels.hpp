@@ -124,10 +124,12 @@ PDAMP_KERNEL T tsuji_dashpot(Real normal_damping, const OverlapRoots<T>& d,
     return normal_damping * d.quarter * approach_rate;
 }
 
-/// The normal load the Coulomb limit is taken of.
+/// The normal load the Coulomb limit is taken of, max(f_N, 0): while the dashpot pulls at the
+/// end of a contact (f_N < 0) nothing presses the surfaces together and the contact carries
+/// no friction (contact_law.hpp, "Coulomb limit").
 template <class T>
 PDAMP_KERNEL T coulomb_load(const T& normal_force) {
-    return std::abs(normal_force);
+    return select(normal_force > T(0.0), normal_force, T(0.0));
 }
 
 // --- tangential -----------------------------------------------------------------------------
@@ -157,8 +159,8 @@ struct TangentialResult {
 /// Mindlin's spring k_T d^{1/2} s and the dashpot c_T d^{1/4} u_t over one step, within the
 /// Coulomb limit with static and kinetic friction (contact_law.hpp, "Tangential", "Coulomb
 /// limit" and "Energy"): the trial force of the advanced spring s* = s + v_t dt; if it exceeds
-/// mu |f_N| the contact slides with mu_k |f_N| along it and s* is shortened along itself to
-/// carry at most that force, never lengthened.
+/// mu N (N = max(f_N, 0)) the contact slides with mu_k N along it and s* is shortened along
+/// itself to carry at most that force, never lengthened.
 template <class T, class M>
 PDAMP_KERNEL TangentialResult<T, M> mindlin_tangential(Real tangential_stiffness,
                                                        Real tangential_damping,

@@ -36,27 +36,30 @@
 //   computed for another mass convention (and a linear spring), so it is not used.
 // - f_N is NOT clamped at zero: near the end of a contact the dashpot outweighs the vanishing
 //   spring and f_N turns slightly attractive while the bodies separate. Clamping it (LIGGGHTS'
-//   `limitForce on`) would raise the restitution well above e (e = 0.1 gives 0.25), so the
-//   exact alpha(e) above holds only unclamped; LIGGGHTS' default is the same. The Coulomb
-//   limit takes |f_N|, so the attractive tail also carries friction: in gross sliding the
-//   tangential impulse is mu int |f_N| dt, above mu (1 + e) m* v_n by 0.3 % at e = 0.9, 7 % at
-//   e = 0.5 and 28 % at e = 0.1 (measured, steel on a rigid wall).
+//   `limitForce on`, LAMMPS' `limit_damping`) would raise the restitution well above e
+//   (e = 0.1 gives 0.25), so the exact alpha(e) above holds only unclamped; LIGGGHTS' default
+//   is the same. The friction, though, is limited by N = max(f_N, 0), not |f_N|: a pull does
+//   not press the surfaces together, so the attractive tail carries no friction (LAMMPS'
+//   `limit_damping` gives the same friction by clamping f_N itself). In gross sliding the
+//   tangential impulse is then mu int N dt, above mu (1 + e) m* v_n by mu times the tail's
+//   pull alone, where |f_N| counted it twice: measured (steel on a rigid wall, 1 m/s at 60 deg,
+//   mu = 0.1) 0.13 %, 3.4 % and 14 % at e = 0.9, 0.5 and 0.1, against 0.26 %, 6.7 % and 28 %.
 // - Tangential (Mindlin's no-slip form, as Tsuji): f_T = -k_T d^{1/2} s - c_T u_t, with the
 //   spring (tangential displacement) s kept per contact, k_T = 8 G* sqrt(R*) (1/G* =
 //   (2 - nu_a)/G_a + (2 - nu_b)/G_b; for equal spheres 8 G* sqrt(R*) d^{1/2} =
 //   2 sqrt(2) G sqrt(R d) / (2 - nu), Tsuji et al. 1992's k_t) and c_T = alpha(e) sqrt(m* k_T)
 //   d^{1/4} (Tsuji's eta_t: same alpha, same m*). The spring is advanced by v_t dt before the
 //   force is taken from it (LAMMPS `gran/hertz/history` order), as positions are before forces.
-// - Coulomb limit with static and kinetic friction: a sticking contact starts to slide when
-//   the trial force (spring + dashpot) exceeds mu_s |f_N|; a sliding one slides on while it
-//   exceeds mu_k |f_N| and sticks again when it falls below. While sliding f_T = mu_k |f_N|
+// - Coulomb limit with static and kinetic friction, on N = max(f_N, 0): a sticking contact
+//   starts to slide when the trial force (spring + dashpot) exceeds mu_s N; a sliding one slides
+//   on while it exceeds mu_k N and sticks again when it falls below. While sliding f_T = mu_k N
 //   times the direction of the trial force, and the spring is truncated (shortened along
-//   itself) so that it carries at most that force: |s| <= mu_k |f_N| / (k_T d^{1/2}). In
+//   itself) so that it carries at most that force: |s| <= mu_k N / (k_T d^{1/2}). In
 //   sustained sliding the trial force points against v_t, so this is docs/design.md's
-//   -mu_k |f_N| v_t/|v_t|; the trial force's direction keeps it defined when v_t = 0. The
+//   -mu_k N v_t/|v_t|; the trial force's direction keeps it defined when v_t = 0. The
 //   spring is never lengthened to the slip force: at the start of a contact the d^{1/4}
-//   dashpot outgrows mu |f_N| ~ d^{3/2} and makes the contact slide before the spring holds
-//   anything, and a spring stretched to mu_k |f_N| / (k_T d^{1/2}) there would store energy no
+//   dashpot outgrows mu N ~ d^{3/2} and makes the contact slide before the spring holds
+//   anything, and a spring stretched to mu_k N / (k_T d^{1/2}) there would store energy no
 //   work put in. The sliding flag in the history keeps mu_k, not mu_s, in force during sliding
 //   (without it a contact with mu_k < mu_s chatters between the two).
 //

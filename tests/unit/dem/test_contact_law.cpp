@@ -115,6 +115,36 @@ TEST(ContactLaw, NormalForceTurnsAttractiveWhileSeparatingFast) {
     EXPECT_GT(c.energy.normal_damping, 0.0);
 }
 
+// A separating contact whose dashpot pulls (f_N < 0) and that slides: the Coulomb limit takes
+// max(f_N, 0), so nothing presses the surfaces and it carries no friction; its loaded spring
+// lets go, the energy it held booked as friction, none booked twice.
+TEST(ContactLaw, SeparatingSlidingContactCarriesNoFriction) {
+    const ContactParameters p = steel_pair({0.3, 0.5, 0.4});
+    const Real d = 1e-9;
+    const Real dt = 1e-8;
+    const ContactHistory loaded{Vec3(2e-9, 0.0, 0.0), 1.1e-9, true};
+    const ContactForce c =
+        contact_force(p, {d, Vec3::UnitZ(), Vec3(0.3, 0.0, 0.5), Vec3::Zero()}, loaded, dt);
+    ASSERT_LT(c.normal_force, 0.0);
+    EXPECT_EQ(c.tangential_force, Vec3::Zero());
+    EXPECT_EQ(c.force, c.normal_force * Vec3::UnitZ());
+    EXPECT_EQ(c.history.spring, Vec3::Zero());
+    EXPECT_TRUE(c.history.sliding);
+    // The spring s* = s + v_t dt let go: the trapezoidal energy it held, (k_T d^{1/2} / 2)
+    // s*.s_old, is friction (no Coulomb force does work).
+    const Vec3 trial = loaded.spring + 0.3 * dt * Vec3::UnitX();
+    EXPECT_NEAR(c.energy.friction,
+                0.5 * p.tangential_stiffness * std::sqrt(d) * trial.dot(loaded.spring),
+                1e-12 * c.energy.friction);
+    EXPECT_EQ(c.energy.tangential_damping, 0.0);
+    // The same contact pressed (approaching): friction mu_k f_N.
+    const ContactForce pressed =
+        contact_force(p, {d, Vec3::UnitZ(), Vec3(0.3, 0.0, -0.5), Vec3::Zero()}, loaded, dt);
+    ASSERT_GT(pressed.normal_force, 0.0);
+    EXPECT_NEAR(pressed.tangential_force.norm(), 0.4 * pressed.normal_force,
+                1e-12 * pressed.normal_force);
+}
+
 TEST(ContactLaw, SticksBelowTheStaticLimit) {
     const ContactParameters p = steel_pair({0.5, 0.3, 0.2});
     const Real dt = 1e-7;
@@ -255,7 +285,8 @@ TEST_F(RandomStates, DissipationIsNeverNegativeAndTheSplitIsExact) {
         // The tangential force stays in the tangent plane and within the Coulomb limit.
         EXPECT_NEAR(c.tangential_force.dot(n), 0.0, 1e-12 * (c.tangential_force.norm() + 1e-300));
         const Real mu = h.sliding ? 0.35 : 0.5;
-        EXPECT_LE(c.tangential_force.norm(), mu * std::abs(c.normal_force) * (1 + 1e-12) + 1e-300);
+        EXPECT_LE(c.tangential_force.norm(),
+                  mu * std::max(c.normal_force, 0.0) * (1 + 1e-12) + 1e-300);
         // Normal damping is the dashpot's power over the step with the predicted velocity.
         const Real rate = -n.dot(v + correction);
         EXPECT_NEAR(c.energy.normal_damping,
@@ -263,11 +294,13 @@ TEST_F(RandomStates, DissipationIsNeverNegativeAndTheSplitIsExact) {
                     1e-12 * c.energy.normal_damping + 1e-300);
         // The sliding spring never carries more than the slip force.
         if (c.history.sliding) {
-            EXPECT_LE(k_s * c.history.spring.norm(), 0.35 * std::abs(c.normal_force) * (1 + 1e-12));
+            EXPECT_LE(k_s * c.history.spring.norm(),
+                      0.35 * std::max(c.normal_force, 0.0) * (1 + 1e-12));
         }
     }
+    // Both branches taken (the states whose dashpot pulls, f_N < 0, all slide).
     EXPECT_GT(sliding, 2000);
-    EXPECT_LT(sliding, 18000);
+    EXPECT_LT(sliding, 19000);
 }
 
 // The batch against contact_force(), bit for bit, over
@@ -391,7 +424,8 @@ TEST(ContactLaw, BatchLaneThatDoesNotTouchGetsTheDefaultHistory) {
 }
 
 // A golden table of contact_force() outputs (LAMMPS-style regression): computed once with
-// this implementation and checked to 1e-12 relative, so any change of the law shows up.
+// this implementation and checked to 1e-12 relative, so any change of the law shows up (the
+// third state regenerated when the Coulomb limit went from |f_N| to max(f_N, 0)).
 struct Golden {
     Vec3 force;
     Real normal_force;
@@ -449,15 +483,16 @@ TEST(ContactLaw, GoldenForces) {
          1.5424170628016793e-07,
          1.9368140421477995e-09,
          1.1149844372185899e-05},
-        {{-0.0, -0.35384563577898265, -3.403291053392969},
+        // Separating (f_N < 0): no friction, the spring let go (its energy booked as friction).
+        {{-0.0, -0.0, -3.403291053392969},
          -3.403291053392969,
-         {0, 2.4999999999999999e-08, 0},
-         false,
+         {0, 0, 0},
+         true,
          2.0746103296290064e-07,
-         1.6012503236356654e-09,
          0,
+         3.3595571051849538e-10,
          -1.6234713589718744e-10,
-         1.5078012245889616e-09},
+         1.0878565864408425e-09},
         {{17.392175212642904, -46.700286447787363, 56.596542579204431},
          73.816345453403002,
          {3.4166756848011737e-07, 1.6975355402672749e-07, -6.9197697866688302e-08},

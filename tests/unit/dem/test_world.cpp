@@ -473,9 +473,10 @@ TEST(DemWorld, WallVelocityIsGalileanAndRotationUsesOmegaCrossR) {
         const Vec3 shifted = glider.particles().position[k] - glider.container_motion().position;
         worst = std::max(worst, (shifted - rest.particles().position[k]).norm());
     }
-    // Rounding differs (positions carry V t) and the bed's collisions amplify it; a wall
-    // velocity taken wrongly would put the two beds millimetres apart.
-    EXPECT_LT(worst, 1e-8);
+    // Rounding differs (positions carry V t) and the bed's collisions amplify it (to a few
+    // 1e-7 m over the 6000 steps); a wall velocity taken wrongly would put the two beds
+    // millimetres apart.
+    EXPECT_LT(worst, 1e-6);
     // The bed has landed (floor contacts), and the gliding walls did work on it.
     EXPECT_GE(rest.wall_contacts_now(), 10);
     EXPECT_GT(std::abs(glider.energy().wall_work), 1e-7);

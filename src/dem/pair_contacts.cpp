@@ -12,6 +12,45 @@ bool PairContacts::stale(const Particles& particles) const {
                                          m_built_position.front().data(), limit * limit);
 }
 
+void PairContacts::append(const Particles& particles, std::int32_t i, std::int32_t j,
+                          std::span<const std::int32_t> species, std::size_t species_count,
+                          const ContactHistory& history) {
+    m_first.push_back(i);
+    m_second.push_back(j);
+    m_reach.push_back(particles.radius[i] + particles.radius[j]);
+    m_radius_first.push_back(particles.radius[i]);
+    m_radius_second.push_back(particles.radius[j]);
+    m_kind.push_back(static_cast<std::int32_t>(
+        static_cast<std::size_t>(species[static_cast<std::size_t>(i)]) * species_count +
+        static_cast<std::size_t>(species[static_cast<std::size_t>(j)])));
+    m_history.push_back(history);
+}
+
+std::vector<ContactRecord> PairContacts::touching() const {
+    std::vector<ContactRecord> records;
+    for (std::size_t c = 0; c < size(); ++c) {
+        if (m_history.active(c)) {
+            records.push_back({m_first[c], m_second[c], m_history.get(c)});
+        }
+    }
+    return records;
+}
+
+void PairContacts::restore(const Particles& particles, std::span<const ContactRecord> records,
+                           std::span<const std::int32_t> species, std::size_t species_count) {
+    for (std::vector<std::int32_t>* a : {&m_first, &m_second, &m_kind}) {
+        a->clear();
+    }
+    for (std::vector<Real>* a : {&m_reach, &m_radius_first, &m_radius_second}) {
+        a->clear();
+    }
+    m_history.clear();
+    for (const ContactRecord& r : records) {
+        append(particles, r.first, r.second, species, species_count, r.history);
+    }
+    m_stale = true;
+}
+
 Real PairContacts::build(const Particles& particles, std::span<const NeighbourPair> listed,
                          Real skin, std::span<const std::int32_t> species,
                          std::size_t species_count, std::span<const ContactParameters> parameters) {
@@ -59,15 +98,8 @@ Real PairContacts::build(const Particles& particles, std::span<const NeighbourPa
         const Real dz = xi.z() - xj.z();
         const Real near = reach + skin;
         if (touched || (dx * dx + dy * dy) + dz * dz < near * near) {
-            m_first.push_back(p.i);
-            m_second.push_back(p.j);
-            m_reach.push_back(reach);
-            m_radius_first.push_back(particles.radius[p.i]);
-            m_radius_second.push_back(particles.radius[p.j]);
-            m_kind.push_back(static_cast<std::int32_t>(
-                static_cast<std::size_t>(species[static_cast<std::size_t>(p.i)]) * species_count +
-                static_cast<std::size_t>(species[static_cast<std::size_t>(p.j)])));
-            m_history.push_back(touched ? m_old_history.get(old) : ContactHistory{});
+            append(particles, p.i, p.j, species, species_count,
+                   touched ? m_old_history.get(old) : ContactHistory{});
         }
         if (found) {
             ++old;

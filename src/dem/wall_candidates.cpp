@@ -10,6 +10,34 @@ bool WallCandidates::container_moved(const RigidMotion& now, Real skin) const {
     return !(shift <= 0.25 * skin);
 }
 
+std::vector<ContactRecord> WallCandidates::touching() const {
+    std::vector<ContactRecord> records;
+    for (std::size_t c = 0; c < size(); ++c) {
+        if (m_history.active(c)) {
+            records.push_back({m_particle[c], m_feature[c], m_history.get(c)});
+        }
+    }
+    return records;
+}
+
+void WallCandidates::restore(std::span<const ContactRecord> records) {
+    m_particle.clear();
+    m_feature.clear();
+    m_history.clear();
+    m_feature_begin.fill(0);
+    for (const ContactRecord& r : records) {
+        m_particle.push_back(r.first);
+        m_feature.push_back(r.second);
+        m_history.push_back(r.history);
+    }
+    // Feature f's run starts after every record of a lower feature.
+    for (std::size_t f = 0; f < m_feature_begin.size(); ++f) {
+        m_feature_begin[f] = static_cast<std::size_t>(
+            std::count_if(m_feature.begin(), m_feature.end(),
+                          [&](std::int32_t g) { return static_cast<std::size_t>(g) < f; }));
+    }
+}
+
 void WallCandidates::build(const Particles& particles, const ContainerGeometry& container,
                            const RigidMotion& motion, Real skin) {
     const int features = container.feature_count();

@@ -178,6 +178,43 @@ void DemWorld::set_impactor(Real radius, std::string_view material, std::string_
     m_forces_valid = false;
 }
 
+ContactSnapshot DemWorld::contact_snapshot() const {
+    return {m_contact_list.touching(), m_walls.touching()};
+}
+
+void DemWorld::restore_contacts(const ContactSnapshot& snapshot) {
+    const auto n = static_cast<std::int32_t>(m_particles.size());
+    const auto check = [](bool ok, std::string_view what) {
+        if (!ok) {
+            throw RunError(fmt::format("DEM: a restored contact {}", what));
+        }
+    };
+    for (std::size_t k = 0; k < snapshot.pairs.size(); ++k) {
+        const ContactRecord& r = snapshot.pairs[k];
+        check(r.first >= 0 && r.first < r.second && r.second < n, "joins unknown particles");
+        check(
+            k == 0 || snapshot.pairs[k - 1].first < r.first ||
+                (snapshot.pairs[k - 1].first == r.first && snapshot.pairs[k - 1].second < r.second),
+            "pair is out of (i, j) order");
+    }
+    for (std::size_t k = 0; k < snapshot.walls.size(); ++k) {
+        const ContactRecord& r = snapshot.walls[k];
+        check(
+            r.first >= 0 && r.first < n && r.second >= 0 && r.second < m_container.feature_count(),
+            "joins an unknown particle or wall");
+        check(
+            k == 0 || snapshot.walls[k - 1].second < r.second ||
+                (snapshot.walls[k - 1].second == r.second && snapshot.walls[k - 1].first < r.first),
+            "wall contact is out of (feature, particle) order");
+    }
+    sync_sizes();
+    m_contact_list.restore(m_particles, snapshot.pairs, m_species_of, m_species.size());
+    m_walls.restore(snapshot.walls);
+    // Both lists are rebuilt, and merge the restored histories in, at the next evaluation.
+    m_neighbours.invalidate();
+    m_forces_valid = false;
+}
+
 void DemWorld::sync_sizes() {
     const auto n = static_cast<std::size_t>(m_particles.size());
     if (n != m_sized_for || m_weight3.size() != 3 * n) {

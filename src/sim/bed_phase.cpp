@@ -32,6 +32,14 @@ SettledBed settle_bed(const CaseConfig& config, const ContainerGeometry& contain
     bed.mean_wrench = fixed.mean_container_wrench();
     bed.settle_time_s = settled.time;
     bed.at_rest = settled.at_rest;
+    // The springs in the container's axes (the world's are the container's at its pose).
+    bed.contacts = world.contact_snapshot();
+    const Mat3 to_body = world.container_motion().rotation.transpose();
+    for (std::vector<ContactRecord>* records : {&bed.contacts.pairs, &bed.contacts.walls}) {
+        for (ContactRecord& r : *records) {
+            r.history.spring = to_body * r.history.spring;
+        }
+    }
     return bed;
 }
 
@@ -67,6 +75,9 @@ BedOrigin settled_bed_for(const CaseConfig& config, const ContainerGeometry& con
 
 void add_bed(DemWorld& world, const SettledBed& bed, const RigidMotion& pose,
              const ParticlesConfig& particles) {
+    if (world.particles().size() != 0) {
+        throw RunError("a settled bed goes into a DEM world without particles");
+    }
     const Real radius = particles.diameter / 2.0;
     for (std::size_t k = 0; k < bed.position.size(); ++k) {
         const Index i =
@@ -74,6 +85,13 @@ void add_bed(DemWorld& world, const SettledBed& bed, const RigidMotion& pose,
         world.particles().velocity[i] = bed.velocity[k];
         world.particles().angular_velocity[i] = bed.angular_velocity[k];
     }
+    ContactSnapshot contacts = bed.contacts;
+    for (std::vector<ContactRecord>* records : {&contacts.pairs, &contacts.walls}) {
+        for (ContactRecord& r : *records) {
+            r.history.spring = pose.rotation * r.history.spring;
+        }
+    }
+    world.restore_contacts(contacts);
 }
 
 }  // namespace pdamp

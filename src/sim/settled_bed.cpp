@@ -17,7 +17,7 @@
 namespace pdamp {
 namespace {
 
-constexpr char magic[8] = {'P', 'D', 'A', 'M', 'P', 'B', 'D', '1'};
+constexpr char magic[8] = {'P', 'D', 'A', 'M', 'P', 'B', 'D', '2'};
 
 template <class T>
 void put(std::string& out, const T& value) {
@@ -33,6 +33,39 @@ bool take(const std::string& in, std::size_t& at, T& value) {
     }
     std::memcpy(&value, in.data() + at, sizeof(T));
     at += sizeof(T);
+    return true;
+}
+
+void put_contacts(std::string& out, const std::vector<ContactRecord>& records) {
+    put(out, static_cast<std::uint64_t>(records.size()));
+    for (const ContactRecord& r : records) {
+        put(out, r.first);
+        put(out, r.second);
+        for (int i = 0; i < 3; ++i) {
+            put(out, r.history.spring(i));
+        }
+        put(out, r.history.overlap);
+        put(out, static_cast<std::uint64_t>(r.history.sliding ? 1 : 0));
+    }
+}
+
+bool take_contacts(const std::string& in, std::size_t& at, std::vector<ContactRecord>& records) {
+    std::uint64_t count = 0;
+    // A record takes 48 bytes: a count the file cannot hold is damage, not a size to allocate.
+    if (!take(in, at, count) || count > (in.size() - at) / 48) {
+        return false;
+    }
+    records.resize(count);
+    for (ContactRecord& r : records) {
+        std::uint64_t sliding = 0;
+        if (!take(in, at, r.first) || !take(in, at, r.second) ||
+            !take(in, at, r.history.spring(0)) || !take(in, at, r.history.spring(1)) ||
+            !take(in, at, r.history.spring(2)) || !take(in, at, r.history.overlap) ||
+            !take(in, at, sliding)) {
+            return false;
+        }
+        r.history.sliding = sliding != 0;
+    }
     return true;
 }
 
@@ -102,6 +135,8 @@ void write_settled_bed(const std::filesystem::path& path, std::uint64_t hash,
     }
     put(out, bed.settle_time_s);
     put(out, static_cast<std::uint64_t>(bed.at_rest ? 1 : 0));
+    put_contacts(out, bed.contacts.pairs);
+    put_contacts(out, bed.contacts.walls);
     put(out, fnv1a64(out));
     write_file_atomically(path, out);
 }
@@ -147,7 +182,9 @@ std::optional<SettledBed> read_settled_bed(const std::filesystem::path& path, st
         }
     }
     std::uint64_t at_rest = 0;
-    if (!take(in, at, bed.settle_time_s) || !take(in, at, at_rest) || at != in.size() - 8) {
+    if (!take(in, at, bed.settle_time_s) || !take(in, at, at_rest) ||
+        !take_contacts(in, at, bed.contacts.pairs) || !take_contacts(in, at, bed.contacts.walls) ||
+        at != in.size() - 8) {
         return std::nullopt;
     }
     bed.at_rest = at_rest != 0;

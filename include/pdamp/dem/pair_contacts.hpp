@@ -38,6 +38,7 @@
 
 #include "pdamp/core/types.hpp"
 #include "pdamp/dem/contact_law.hpp"
+#include "pdamp/dem/contact_snapshot.hpp"
 #include "pdamp/dem/neighbour_list.hpp"
 #include "pdamp/dem/particles.hpp"
 
@@ -69,6 +70,14 @@ class PairContacts {
                std::span<const std::int32_t> species, std::size_t species_count,
                std::span<const ContactParameters> parameters);
 
+    /// The entries that touched at the last evaluation, in list order (ContactSnapshot::pairs).
+    [[nodiscard]] std::vector<ContactRecord> touching() const;
+    /// Replaces the list by `records` (touching contacts, (i, j) order, i < j) with their
+    /// histories and makes it stale: the next build() carries them over as over a rebuild.
+    /// The other arguments as build()'s.
+    void restore(const Particles& particles, std::span<const ContactRecord> records,
+                 std::span<const std::int32_t> species, std::size_t species_count);
+
     [[nodiscard]] std::size_t size() const { return m_first.size(); }
     [[nodiscard]] const std::int32_t* first() const { return m_first.data(); }    ///< i < j
     [[nodiscard]] const std::int32_t* second() const { return m_second.data(); }  ///< j
@@ -86,6 +95,10 @@ class PairContacts {
     [[nodiscard]] Index builds() const { return m_builds; }
 
   private:
+    void append(const Particles& particles, std::int32_t i, std::int32_t j,
+                std::span<const std::int32_t> species, std::size_t species_count,
+                const ContactHistory& history);
+
     std::vector<std::int32_t> m_first, m_second, m_kind;
     std::vector<Real> m_reach, m_radius_first, m_radius_second;
     ContactHistories m_history;

@@ -24,10 +24,12 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "pdamp/core/types.hpp"
 #include "pdamp/dem/contact_law.hpp"
+#include "pdamp/dem/contact_snapshot.hpp"
 #include "pdamp/dem/container.hpp"
 #include "pdamp/dem/particles.hpp"
 #include "pdamp/dem/rigid_motion.hpp"
@@ -45,6 +47,13 @@ class WallCandidates {
     /// gap under `skin`, and those that touched at the last evaluation with the history they had.
     void build(const Particles& particles, const ContainerGeometry& container,
                const RigidMotion& motion, Real skin);
+
+    /// The candidates that touched at the last evaluation, in list order
+    /// (ContactSnapshot::walls: first the particle, second the feature).
+    [[nodiscard]] std::vector<ContactRecord> touching() const;
+    /// Replaces the candidates by `records` (touching contacts, (feature, particle) order) with
+    /// their histories; the next build() carries them over as over a rebuild.
+    void restore(std::span<const ContactRecord> records);
 
     [[nodiscard]] std::size_t size() const { return m_particle.size(); }
     /// Feature f's candidates are [begin(f), end(f)).

@@ -47,6 +47,7 @@
 #include "pdamp/core/constants.hpp"
 #include "pdamp/core/types.hpp"
 #include "pdamp/dem/contact_law.hpp"
+#include "pdamp/dem/contact_snapshot.hpp"
 #include "pdamp/dem/container.hpp"
 #include "pdamp/dem/detail/contact_passes.hpp"
 #include "pdamp/dem/energy.hpp"
@@ -94,6 +95,14 @@ class DemWorld {
     void set_impactor(Real radius, std::string_view material, std::string_view plate_material,
                       const Vec3& centre, const Vec3& velocity);
     void remove_impactor() { m_impactor.reset(); }
+
+    /// The contacts that touch, with their histories (springs in world axes), as of the last
+    /// force evaluation.
+    [[nodiscard]] ContactSnapshot contact_snapshot() const;
+    /// Gives the contacts of `snapshot` (taken of a world with the same particles, indices and
+    /// container) their histories: the next force evaluation carries them on as the world they
+    /// were taken of would. RunError for a record out of order or of an unknown body.
+    void restore_contacts(const ContactSnapshot& snapshot);
 
     // --- coupling --------------------------------------------------------------------------
 

@@ -33,7 +33,8 @@ struct BedOrigin {
                                         Real impact_dt, bool reuse,
                                         const std::function<void()>& on_settle = {});
 
-/// Adds the bed's particles to `world`, with their velocities, its container frame at `pose`.
+/// Adds the bed's particles to `world` (which has none yet), with their velocities and their
+/// contacts' histories, its container frame at `pose`. RunError if `world` has particles.
 void add_bed(DemWorld& world, const SettledBed& bed, const RigidMotion& pose,
              const ParticlesConfig& particles);
 

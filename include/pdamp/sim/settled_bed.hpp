@@ -5,15 +5,18 @@
 // share it.
 //
 // A run always starts its impact phase from a bed in this form, whether it was just settled or
-// read back, so the two give the same results bit for bit; the tangential springs of resting
-// contacts are not kept (they restart from zero, and the bed takes up its friction again
-// within the first steps).
+// read back, so the two give the same results bit for bit. The bed keeps its whole contact
+// state (dem/contact_snapshot.hpp): the tangential springs of its resting contacts, their last
+// overlaps and sliding flags, so that the impact phase starts with the friction the bed took
+// up while settling.
 //
-// File (little-endian): "PDAMPBD1", u64 content hash (FNV-1a 64 of the key text), u64 count,
-// then 9 f64 a particle (position in the container frame, velocity, angular velocity), the
-// 6 f64 of the mean wrench, settle time, at-rest flag, and a trailing FNV-1a 64 of every byte
-// before it. Cached beside the bases (modal/offline_stage.hpp: basis_cache_dir()) as
-// `bed-<16 hex digits>.bin`.
+// File (little-endian): "PDAMPBD2", u64 content hash (FNV-1a 64 of the key text), u64 count,
+// then 9 f64 per particle (position in the container frame, velocity, angular velocity), the
+// 6 f64 of the mean wrench, settle time, at-rest flag; then the pair contacts and the wall
+// contacts, each a u64 count and per contact two i32 (particles i < j, or particle and wall
+// feature), the spring (3 f64, container axes), the last overlap (f64) and the sliding flag
+// (u64); and a trailing FNV-1a 64 of every byte before it. Cached beside the bases
+// (modal/offline_stage.hpp: basis_cache_dir()) as `bed-<16 hex digits>.bin`.
 
 #include <cstdint>
 #include <filesystem>
@@ -23,11 +26,12 @@
 
 #include "pdamp/config/case_config.hpp"
 #include "pdamp/core/types.hpp"
+#include "pdamp/dem/contact_snapshot.hpp"
 #include "pdamp/dem/rigid_motion.hpp"
 
 namespace pdamp {
 
-inline constexpr int settled_bed_format_version = 1;
+inline constexpr int settled_bed_format_version = 2;
 
 struct SettledBed {
     std::vector<Vec3> position;  ///< centres in the container frame, m
@@ -36,6 +40,8 @@ struct SettledBed {
     Wrench mean_wrench;  ///< on the container, moment about its origin, container at rest
     Real settle_time_s = 0.0;
     bool at_rest = false;
+    /// The contacts touching at the end, springs in the container's axes.
+    ContactSnapshot contacts;
 };
 
 /// Every input the settled bed depends on, one "name=value" line each (exact reals): the

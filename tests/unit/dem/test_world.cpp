@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "pdamp/core/constants.hpp"
+#include "pdamp/core/error.hpp"
 #include "pdamp/dem/contact_law.hpp"
 #include "pdamp/dem/fill.hpp"
 #include "pdamp/dem/random.hpp"
@@ -662,4 +663,62 @@ TEST(DemWorld, ImpactorOnAMovingPlateReboundsRelativeToIt) {
 }
 
 }  // namespace
+// A bed's contact state carried into a new world of the same particles: its resting contacts
+// keep their tangential springs (the bed's friction), so the new world goes on as the old one
+// does; with its springs at zero the bed slips until it has taken its friction up again.
+TEST(DemWorld, RestoredContactsKeepTheBedsFriction) {
+    const ContainerGeometry box = ContainerGeometry::box(0.016, 0.016, 0.0085);
+    DemWorld settled(materials(0.5, 0.3, 0.3), box, "aluminium");
+    settled.fill(fill_capacity(box, radius), radius, "steel", 4);
+    (void)settle(settled, {.dt = 2e-6, .max_time = 0.1, .min_time = 0.02});
+    const ContactSnapshot snapshot = settled.contact_snapshot();
+    ASSERT_EQ(snapshot.pairs.size(), static_cast<std::size_t>(settled.pair_contacts()));
+    ASSERT_EQ(snapshot.walls.size(), static_cast<std::size_t>(settled.wall_contacts_now()));
+    Real spring_energy = 0.0;
+    for (const std::vector<ContactRecord>* records : {&snapshot.pairs, &snapshot.walls}) {
+        for (const ContactRecord& r : *records) {
+            spring_energy += r.history.spring.squaredNorm();
+        }
+    }
+    ASSERT_GT(spring_energy, 0.0) << "a resting bed's contacts hold tangential springs";
+
+    auto copy = [&](bool with_contacts) {
+        auto world = std::make_unique<DemWorld>(materials(0.5, 0.3, 0.3), box, "aluminium");
+        for (Index k = 0; k < settled.particles().size(); ++k) {
+            world->add_particle(settled.particles().position[k], radius, "steel");
+            world->particles().velocity[k] = settled.particles().velocity[k];
+            world->particles().angular_velocity[k] = settled.particles().angular_velocity[k];
+        }
+        if (with_contacts) {
+            world->restore_contacts(snapshot);
+        }
+        world->evaluate_forces();
+        return world;
+    };
+    const std::unique_ptr<DemWorld> kept = copy(true);
+    const std::unique_ptr<DemWorld> lost = copy(false);
+    // The springs' energy is the settled world's (the same overlaps and springs, to the
+    // rounding of re-evaluating the overlaps); without them only the normal springs' is left.
+    const Real elastic = settled.energy().elastic;
+    EXPECT_NEAR(kept->energy().elastic, elastic, 1e-9 * elastic);
+    EXPECT_LT(lost->energy().elastic, 0.99 * elastic);  // measured: 2 % less
+    for (int s = 0; s < 2000; ++s) {
+        for (DemWorld* w : {&settled, kept.get(), lost.get()}) {
+            w->step(2e-6);
+        }
+    }
+    Real kept_apart = 0.0, lost_apart = 0.0;
+    for (Index k = 0; k < settled.particles().size(); ++k) {
+        const Vec3& x = settled.particles().position[k];
+        kept_apart = std::max(kept_apart, (kept->particles().position[k] - x).norm());
+        lost_apart = std::max(lost_apart, (lost->particles().position[k] - x).norm());
+    }
+    // Measured: 2e-16 m apart with the contacts kept, 3e-9 m without.
+    EXPECT_LT(kept_apart, 1e-3 * lost_apart);
+    // Restoring checks what it is given.
+    ContactSnapshot swapped = snapshot;
+    std::swap(swapped.pairs.front().first, swapped.pairs.front().second);
+    EXPECT_THROW(copy(false)->restore_contacts(swapped), RunError);
+}
+
 }  // namespace pdamp

@@ -1,10 +1,13 @@
 // The online stage on the study's cases with a coarse mesh and a short window: the physics a
 // correct coupled run must show, and its invariants.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -106,7 +109,10 @@ TEST(ImpactRun, SameSeedSameSeriesBitForBit) {
 }
 
 TEST(ImpactRun, SettledBedCheckpointGivesTheSameRun) {
-    const CaseConfig config = coarse_case("fig8b", {"time.duration=0.003", "particles.seed=7"});
+    // A bed of more than one layer (a mass ratio of 30 %): it rests on its contacts'
+    // tangential springs.
+    const CaseConfig config = coarse_case(
+        "fig8b", {"time.duration=0.003", "particles.seed=7", "particles.mass_ratio=\"30 %\""});
     RunOptions fresh;
     fresh.reuse_settled_bed = false;
     const RunResult first = run_impact(config, fresh);
@@ -115,6 +121,17 @@ TEST(ImpactRun, SettledBedCheckpointGivesTheSameRun) {
     EXPECT_TRUE(second.bed_from_cache);
     EXPECT_EQ(timeseries_csv(first.series), timeseries_csv(second.series));
     EXPECT_EQ(first.preload.force, second.preload.force);
+    // The checkpoint holds the bed's contacts with their tangential springs.
+    const std::uint64_t hash = settled_bed_hash(config, first.particle_count, first.dt_s);
+    const std::optional<SettledBed> bed = read_settled_bed(settled_bed_cache_path(hash), hash);
+    ASSERT_TRUE(bed.has_value());
+    EXPECT_GT(bed->contacts.pairs.size(), bed->position.size());
+    EXPECT_GT(bed->contacts.walls.size(), bed->position.size() / 2);
+    Real longest = 0.0;
+    for (const ContactRecord& r : bed->contacts.pairs) {
+        longest = std::max(longest, r.history.spring.norm());
+    }
+    EXPECT_GT(longest, 0.0);
     // What happens after settling (the drop, the damping) does not change the bed. (The plate
     // does, through m1 and so the particle count of a mass ratio.)
     const RunResult later =
@@ -149,6 +166,8 @@ TEST(SettledBed, FileRoundTripsAndRefusesDamage) {
     bed.mean_wrench.moment = Vec3(1e-6, 0, 0);
     bed.settle_time_s = 0.045;
     bed.at_rest = true;
+    bed.contacts.pairs = {{0, 1, {Vec3(1e-9, -2e-9, 0.0), 3e-7, true}}};
+    bed.contacts.walls = {{1, 4, {Vec3(0.0, 5e-10, 0.0), 2e-7, false}}, {0, 5, {}}};
     const fs::path file = fs::temp_directory_path() / "pdamp_bed_test.bin";
     write_settled_bed(file, 42, bed);
     const auto back = read_settled_bed(file, 42);
@@ -158,6 +177,14 @@ TEST(SettledBed, FileRoundTripsAndRefusesDamage) {
     EXPECT_EQ(back->mean_wrench.force, bed.mean_wrench.force);
     EXPECT_EQ(back->settle_time_s, bed.settle_time_s);
     EXPECT_TRUE(back->at_rest);
+    ASSERT_EQ(back->contacts.pairs.size(), 1u);
+    ASSERT_EQ(back->contacts.walls.size(), 2u);
+    EXPECT_EQ(back->contacts.pairs[0].history.spring, bed.contacts.pairs[0].history.spring);
+    EXPECT_EQ(back->contacts.pairs[0].history.overlap, 3e-7);
+    EXPECT_TRUE(back->contacts.pairs[0].history.sliding);
+    EXPECT_EQ(back->contacts.walls[0].second, 4);
+    EXPECT_EQ(back->contacts.walls[1].first, 0);
+    EXPECT_FALSE(back->contacts.walls[0].history.sliding);
     EXPECT_FALSE(read_settled_bed(file, 43).has_value()) << "another hash";
     {
         std::fstream damage(file, std::ios::in | std::ios::out | std::ios::binary);

@@ -60,8 +60,13 @@ void print_cases(const SweepConfig& sweep, const std::vector<SweepCase>& cases,
     if (!sweep.description.empty()) {
         fmt::print("{}\n", sweep.description);
     }
-    fmt::print("{} cases ({}), {} points\n", cases.size(),
-               sweep.combine == SweepCombine::zip ? "zip" : "grid", sweep_point_count(sweep));
+    fmt::print("{} cases ({}), {} points\n", cases.size(), to_string(sweep.combine),
+               sweep_point_count(sweep));
+    if (sweep.design) {
+        fmt::print("design: {} points over {} ranges (design_seed {}){}\n",
+                   sweep.design->point_count(), sweep.design->ranges.size(), sweep.design->seed,
+                   sweep.axes.empty() ? "" : ", crossed with [vary]");
+    }
     if (sweep.precision) {
         fmt::print(
             "precision-driven: each point runs {} to {} of these seeds, in order, until the "

@@ -1,6 +1,8 @@
 #include "pdamp/study/sweep_config.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -11,6 +13,7 @@
 #include "pdamp/config/load.hpp"
 #include "pdamp/config/toml_value.hpp"
 #include "pdamp/core/units.hpp"
+#include "pdamp/study/sweep_design.hpp"
 
 namespace pdamp {
 namespace {
@@ -77,6 +80,177 @@ fs::path resolve(const SweepConfig& sweep, const std::string& path) {
 
 std::string key_of(const std::string& assignment) {
     return assignment.substr(0, assignment.find('='));
+}
+
+/// [set]: values every case takes, as `--set key=VALUE` (dotted keys as tables or quoted).
+void read_settings(const toml::node& node, const fs::path& file, SweepConfig& sweep) {
+    const auto* table = node.as_table();
+    if (!table) {
+        throw InputError(location_of(node, file), "set",
+                         "expected a table of values: [set] \"time.duration\" = \"0.3 s\"");
+    }
+    const std::function<void(const toml::table&, const std::string&)> read =
+        [&](const toml::table& t, const std::string& prefix) {
+            for (const auto& [name, value] : t) {
+                const std::string key = prefix.empty() ? std::string(name.str())
+                                                       : prefix + "." + std::string(name.str());
+                if (const auto* sub = value.as_table()) {
+                    read(*sub, key);
+                    continue;
+                }
+                const std::optional<std::string> text = toml_value_text(value);
+                if (!text) {
+                    throw InputError(location_of(value, file), "set." + key,
+                                     "a value must be a number, a string, a boolean or a list");
+                }
+                sweep.settings.push_back(key + "=" + *text);
+                sweep.settings_locations.push_back(location_of(value, file));
+            }
+        };
+    read(*table, "");
+}
+
+/// One [ranges] entry: two numbers, or two strings of a number and one unit.
+SweepRange read_range(const std::string& key, const toml::node& node, const fs::path& file) {
+    SweepRange range;
+    range.key = key;
+    range.location = location_of(node, file);
+    const std::string expected =
+        "expected [low, high]: two numbers, or two strings with the same unit "
+        "([\"40 g\", \"80 g\"]), low < high";
+    const auto* list = node.as_array();
+    if (!list || list->size() != 2) {
+        throw InputError(range.location, "ranges." + key, expected);
+    }
+    std::string units[2];
+    Real ends[2] = {0.0, 0.0};
+    for (std::size_t k = 0; k < 2; ++k) {
+        const toml::node& end = *list->get(k);
+        if (const std::optional<double> number = end.value<double>(); number && !end.is_string()) {
+            ends[k] = *number;
+        } else if (const auto* text = end.as_string()) {
+            const std::string value = text->get();
+            std::size_t used = 0;
+            try {
+                ends[k] = std::stod(value, &used);
+            } catch (const std::exception&) {
+                throw InputError(location_of(end, file), "ranges." + key, expected);
+            }
+            const std::size_t unit = value.find_first_not_of(' ', used);
+            units[k] = unit == std::string::npos ? "" : value.substr(unit);
+        } else {
+            throw InputError(location_of(end, file), "ranges." + key, expected);
+        }
+    }
+    if (units[0] != units[1] || !(ends[0] < ends[1]) || !std::isfinite(ends[0]) ||
+        !std::isfinite(ends[1])) {
+        throw InputError(range.location, "ranges." + key, expected);
+    }
+    range.low = ends[0];
+    range.high = ends[1];
+    range.unit = units[0];
+    return range;
+}
+
+/// combine = "lhs" or "morris", its counts and [ranges], into sweep.design with its axes.
+void read_design(const std::map<std::string, const toml::node*>& keys,
+                 const SourceLocation& combine_location, const fs::path& file, SweepConfig& sweep) {
+    const bool designed =
+        sweep.combine == SweepCombine::lhs || sweep.combine == SweepCombine::morris;
+    if (!designed) {
+        if (!keys.empty()) {
+            const auto& [key, node] = *keys.begin();
+            throw InputError(location_of(*node, file), key,
+                             "goes with a design over ranges: combine = \"lhs\" or \"morris\"");
+        }
+        return;
+    }
+    const auto ranges = keys.find("ranges");
+    if (ranges == keys.end() || !ranges->second->as_table() ||
+        ranges->second->as_table()->empty()) {
+        throw InputError(combine_location, "ranges",
+                         "a design needs a [ranges] table of inputs: \"container.mass\" = "
+                         "[\"40 g\", \"80 g\"]");
+    }
+    const auto count = [&](const char* key, int lowest, std::optional<int> otherwise) {
+        const auto found = keys.find(key);
+        if (found == keys.end()) {
+            if (!otherwise) {
+                throw InputError(combine_location, key,
+                                 fmt::format("missing: combine = \"{}\" needs {} (at least {})",
+                                             sweep.combine == SweepCombine::lhs ? "lhs" : "morris",
+                                             key, lowest));
+            }
+            return *otherwise;
+        }
+        const auto* value = found->second->as_integer();
+        if (!value || value->get() < lowest || value->get() > 100000) {
+            throw InputError(location_of(*found->second, file), key,
+                             fmt::format("expected a whole number from {} to 100000", lowest));
+        }
+        return static_cast<int>(value->get());
+    };
+    SweepDesign design;
+    const auto seed = keys.find("design_seed");
+    if (seed != keys.end()) {
+        const auto* value = seed->second->as_integer();
+        if (!value || value->get() < 0) {
+            throw InputError(location_of(*seed->second, file), "design_seed",
+                             "expected a non-negative integer");
+        }
+        design.seed = static_cast<std::uint64_t>(value->get());
+    }
+    std::function<void(const toml::table&, const std::string&)> read =
+        [&](const toml::table& t, const std::string& prefix) {
+            for (const auto& [name, node] : t) {
+                const std::string key = prefix.empty() ? std::string(name.str())
+                                                       : prefix + "." + std::string(name.str());
+                if (const auto* sub = node.as_table()) {
+                    read(*sub, key);
+                } else {
+                    design.ranges.push_back(read_range(key, node, file));
+                }
+            }
+        };
+    read(*ranges->second->as_table(), "");
+    std::sort(design.ranges.begin(), design.ranges.end(),
+              [](const SweepRange& a, const SweepRange& b) {
+                  return std::pair(a.location.line, a.location.column) <
+                         std::pair(b.location.line, b.location.column);
+              });
+    const int inputs = static_cast<int>(design.ranges.size());
+    std::vector<std::vector<Real>> unit_points;
+    if (sweep.combine == SweepCombine::lhs) {
+        if (keys.count("trajectories") || keys.count("levels")) {
+            throw InputError(combine_location, "trajectories",
+                             "trajectories and levels go with combine = \"morris\"");
+        }
+        design.samples = count("samples", 2, std::nullopt);
+        unit_points = latin_hypercube(inputs, design.samples, design.seed);
+    } else {
+        if (keys.count("samples")) {
+            throw InputError(location_of(*keys.at("samples"), file), "samples",
+                             "samples goes with combine = \"lhs\"; a Morris design takes "
+                             "trajectories (and levels)");
+        }
+        design.trajectories = count("trajectories", 1, std::nullopt);
+        design.levels = count("levels", 2, 4);
+        if (design.levels % 2 != 0) {
+            throw InputError(location_of(*keys.at("levels"), file), "levels",
+                             "a Morris grid needs an even number of levels (4 is usual)");
+        }
+        unit_points =
+            morris_trajectories(inputs, design.trajectories, design.levels, design.seed).points;
+    }
+    for (std::size_t k = 0; k < design.ranges.size(); ++k) {
+        const SweepRange& range = design.ranges[k];
+        SweepAxis axis{range.key, {}, range.location};
+        for (const std::vector<Real>& point : unit_points) {
+            axis.values.push_back(range.value_at(point[k]));
+        }
+        design.axes.push_back(std::move(axis));
+    }
+    sweep.design = std::move(design);
 }
 
 /// target_ci, min_seeds and max_seeds into sweep.precision, and the seed sequence they draw
@@ -157,7 +331,70 @@ void read_precision(const std::map<std::string, const toml::node*>& keys, const 
     sweep.precision = precision;
 }
 
+/// An axis and the index of its value in a case.
+using AxisPick = std::pair<const SweepAxis*, std::size_t>;
+
+/// The value of every axis at point `point`, in column order: the design's point (slowest),
+/// then the [vary] combination, its first axis slowest (mixed radix), or zipped.
+std::vector<AxisPick> picks_of(const SweepConfig& sweep, int point) {
+    std::size_t combinations = 1;
+    for (const SweepAxis& axis : sweep.axes) {
+        combinations = sweep.combine == SweepCombine::zip ? axis.values.size()
+                                                          : combinations * axis.values.size();
+    }
+    const std::size_t design_point = static_cast<std::size_t>(point) / combinations;
+    std::size_t combination = static_cast<std::size_t>(point) % combinations;
+    std::vector<AxisPick> picks;
+    if (sweep.design) {
+        for (const SweepAxis& axis : sweep.design->axes) {
+            picks.emplace_back(&axis, design_point);
+        }
+    }
+    std::vector<std::size_t> vary(sweep.axes.size());
+    for (std::size_t a = sweep.axes.size(); a-- > 0;) {
+        const std::size_t size = sweep.axes[a].values.size();
+        vary[a] = sweep.combine == SweepCombine::zip ? combination : combination % size;
+        if (sweep.combine != SweepCombine::zip) {
+            combination /= size;
+        }
+    }
+    for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
+        picks.emplace_back(&sweep.axes[a], vary[a]);
+    }
+    return picks;
+}
+
 }  // namespace
+
+std::string_view to_string(SweepCombine combine) {
+    switch (combine) {
+        case SweepCombine::grid:
+            return "grid";
+        case SweepCombine::zip:
+            return "zip";
+        case SweepCombine::lhs:
+            return "lhs";
+        case SweepCombine::morris:
+            return "morris";
+    }
+    return "grid";
+}
+
+SweepValue SweepRange::value_at(Real u) const {
+    const Real value = u >= 1.0 ? high : low + u * (high - low);
+    const std::string number = fmt::format("{}", value);
+    if (unit.empty()) {
+        // A real that reads back as one: "1.0", not "1", which TOML reads as an integer.
+        const bool integral = number.find_first_of(".eEn") == std::string::npos;
+        return {integral ? number + ".0" : number, number};
+    }
+    const std::string text = number + " " + unit;
+    return {"\"" + text + "\"", text};
+}
+
+int SweepDesign::point_count() const {
+    return axes.empty() ? 0 : static_cast<int>(axes.front().values.size());
+}
 
 SweepConfig load_sweep(const fs::path& file) {
     toml::table root;
@@ -186,7 +423,8 @@ SweepConfig load_sweep(const fs::path& file) {
     };
 
     const toml::node* base = nullptr;
-    std::map<std::string, const toml::node*> precision_keys;
+    SourceLocation combine_location = whole;
+    std::map<std::string, const toml::node*> precision_keys, design_keys;
     for (const auto& [name, node] : root) {
         const std::string key(name.str());
         if (key == "description") {
@@ -195,13 +433,22 @@ SweepConfig load_sweep(const fs::path& file) {
             base = &node;
         } else if (key == "combine") {
             const std::string combine = string_of(node, key);
-            if (combine != "grid" && combine != "zip") {
+            static const std::map<std::string, SweepCombine> kinds = {
+                {"grid", SweepCombine::grid},
+                {"zip", SweepCombine::zip},
+                {"lhs", SweepCombine::lhs},
+                {"morris", SweepCombine::morris}};
+            const auto kind = kinds.find(combine);
+            if (kind == kinds.end()) {
                 throw InputError(location_of(node, file), key,
-                                 "expected \"grid\" (every combination) or \"zip\" (the i-th "
-                                 "value of every list together), not \"" +
+                                 "expected \"grid\" (every combination), \"zip\" (the i-th "
+                                 "value of every list together), \"lhs\" (a Latin hypercube "
+                                 "over [ranges]) or \"morris\" (Morris trajectories over "
+                                 "[ranges]), not \"" +
                                      combine + "\"");
             }
-            sweep.combine = combine == "zip" ? SweepCombine::zip : SweepCombine::grid;
+            sweep.combine = kind->second;
+            combine_location = location_of(node, file);
         } else if (key == "seeds") {
             sweep.seeds_location = location_of(node, file);
             const auto* list = node.as_array();
@@ -226,6 +473,11 @@ SweepConfig load_sweep(const fs::path& file) {
             }
         } else if (key == "target_ci" || key == "min_seeds" || key == "max_seeds") {
             precision_keys[key] = &node;
+        } else if (key == "samples" || key == "trajectories" || key == "levels" ||
+                   key == "design_seed" || key == "ranges") {
+            design_keys[key] = &node;
+        } else if (key == "set") {
+            read_settings(node, file, sweep);
         } else if (key == "vary") {
             const auto* vary = node.as_table();
             if (!vary) {
@@ -237,10 +489,12 @@ SweepConfig load_sweep(const fs::path& file) {
         } else {
             throw InputError(location_of(node, file), key,
                              "unknown key (a sweep has description, base, combine, seeds, "
-                             "target_ci, min_seeds, max_seeds and [vary])");
+                             "target_ci, min_seeds, max_seeds, samples, trajectories, levels, "
+                             "design_seed, [ranges], [set] and [vary])");
         }
     }
 
+    read_design(design_keys, combine_location, file, sweep);
     // toml++ keeps a table's keys sorted; the file's order is the one a reader expects.
     std::sort(sweep.axes.begin(), sweep.axes.end(), [](const SweepAxis& a, const SweepAxis& b) {
         return std::pair(a.location.line, a.location.column) <
@@ -250,6 +504,14 @@ SweepConfig load_sweep(const fs::path& file) {
     for (const SweepAxis& axis : sweep.axes) {
         if (!keys.insert(axis.key).second) {
             throw InputError(axis.location, "vary." + axis.key, "varied twice");
+        }
+    }
+    if (sweep.design) {
+        for (const SweepAxis& axis : sweep.design->axes) {
+            if (!keys.insert(axis.key).second) {
+                throw InputError(axis.location, "ranges." + axis.key,
+                                 "the key is also in [vary]: give it in one place");
+            }
         }
     }
     if (!sweep.seeds.empty() && keys.count("particles.seed") > 0) {
@@ -273,8 +535,16 @@ SweepConfig load_sweep(const fs::path& file) {
         sweep.base = resolve(sweep, string_of(*base, "base"));
     }
     read_precision(precision_keys, file, sweep);
-    if (sweep.axes.empty() && sweep.seeds.empty()) {
+    if (sweep.axes.empty() && sweep.seeds.empty() && !sweep.design) {
         throw InputError(whole, "vary", "nothing to sweep: give [vary] lists or seeds");
+    }
+    for (const std::string& setting : sweep.settings) {
+        if (keys.count(key_of(setting)) > 0) {
+            throw InputError(
+                sweep
+                    .settings_locations[static_cast<std::size_t>(&setting - sweep.settings.data())],
+                "set." + key_of(setting), "the key is also varied: give it in one place");
+        }
     }
     if (sweep.combine == SweepCombine::zip) {
         for (const SweepAxis& axis : sweep.axes) {
@@ -304,6 +574,9 @@ int sweep_case_count(const SweepConfig& sweep) {
         combinations = sweep.combine == SweepCombine::zip ? axis.values.size()
                                                           : combinations * axis.values.size();
     }
+    if (sweep.design) {
+        combinations *= static_cast<std::size_t>(sweep.design->point_count());
+    }
     return static_cast<int>(combinations * std::max<std::size_t>(1, sweep.seeds.size()));
 }
 
@@ -321,6 +594,11 @@ int point_of_case(const SweepConfig& sweep, int case_index) {
 
 std::vector<std::string> point_columns(const SweepConfig& sweep) {
     std::vector<std::string> columns;
+    if (sweep.design) {
+        for (const SweepAxis& axis : sweep.design->axes) {
+            columns.push_back(axis.key);
+        }
+    }
     for (const SweepAxis& axis : sweep.axes) {
         columns.push_back(axis.key);
     }
@@ -338,7 +616,6 @@ std::vector<SweepCase> expand_sweep(const SweepConfig& sweep,
         }
     }
     const int count = sweep_case_count(sweep);
-    const std::size_t per_combination = std::max<std::size_t>(1, sweep.seeds.size());
     std::vector<SweepCase> cases;
     cases.reserve(static_cast<std::size_t>(count));
     for (int index = 0; index < count; ++index) {
@@ -346,19 +623,11 @@ std::vector<SweepCase> expand_sweep(const SweepConfig& sweep,
         c.index = index;
         c.base = sweep.base;
         c.overrides = overrides;
-        // The first axis slowest: the combination's digits in mixed radix, the last fastest.
-        std::size_t combination = static_cast<std::size_t>(index) / per_combination;
-        std::vector<std::size_t> picks(sweep.axes.size());
-        for (std::size_t a = sweep.axes.size(); a-- > 0;) {
-            const std::size_t size = sweep.axes[a].values.size();
-            picks[a] = sweep.combine == SweepCombine::zip ? combination : combination % size;
-            if (sweep.combine == SweepCombine::grid) {
-                combination /= size;
-            }
-        }
-        for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
-            const SweepAxis& axis = sweep.axes[a];
-            const SweepValue& value = axis.values[picks[a]];
+        c.overrides.insert(c.overrides.end(), sweep.settings.begin(), sweep.settings.end());
+        const std::vector<AxisPick> picks = picks_of(sweep, point_of_case(sweep, index));
+        for (const auto& [axis_pointer, pick] : picks) {
+            const SweepAxis& axis = *axis_pointer;
+            const SweepValue& value = axis.values[pick];
             c.values.push_back(value.text);
             if (axis.key == "base") {
                 c.base = resolve(sweep, value.text);
@@ -380,19 +649,28 @@ std::vector<SweepCase> expand_sweep(const SweepConfig& sweep,
             // `--set` value by its assignment.
             const std::string what = error.what();
             const std::string in_case = fmt::format("case {}: {}", index, what);
-            for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
-                const SweepAxis& axis = sweep.axes[a];
-                const std::string label =
-                    axis.key == "base" ? "'" + c.base.string() + "'"
-                                       : "--set " + axis.key + "=" + axis.values[picks[a]].toml;
+            for (const auto& [axis_pointer, pick] : picks) {
+                const SweepAxis& axis = *axis_pointer;
+                const std::string label = axis.key == "base"
+                                              ? "'" + c.base.string() + "'"
+                                              : "--set " + axis.key + "=" + axis.values[pick].toml;
                 if (what.find(label) != std::string::npos) {
-                    throw InputError(axis.location, "vary." + axis.key,
-                                     "value " + axis.values[picks[a]].text + ", " + in_case);
+                    const bool ranged =
+                        sweep.design && axis_pointer >= sweep.design->axes.data() &&
+                        axis_pointer < sweep.design->axes.data() + sweep.design->axes.size();
+                    throw InputError(axis.location, (ranged ? "ranges." : "vary.") + axis.key,
+                                     "value " + axis.values[pick].text + ", " + in_case);
                 }
             }
             for (const std::string& assignment : overrides) {
                 if (what.find("--set " + assignment) != std::string::npos) {
                     throw;  // the command line's own value: its message names it
+                }
+            }
+            for (std::size_t k = 0; k < sweep.settings.size(); ++k) {
+                if (what.find("--set " + sweep.settings[k]) != std::string::npos) {
+                    throw InputError(sweep.settings_locations[k],
+                                     "set." + key_of(sweep.settings[k]), in_case);
                 }
             }
             if (!sweep.seeds.empty() && what.find("--set particles.seed=") != std::string::npos) {

@@ -11,6 +11,25 @@
 //     [vary]
 //     "particles.mass_ratio" = [0.0, 0.05, 0.10]
 //
+// Designs over ranges: `combine = "lhs"` (a Latin hypercube of `samples` points) or "morris"
+// (`trajectories` Morris trajectories on `levels` levels) over the inputs of a [ranges] table,
+// each a case key and its [low, high] (numbers, or strings with one unit: ["40 g", "80 g"]),
+// drawn from `design_seed` (study/sweep_design.hpp). The design's points are the slowest
+// factor; [vary] lists, if any, are crossed with every design point (grid), and the seeds
+// repeat every combination, as always:
+//
+//     combine = "morris"
+//     trajectories = 6
+//     seeds = [1, 2, 3, 4]
+//     [ranges]
+//     "restitution.copper-copper" = [0.5, 0.9]
+//     "container.mass" = ["40 g", "80 g"]
+//     [vary]
+//     base = ["../fig4_box.toml", "../fig4_cylinder.toml"]
+//
+// A [set] table gives values every case takes, as the command line's --set does (before the
+// sweep's varied values): `[set] "time.duration" = "0.3 s"`.
+//
 // Precision-driven seeding: instead of a fixed number of seeds, `target_ci = "5 %"` with
 // `min_seeds` and `max_seeds` asks for seeds until the 95 % confidence interval of each point's
 // mean equivalent damping ratio is within 5 % of that mean, or max_seeds have run
@@ -34,6 +53,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pdamp/config/case_config.hpp"
@@ -42,7 +62,10 @@
 
 namespace pdamp {
 
-enum class SweepCombine { grid, zip };
+enum class SweepCombine { grid, zip, lhs, morris };
+
+/// "grid", "zip", "lhs", "morris".
+[[nodiscard]] std::string_view to_string(SweepCombine combine);
 
 /// One value of a varied key.
 struct SweepValue {
@@ -55,6 +78,31 @@ struct SweepAxis {
     std::string key;  ///< a dotted case key, or "base"
     std::vector<SweepValue> values;
     SourceLocation location;  ///< of the key in the sweep file
+};
+
+/// One input of a design: a case key and its range. `unit` is empty for plain numbers, else
+/// the unit both ends were written in ("g"), which every value of the design keeps.
+struct SweepRange {
+    std::string key;
+    Real low = 0.0, high = 0.0;
+    std::string unit;
+    SourceLocation location;
+
+    /// The value at `u` in [0, 1] of the range, as a SweepValue.
+    [[nodiscard]] SweepValue value_at(Real u) const;
+};
+
+/// combine = "lhs" or "morris" over [ranges]: the design's points, each a value per range.
+struct SweepDesign {
+    std::vector<SweepRange> ranges;  ///< in the order of the file
+    int samples = 0;                 ///< lhs
+    int trajectories = 0;            ///< morris
+    int levels = 4;                  ///< morris
+    std::uint64_t seed = 1;          ///< design_seed
+    /// One axis per range, each with a value per design point (the points zipped).
+    std::vector<SweepAxis> axes;
+
+    [[nodiscard]] int point_count() const;
 };
 
 /// target_ci, min_seeds, max_seeds: seeds are added to a point until the 95 % confidence
@@ -72,8 +120,12 @@ struct SweepConfig {
     std::string description;
     std::filesystem::path base;  ///< resolved against the sweep's folder; empty when varied
     SourceLocation base_location;
-    std::vector<SweepAxis> axes;  ///< in the order of the file
+    std::vector<SweepAxis> axes;  ///< [vary], in the order of the file
     SweepCombine combine = SweepCombine::grid;
+    std::optional<SweepDesign> design;  ///< with combine = "lhs" or "morris"
+    /// [set]: "key=VALUE" every case takes, after the command line's and before the varied.
+    std::vector<std::string> settings;
+    std::vector<SourceLocation> settings_locations;
     std::vector<std::uint64_t> seeds;  ///< empty: the base's own seed
     SourceLocation seeds_location;
     /// With a target the seeds are its sequence, max_seeds of them.
@@ -93,7 +145,8 @@ struct SweepCase {
 /// zipped lists of unequal length or a repeated seed is an InputError naming file, line, key.
 [[nodiscard]] SweepConfig load_sweep(const std::filesystem::path& file);
 
-/// The varied keys in file order, then "particles.seed" when the sweep repeats seeds.
+/// The design's range keys, the varied keys in file order, then "particles.seed" when the
+/// sweep repeats seeds.
 [[nodiscard]] std::vector<std::string> sweep_columns(const SweepConfig& sweep);
 
 /// The number of cases, without loading them.
@@ -105,7 +158,7 @@ struct SweepCase {
 [[nodiscard]] int sweep_point_count(const SweepConfig& sweep);
 [[nodiscard]] int point_of_case(const SweepConfig& sweep, int case_index);
 
-/// The varied keys without the seed: the columns that name a point.
+/// The range and varied keys without the seed: the columns that name a point.
 [[nodiscard]] std::vector<std::string> point_columns(const SweepConfig& sweep);
 
 /// Every case, loaded and checked: `overrides` (the command line's `--set`) apply to every case

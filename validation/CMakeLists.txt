@@ -35,4 +35,7 @@ if(PDAMP_BUILD_TESTS)
                      --pdamp $<TARGET_FILE:pdamp> --configs ${PROJECT_SOURCE_DIR}/configs
                      --out ${CMAKE_CURRENT_BINARY_DIR}/short)
     set_tests_properties(validation_short PROPERTIES LABELS slow TIMEOUT 900)
+    # The sensitivity analysis of designs over ranges, on answers of a known law (seconds).
+    add_test(NAME sensitivity_analysis
+             COMMAND ${PDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_sensitivity.py)
 endif()

@@ -26,17 +26,25 @@ SourceLocation location_of(const toml::node& node, const fs::path& file) {
             static_cast<int>(region.begin.column)};
 }
 
-/// Reads the lists of [vary], a dotted key written as nested tables or as one quoted key.
-void read_axes(const toml::table& table, const std::string& prefix, const fs::path& file,
-               std::vector<SweepAxis>& axes) {
+/// Calls `visit(key, node)` for every value of a table whose dotted keys may be written as
+/// nested tables or as one quoted key: `[vary] "time.duration" = ...` or `[vary.time]`.
+void for_each_dotted(const toml::table& table, const std::string& prefix,
+                     const std::function<void(const std::string&, const toml::node&)>& visit) {
     for (const auto& [name, node] : table) {
         const std::string key =
             prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
-        const SourceLocation where = location_of(node, file);
         if (const auto* sub = node.as_table()) {
-            read_axes(*sub, key, file, axes);
-            continue;
+            for_each_dotted(*sub, key, visit);
+        } else {
+            visit(key, node);
         }
+    }
+}
+
+/// Reads the lists of [vary].
+void read_axes(const toml::table& table, const fs::path& file, std::vector<SweepAxis>& axes) {
+    for_each_dotted(table, "", [&](const std::string& key, const toml::node& node) {
+        const SourceLocation where = location_of(node, file);
         const auto* list = node.as_array();
         if (!list) {
             throw InputError(where, "vary." + key,
@@ -61,7 +69,7 @@ void read_axes(const toml::table& table, const std::string& prefix, const fs::pa
             throw InputError(where, "vary.base", "expected a list of case files (strings)");
         }
         axes.push_back(std::move(axis));
-    }
+    });
 }
 
 const SweepAxis* base_axis(const SweepConfig& sweep) {
@@ -89,25 +97,15 @@ void read_settings(const toml::node& node, const fs::path& file, SweepConfig& sw
         throw InputError(location_of(node, file), "set",
                          "expected a table of values: [set] \"time.duration\" = \"0.3 s\"");
     }
-    const std::function<void(const toml::table&, const std::string&)> read =
-        [&](const toml::table& t, const std::string& prefix) {
-            for (const auto& [name, value] : t) {
-                const std::string key = prefix.empty() ? std::string(name.str())
-                                                       : prefix + "." + std::string(name.str());
-                if (const auto* sub = value.as_table()) {
-                    read(*sub, key);
-                    continue;
-                }
-                const std::optional<std::string> text = toml_value_text(value);
-                if (!text) {
-                    throw InputError(location_of(value, file), "set." + key,
-                                     "a value must be a number, a string, a boolean or a list");
-                }
-                sweep.settings.push_back(key + "=" + *text);
-                sweep.settings_locations.push_back(location_of(value, file));
-            }
-        };
-    read(*table, "");
+    for_each_dotted(*table, "", [&](const std::string& key, const toml::node& value) {
+        const std::optional<std::string> text = toml_value_text(value);
+        if (!text) {
+            throw InputError(location_of(value, file), "set." + key,
+                             "a value must be a number, a string, a boolean or a list");
+        }
+        sweep.settings.push_back(key + "=" + *text);
+        sweep.settings_locations.push_back(location_of(value, file));
+    });
 }
 
 /// One [ranges] entry: two numbers, or two strings of a number and one unit.
@@ -200,19 +198,10 @@ void read_design(const std::map<std::string, const toml::node*>& keys,
         }
         design.seed = static_cast<std::uint64_t>(value->get());
     }
-    std::function<void(const toml::table&, const std::string&)> read =
-        [&](const toml::table& t, const std::string& prefix) {
-            for (const auto& [name, node] : t) {
-                const std::string key = prefix.empty() ? std::string(name.str())
-                                                       : prefix + "." + std::string(name.str());
-                if (const auto* sub = node.as_table()) {
-                    read(*sub, key);
-                } else {
-                    design.ranges.push_back(read_range(key, node, file));
-                }
-            }
-        };
-    read(*ranges->second->as_table(), "");
+    for_each_dotted(*ranges->second->as_table(), "",
+                    [&](const std::string& key, const toml::node& node) {
+                        design.ranges.push_back(read_range(key, node, file));
+                    });
     std::sort(design.ranges.begin(), design.ranges.end(),
               [](const SweepRange& a, const SweepRange& b) {
                   return std::pair(a.location.line, a.location.column) <
@@ -485,7 +474,7 @@ SweepConfig load_sweep(const fs::path& file) {
                                  "expected a table of lists: [vary] \"particles.mass_ratio\" = "
                                  "[...]");
             }
-            read_axes(*vary, "", file, sweep.axes);
+            read_axes(*vary, file, sweep.axes);
         } else {
             throw InputError(location_of(node, file), key,
                              "unknown key (a sweep has description, base, combine, seeds, "

@@ -6,11 +6,13 @@ folder, and gives, for the equivalent damping ratio of each combination of the [
 (a container, a material) and, with --difference KEY, for the difference between the two
 values of that varied key at the same design point and seed:
 
-  lhs     a linear regression on the inputs scaled to [0, 1] over their ranges, fitted to every
-          completed run (seeds are replicates): each input's effect is the change of the answer
+  lhs     a linear regression on the inputs scaled to [0, 1] over their ranges, fitted to the
+          seed mean of every design point: each input's effect is the change of the answer
           from the low to the high end of its range, with its 95 % Student t interval over the
-          residual scatter, and its standardised coefficient (SRC: effect x sd(x) / sd(y));
-          the fit's R^2 and its residual scatter beside the seeds' own scatter at a point.
+          residual scatter of the points' seed means (a point's seeds share its misfit), and
+          its standardised coefficient (SRC: effect x sd(x) / sd(y)), its p value and Holm's
+          adjusted p over the answer's inputs (significant below 0.05); the fit's R^2 and its
+          residual scatter beside the seeds' own scatter at a point.
           With a difference, the model's difference at the nominal inputs (the base cases'
           own values) with its interval, and for each input whose effect is significant the
           value that would make the difference vanish, the others nominal (a linear
@@ -188,8 +190,36 @@ def outputs(sweep, runs, difference):
     return answers
 
 
+def holm(p_values):
+    """Holm's step-down adjustment: significant when below 0.05, the family of an answer's
+    inputs kept at a 5 % chance of any false effect (with k inputs, 95 % intervals alone
+    would show one in 20 k of no effect as significant)."""
+    order = np.argsort(p_values)
+    m = len(p_values)
+    adjusted = [0.0] * m
+    running = 0.0
+    for rank, k in enumerate(order):
+        running = max(running, min(1.0, (m - rank) * p_values[k]))
+        adjusted[k] = running
+    return adjusted
+
+
+def point_means(rows):
+    """The seed mean of the answer at each design point (and [vary] combination)."""
+    by_point = {}
+    for r in rows:
+        by_point.setdefault((r["design_point"], tuple(r["vary"].items())), []).append(r)
+    return [{"x": rs[0]["x"], "y": float(np.mean([r["y"] for r in rs])), "seeds": len(rs)}
+            for _, rs in sorted(by_point.items(), key=lambda kv: str(kv[0]))]
+
+
 def regression(rows, names):
-    """OLS of y on [1, x]: each input's effect over its range, interval, SRC, fit quality."""
+    """OLS of the points' seed means on [1, x]: each input's effect over its range, its
+    interval, SRC, fit quality. On means, not runs: where the answer is not linear in the
+    inputs the misfit is shared by a point's seeds, and treating them as independent
+    would claim twice the runs the design has."""
+    seeds_sd = replicate_sd(rows)
+    rows = point_means(rows)
     X = np.column_stack([np.ones(len(rows))] + [[r["x"][k] for r in rows]
                                                  for k in range(len(names))])
     y = np.array([r["y"] for r in rows])
@@ -204,16 +234,20 @@ def regression(rows, names):
     t = stats.t.ppf(0.975, dof)
     se = np.sqrt(np.diag(cov))
     sd_y = y.std(ddof=1)
+    p_values = [2 * stats.t.sf(abs(coef[k + 1] / se[k + 1]), dof) for k in range(len(names))]
+    adjusted = holm(p_values)
     effects = []
     for k, name in enumerate(names):
         b, h = coef[k + 1], t * se[k + 1]
         effects.append({"input": name, "effect": b, "ci95_low": b - h, "ci95_high": b + h,
-                        "significant": bool(abs(b) > h),
+                        "p_value": p_values[k], "p_holm": adjusted[k],
+                        "significant": bool(adjusted[k] < 0.05),
                         "src": b * X[:, k + 1].std(ddof=1) / sd_y if sd_y > 0 else 0.0})
     ss_tot = ((y - y.mean()) ** 2).sum()
     return {"n": n, "dof": dof, "coef": coef, "cov": cov, "t": t, "effects": effects,
             "r2": 1 - (residual @ residual) / ss_tot if ss_tot > 0 else 0.0,
-            "residual_sd": math.sqrt(s2), "seed_sd": replicate_sd(rows), "mean": y.mean()}
+            "residual_sd": math.sqrt(s2), "seed_sd": seeds_sd, "mean": y.mean(),
+            "seeds_per_point": float(np.mean([r["seeds"] for r in rows]))}
 
 
 def replicate_sd(rows):
@@ -229,20 +263,24 @@ def replicate_sd(rows):
     return math.sqrt(ss / dof) if dof else None
 
 
-def vanishing(fit, sweep, x0, names):
-    """The model at the nominal inputs, and the value of each significant input that zeroes it."""
+def at_nominal(fit, sweep, x0, names, zeroing):
+    """The model at the nominal inputs and, for a difference (`zeroing`), the value of each
+    significant input that makes it vanish."""
     v = np.concatenate([[1.0], x0])
     d0 = float(v @ fit["coef"])
     h0 = fit["t"] * math.sqrt(v @ fit["cov"] @ v)
     zeros = []
     for k, e in enumerate(fit["effects"]):
-        if not e["significant"]:
+        if not (zeroing and e["significant"]):
             continue
         u = x0[k] - d0 / e["effect"]
         lo, hi, unit = sweep.ranges[names[k]]
         zeros.append({"input": names[k], "value": lo + u * (hi - lo), "unit": unit,
                       "inside_range": bool(0.0 <= u <= 1.0)})
-    return {"at_nominal": d0, "ci95_low": d0 - h0, "ci95_high": d0 + h0, "zeroed_by": zeros}
+    result = {"at_nominal": d0, "ci95_low": d0 - h0, "ci95_high": d0 + h0}
+    if zeroing:
+        result["zeroed_by"] = zeros
+    return result
 
 
 def morris(rows, names):
@@ -294,10 +332,11 @@ def analyse(sweep, runs, difference):
                 answer["error"] = f"{len(rows)} runs for {len(names) + 1} coefficients"
             else:
                 answer.update({k: fit[k] for k in ("n", "dof", "r2", "residual_sd", "seed_sd",
-                                                   "mean", "effects")})
+                                                   "seeds_per_point", "mean", "effects")})
                 nominal = nominal_inputs(sweep, vary, names)
                 if nominal is not None:
-                    answer["nominal"] = vanishing(fit, sweep, nominal, names)
+                    answer["nominal"] = at_nominal(fit, sweep, nominal, names,
+                                                   zeroing=isinstance(vary, list))
         else:
             answer["effects"] = morris(rows, names)
         report["answers"].append(answer)
@@ -322,8 +361,10 @@ def write_markdown(sweep, report, path):
     lines = [f"# Sensitivity: {os.path.basename(sweep.path)}", "",
              f"{report['design']} design over {len(sweep.ranges)} inputs, {report['runs']} "
              f"completed runs. Effects are the change of the answer from the low to the high end "
-             f"of each input's range, with their 95 % intervals; *significant* when the "
-             f"interval excludes zero.", ""]
+             f"of each input's range, with their 95 % intervals. Latin hypercube: "
+             f"*significant* when Holm's adjusted p over the answer's inputs is below 0.05 "
+             f"(an interval alone excludes zero for one input in 20 of no effect); Morris: "
+             f"when mu's interval excludes zero.", ""]
     for a in report["answers"]:
         lines.append(f"## {a['answer']} ({METRIC})")
         lines.append("")
@@ -331,25 +372,31 @@ def write_markdown(sweep, report, path):
             lines += [f"Not fitted: {a['error']}.", ""]
             continue
         if report["design"] == "lhs":
-            lines.append(f"{a['n']} runs, mean {fmt(a['mean'])}, R^2 = {a['r2']:.2f}, residual "
-                         f"sd {fmt(a['residual_sd'])} against the seeds' own sd "
-                         f"{fmt(a['seed_sd'])} at a point.")
-            lines += ["", "| input | range | effect | 95 % interval | SRC | |",
-                      "| --- | --- | --- | --- | --- | --- |"]
+            seeds = a["seeds_per_point"]
+            floor = a["seed_sd"] / math.sqrt(seeds) if a["seed_sd"] is not None else None
+            lines.append(f"{a['rows']} runs at {a['n']} points (seed means fitted), mean "
+                         f"{fmt(a['mean'])}, R^2 = {a['r2']:.2f}; residual sd of a point's "
+                         f"mean {fmt(a['residual_sd'])}, where the seeds' own scatter alone "
+                         f"would give {fmt(floor)} (sd {fmt(a['seed_sd'])} over "
+                         f"{seeds:.0f} seeds): the excess is what a line in the inputs "
+                         "does not capture.")
+            lines += ["", "| input | range | effect | 95 % interval | SRC | p | p (Holm) | |",
+                      "| --- | --- | --- | --- | --- | --- | --- | --- |"]
             for e in sorted(a["effects"], key=lambda e: -abs(e["effect"])):
                 lines.append(f"| `{e['input']}` | {range_text(sweep, e['input'])} | "
                              f"{e['effect']:+.4f} | [{e['ci95_low']:+.4f}, {e['ci95_high']:+.4f}]"
-                             f" | {e['src']:+.2f} | {'significant' if e['significant'] else ''} |")
+                             f" | {e['src']:+.2f} | {e['p_value']:.2g} | {e['p_holm']:.2g} | "
+                             f"{'significant' if e['significant'] else ''} |")
             if "nominal" in a:
                 n = a["nominal"]
                 lines += ["", f"At the nominal inputs the model gives {n['at_nominal']:+.4f} "
                           f"[{n['ci95_low']:+.4f}, {n['ci95_high']:+.4f}]."]
-                for z in n["zeroed_by"]:
+                for z in n.get("zeroed_by", []):
                     where = "inside its range" if z["inside_range"] else \
                         "outside its range (a linear extrapolation)"
                     lines.append(f"- `{z['input']}` = {z['value']:.4g}{' ' + z['unit'] if z['unit'] else ''}"
                                  f" would make it vanish, the others nominal: {where}.")
-                if not n["zeroed_by"]:
+                if "zeroed_by" in n and not n["zeroed_by"]:
                     lines.append("- No input's effect is significant: none can be said to make it "
                                  "vanish at this precision.")
         else:

@@ -378,8 +378,9 @@ def write_markdown(sweep, report, path):
                          f"{fmt(a['mean'])}, R^2 = {a['r2']:.2f}; residual sd of a point's "
                          f"mean {fmt(a['residual_sd'])}, where the seeds' own scatter alone "
                          f"would give {fmt(floor)} (sd {fmt(a['seed_sd'])} over "
-                         f"{seeds:.0f} seeds): the excess is what a line in the inputs "
-                         "does not capture.")
+                         f"{seeds:.0f} seeds)" + (": the excess is what a line in the "
+                                                  "inputs does not capture." if floor is not None
+                                                  and a["residual_sd"] > floor else "."))
             lines += ["", "| input | range | effect | 95 % interval | SRC | p | p (Holm) | |",
                       "| --- | --- | --- | --- | --- | --- | --- | --- |"]
             for e in sorted(a["effects"], key=lambda e: -abs(e["effect"])):

@@ -17,6 +17,18 @@ add_custom_target(validate
     USES_TERMINAL
     COMMENT "Full against reduced plate: ${CMAKE_CURRENT_BINARY_DIR}/report.md")
 
+# The study's three findings (Fig. 5 slope, Fig. 4 and Fig. 6 differences), each from
+# precision-driven seed ensembles, with 95 % intervals and a verdict (validation/findings.py):
+# `cmake --build --preset release --target findings` writes findings/findings.md and its
+# figures in the build tree; a second build resumes the sweeps where they stopped.
+add_custom_target(findings
+    COMMAND ${PDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/findings.py --pdamp $<TARGET_FILE:pdamp>
+            --configs ${PROJECT_SOURCE_DIR}/configs --out ${CMAKE_CURRENT_BINARY_DIR}/findings
+            --jobs 2
+    DEPENDS pdamp
+    USES_TERMINAL
+    COMMENT "The study's findings with their uncertainty: ${CMAKE_CURRENT_BINARY_DIR}/findings/findings.md")
+
 # The speed figures docs and notes quote, measured now (validation/benchmarks.py): the
 # benchmark programs and the default run, into benchmarks.md in the build tree.
 if(PDAMP_BUILD_BENCHMARKS)
@@ -38,4 +50,7 @@ if(PDAMP_BUILD_TESTS)
     # The sensitivity analysis of designs over ranges, on answers of a known law (seconds).
     add_test(NAME sensitivity_analysis
              COMMAND ${PDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_sensitivity.py)
+    # The findings' statistics (slope, Birge widening, Welch) on exact answers (seconds).
+    add_test(NAME findings_statistics
+             COMMAND ${PDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_findings.py)
 endif()

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "pdamp/config/load.hpp"
+#include "pdamp/modal/equivalent_mass.hpp"
 #include "pdamp/modal/offline_stage.hpp"
 #include "pdamp/sim/case_estimates.hpp"
 #include "pdamp/sim/time_step_choice.hpp"

@@ -80,26 +80,6 @@ ElasticMaterial plate_material(const CaseConfig& config) {
 
 }  // namespace
 
-ParticleLoad particle_load(const ParticlesConfig& particles, const MaterialTable& materials,
-                           Real m1_kg) {
-    ParticleLoad load;
-    if (particles.empty()) {
-        return load;
-    }
-    const Real radius = 0.5 * particles.diameter;
-    load.particle_mass_kg =
-        materials.material(particles.material).density * 4.0 / 3.0 * pi * radius * radius * radius;
-    if (particles.count) {
-        load.count = *particles.count;
-    } else {
-        load.count =
-            static_cast<int>(std::lround(*particles.mass_ratio * m1_kg / load.particle_mass_kg));
-    }
-    load.total_mass_kg = load.count * load.particle_mass_kg;
-    load.mass_ratio = m1_kg > 0.0 ? load.total_mass_kg / m1_kg : 0.0;
-    return load;
-}
-
 std::string basis_hash_key(const CaseConfig& config, const OfflineOptions& options) {
     std::ostringstream key;
     key << "format=pdamp-basis-" << basis_file_version << "\n";
@@ -334,8 +314,7 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
     basis.enrichment_count = extra;
     basis.shift = result.eigen.shift;
     basis.k1_n_per_m = 1.0 / deflection;
-    const Real w1 = 2.0 * pi * basis.frequencies_hz(0);
-    basis.m1_kg = basis.k1_n_per_m / (w1 * w1);
+    basis.m1_kg = equivalent_mass_kg(basis.k1_n_per_m, basis.frequencies_hz(0));
     if (io.container) {
         basis.container = io.container->operator_matrix * vectors;
         basis.container_reference = io.container->reference_point;

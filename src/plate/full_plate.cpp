@@ -68,7 +68,7 @@ bool same_pattern(const SpMat& a, const SpMat& b) {
 }  // namespace
 
 FullPlate::FullPlate(PlateSystem system, const RayleighDamping& damping,
-                     const ModalPlateGeometry& geometry, const FullPlateOptions& options)
+                     const CouplingGeometry& geometry, const FullPlateOptions& options)
     : m_damping(damping), m_geometry(geometry), m_dt(options.dt), m_woodbury(options.woodbury) {
     const auto start = Clock::now();
     if (!(options.dt > 0.0)) {

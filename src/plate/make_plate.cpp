@@ -18,7 +18,7 @@ int substeps_of(Real plate_dt, Real dt) {
 
 std::unique_ptr<ModalPlate> make_modal_plate(const CaseConfig& config, const ModalBasis& basis,
                                              const RayleighDamping& damping,
-                                             const ModalPlateGeometry& geometry, Real dt) {
+                                             const CouplingGeometry& geometry, Real dt) {
     const int substeps = substeps_of(config.time.modal_dt, dt);
     // The Hermite interpolant within a plate step follows a vector to (w H)^4 / 384 of its
     // share; past w H = 1 (a sixth of its period) it no longer does.
@@ -38,7 +38,7 @@ std::unique_ptr<ModalPlate> make_modal_plate(const CaseConfig& config, const Mod
 }
 
 std::unique_ptr<FullPlate> make_full_plate(const CaseConfig& config, const RayleighDamping& damping,
-                                           const ModalPlateGeometry& geometry, Real dt) {
+                                           const CouplingGeometry& geometry, Real dt) {
     // A FEM step of one DEM step holds the load of the step's start over it, with no in-step
     // response to the current load: an explicit coupling, which the stiff local response of
     // the impact patch under the ball makes unstable. From two on, each sub-step's predicted
@@ -70,9 +70,9 @@ std::unique_ptr<FullPlate> make_full_plate(const CaseConfig& config, const Rayle
 
 }  // namespace
 
-ModalPlateGeometry coupling_geometry(const CaseConfig& config, const ModalBasis& basis) {
+CouplingGeometry coupling_geometry(const CaseConfig& config, const ModalBasis& basis) {
     const Real half_thickness = config.plate.thickness / 2.0;
-    ModalPlateGeometry geometry;
+    CouplingGeometry geometry;
     geometry.container_patch_point =
         basis.container.size() > 0 ? basis.container_reference : Vec3(0.0, 0.0, -half_thickness);
     geometry.container_origin = Vec3(0.0, 0.0, -half_thickness);
@@ -86,7 +86,7 @@ ModalPlateGeometry coupling_geometry(const CaseConfig& config, const ModalBasis&
 
 std::unique_ptr<PlateModel> make_plate(PlateModelKind kind, const CaseConfig& config,
                                        const ModalBasis& basis, const RayleighDamping& damping,
-                                       const ModalPlateGeometry& geometry, Real dt,
+                                       const CouplingGeometry& geometry, Real dt,
                                        const Wrench& preload) {
     std::unique_ptr<PlateModel> plate;
     switch (kind) {

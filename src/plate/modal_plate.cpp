@@ -16,7 +16,7 @@ struct SubstepInterpolant {
     const Real* gain;
     const Real* free_end;
     const Real* start;  ///< the motion at the step's start, laid out as the end's
-    const ModalPlateGeometry* geometry;
+    const CouplingGeometry* geometry;
     const Vec3* patch_displacement;  ///< the container patch's translation now
     const Vec3* container_origin;    ///< where the container's origin is now
     int done;                        ///< sub-steps done in the plate step, this one included
@@ -288,7 +288,7 @@ RayleighDamping RayleighDamping::from_ratios(Real omega1, Real zeta1, Real omega
 }
 
 ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
-                       const ModalPlateGeometry& geometry, int substeps, int pose_interval)
+                       const CouplingGeometry& geometry, int substeps, int pose_interval)
     : m_geometry(geometry), m_substeps(substeps), m_pose_interval(pose_interval) {
     if (substeps < 1) {
         throw InputError("modal plate: " + std::to_string(substeps) +

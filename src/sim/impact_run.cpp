@@ -207,7 +207,7 @@ class ImpactRun {
     ParticleLoad m_load;
     RayleighDamping m_damping;
     Real m_dt = 0.0;
-    ModalPlateGeometry m_geometry;
+    CouplingGeometry m_geometry;
     RigidMotion m_rest;  ///< the container's pose on the undeformed plate
 
     // fill_and_settle

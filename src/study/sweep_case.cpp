@@ -6,6 +6,7 @@
 
 #include "pdamp/config/case_hash.hpp"
 #include "pdamp/core/hash.hpp"
+#include "pdamp/modal/equivalent_mass.hpp"
 #include "pdamp/modal/offline_stage.hpp"
 #include "pdamp/sim/settled_bed.hpp"
 #include "pdamp/sim/time_step_choice.hpp"

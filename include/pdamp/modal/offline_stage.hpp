@@ -6,9 +6,8 @@
 //   k1 = 1 / (mean vertical deflection of the container patch under a unit vertical force
 //        spread over it); the impact patch on a bare plate (docs/design.md, "Known traps": a
 //        patch, never a node); static, K only: the container's mass has no stiffness
-//   m1 = k1 / (2 pi f1)^2, f1 of the plate with its empty container (the study's eq. (1))
+//   m1, and the particle count for lambda (equivalent_mass.hpp)
 //   modal mass at the centre = 1 / phi_c^2 (mass-normalised mode, phi_c at the sensor)
-//   particles: N = round(lambda m1 / m_p), m_p = rho pi d^3 / 6, or the configured count
 //   enrichment (modes.enrichment): vectors appended after the modes.count eigenmodes, from
 //        the static responses K^-1 T^T to unit loads on the coupling patches (the same
 //        factorisation and solve as k1; basis_enrichment.hpp)
@@ -32,6 +31,7 @@
 #include "pdamp/mesh/tet10_mesh.hpp"
 #include "pdamp/modal/basis_enrichment.hpp"
 #include "pdamp/modal/eigensolver.hpp"
+#include "pdamp/modal/equivalent_mass.hpp"
 #include "pdamp/modal/modal_basis.hpp"
 #include "pdamp/modal/plate_interface.hpp"
 
@@ -57,18 +57,6 @@ struct OfflineOptions {
     /// Called with a line of progress ("assembling K and M (…)"); may be empty.
     std::function<void(const std::string&)> progress;
 };
-
-/// The particle load for a configured mass ratio or count.
-struct ParticleLoad {
-    int count = 0;
-    Real particle_mass_kg = 0.0;  ///< one sphere, rho pi d^3 / 6
-    Real total_mass_kg = 0.0;     ///< count x particle_mass_kg
-    Real mass_ratio = 0.0;        ///< lambda = total / m1 as realised by the integer count
-};
-
-/// N = round(lambda m1 / m_p) for a mass ratio, or the configured count; none when empty.
-[[nodiscard]] ParticleLoad particle_load(const ParticlesConfig& particles,
-                                         const MaterialTable& materials, Real m1_kg);
 
 /// Wall-clock seconds of each step.
 struct OfflineTimings {

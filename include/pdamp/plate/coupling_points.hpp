@@ -10,7 +10,7 @@
 namespace pdamp {
 
 /// Where the coupling points sit on the undeformed plate, world frame.
-struct ModalPlateGeometry {
+struct CouplingGeometry {
     Vec3 container_patch_point = Vec3::Zero();  ///< c, where the basis's (t, theta) are taken
     Vec3 container_origin = Vec3::Zero();       ///< the container frame origin (cavity centre)
     Vec3 impact_rest_point = Vec3::Zero();      ///< impact patch centre on the top face
@@ -23,7 +23,7 @@ using CouplingReadout = Eigen::Matrix<Real, 9, 1>;
 /// plates do this every DEM step: in place, the result is stored once and never copied).
 /// This and coupling_load are inline: a call returning through memory stalled the coupling
 /// loop on store forwarding.
-[[gnu::always_inline]] inline void place_coupling_points(const ModalPlateGeometry& geometry,
+[[gnu::always_inline]] inline void place_coupling_points(const CouplingGeometry& geometry,
                                                          const Real* displacement,
                                                          const Real* velocity,
                                                          PlateKinematics& kinematics) {
@@ -43,7 +43,7 @@ using CouplingReadout = Eigen::Matrix<Real, 9, 1>;
     kinematics.impact.velocity = Eigen::Map<const Vec3>(velocity + 6);
 }
 
-[[nodiscard]] inline PlateKinematics coupling_kinematics(const ModalPlateGeometry& geometry,
+[[nodiscard]] inline PlateKinematics coupling_kinematics(const CouplingGeometry& geometry,
                                                          const CouplingReadout& displacement,
                                                          const CouplingReadout& velocity) {
     PlateKinematics kinematics;

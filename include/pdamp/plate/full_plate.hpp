@@ -81,8 +81,8 @@ class FullPlate final : public PlateModel {
   public:
     /// InputError for a step or sub-step count that is not positive; RunError when K_eff
     /// is not positive definite.
-    FullPlate(PlateSystem system, const RayleighDamping& damping,
-              const ModalPlateGeometry& geometry, const FullPlateOptions& options);
+    FullPlate(PlateSystem system, const RayleighDamping& damping, const CouplingGeometry& geometry,
+              const FullPlateOptions& options);
     ~FullPlate() override;
     FullPlate(const FullPlate&) = delete;
     FullPlate& operator=(const FullPlate&) = delete;
@@ -155,7 +155,7 @@ class FullPlate final : public PlateModel {
     SpMat m_coupling;  ///< 9 x n: T_c; T_i (what the coupling vector multiplies)
     SpMat m_readout;   ///< 10 x n: T_c; T_i; sensor z
     RayleighDamping m_damping;
-    ModalPlateGeometry m_geometry;
+    CouplingGeometry m_geometry;
     bool m_has_container = false;
     bool m_shared_pattern = false;  ///< K and M share one pattern: one pass for both products
 

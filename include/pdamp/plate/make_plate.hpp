@@ -3,7 +3,7 @@
 // wrench (the preload of docs/design.md's "Simulation phases"), so that nothing rings before the
 // ball strikes.
 //
-//     const ModalPlateGeometry geometry = coupling_geometry(config, basis);
+//     const CouplingGeometry geometry = coupling_geometry(config, basis);
 //     std::unique_ptr<PlateModel> plate =
 //         make_plate(PlateModelKind::modal, config, basis, damping, geometry, dt, preload);
 
@@ -20,8 +20,7 @@ namespace pdamp {
 /// centre, its lid bonded to the bottom face: the cavity centre lies a wall and half the
 /// cavity below the face's centre. The basis gives the container patch's motion at the
 /// patch's weighted centroid (the face centre on a symmetric mesh).
-[[nodiscard]] ModalPlateGeometry coupling_geometry(const CaseConfig& config,
-                                                   const ModalBasis& basis);
+[[nodiscard]] CouplingGeometry coupling_geometry(const CaseConfig& config, const ModalBasis& basis);
 
 /// The `kind` of plate for the case, stepping every `substeps()` DEM steps of `dt` (the case's
 /// time.modal_dt or time.full_dt, rounded to whole DEM steps), in static equilibrium under
@@ -31,7 +30,7 @@ namespace pdamp {
 [[nodiscard]] std::unique_ptr<PlateModel> make_plate(PlateModelKind kind, const CaseConfig& config,
                                                      const ModalBasis& basis,
                                                      const RayleighDamping& damping,
-                                                     const ModalPlateGeometry& geometry, Real dt,
+                                                     const CouplingGeometry& geometry, Real dt,
                                                      const Wrench& preload);
 
 }  // namespace pdamp

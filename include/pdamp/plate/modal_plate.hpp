@@ -80,7 +80,7 @@ class ModalPlate final : public PlateModel {
     /// coupling blocks do not match its mode count; InputError for substeps or pose_interval
     /// below 1.
     ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
-               const ModalPlateGeometry& geometry, int substeps = 1, int pose_interval = 1);
+               const CouplingGeometry& geometry, int substeps = 1, int pose_interval = 1);
 
     [[nodiscard]] std::string_view name() const override { return "modal"; }
     [[nodiscard]] Real time() const override { return m_time; }
@@ -163,7 +163,7 @@ class ModalPlate final : public PlateModel {
     Eigen::Matrix<Real, 12, Eigen::Dynamic> m_readout;
     VecX m_sensor_z;  ///< n: the vertical displacement at the sensor per unit q
     VecX m_omega2, m_inv_omega2, m_zeta;
-    ModalPlateGeometry m_geometry;
+    CouplingGeometry m_geometry;
 
     // exp(A H) per mode for the current plate step H = substeps x dt, and the affine map
     // of a plate step's end motion on its mean load.

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 void run(benchmark::State& state, bool woodbury, CholeskyOrdering ordering) {
     const CaseConfig config = load_case(fs::path(PDAMP_SOURCE_DIR) / "configs" / "fig8b.toml");
     const PlateSystem system = assemble_plate_system(config);
-    ModalPlateGeometry geometry;
+    CouplingGeometry geometry;
     geometry.container_patch_point = system.io.container->reference_point;
     geometry.container_origin = Vec3(0.0, 0.0, -0.0025 - 0.002 - 0.00425);
     geometry.impact_rest_point = Vec3(0.0, 0.0, 0.0025);

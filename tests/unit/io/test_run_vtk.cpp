@@ -117,7 +117,7 @@ TEST(RunVtk, FullPlateFrameIsItsNodalDisplacement) {
         load_case(fs::path(PDAMP_SOURCE_DIR) / "tests" / "data" / "modal_small_plate.toml");
     const PlateSurface surface = plate_surface(compute_modes(config));
     PlateSystem system = assemble_plate_system(config);
-    ModalPlateGeometry geometry;
+    CouplingGeometry geometry;
     const Real half = config.plate.thickness / 2.0;
     geometry.container_patch_point = system.io.container->reference_point;
     geometry.container_origin = Vec3(

@@ -30,8 +30,8 @@ CaseConfig small_plate(const std::vector<std::string>& overrides = {}) {
 }
 
 /// The coupling points of the small plate (the container hangs under the bottom face).
-ModalPlateGeometry geometry_of(const PlateSystem& system, const CaseConfig& config) {
-    ModalPlateGeometry geometry;
+CouplingGeometry geometry_of(const PlateSystem& system, const CaseConfig& config) {
+    CouplingGeometry geometry;
     const Real half = config.plate.thickness / 2.0;
     geometry.container_patch_point =
         system.io.container ? system.io.container->reference_point : Vec3(0.0, 0.0, -half);
@@ -91,7 +91,7 @@ TEST(FullPlate, UndampedModesRingAtTheTrapezoidalRulesFrequency) {
     OfflineResult offline = compute_modes(config);
     PlateSystem system = assemble_plate_system(config);
     const SpMat mass = mass_with_container(system);
-    const ModalPlateGeometry geometry = geometry_of(system, config);
+    const CouplingGeometry geometry = geometry_of(system, config);
     const Real f1 = offline.basis.frequencies_hz(0);
     const Real omega = 2.0 * pi * f1;
     const int steps_per_period = 40;
@@ -123,7 +123,7 @@ TEST(FullPlate, StaticPreloadIsKInverseTheLoadAndStaysAtRest) {
     const SpMat stiffness = system.stiffness;
     const SpMat container = system.io.container->operator_matrix;
     const SpMat impact = system.io.impact.operator_matrix;
-    const ModalPlateGeometry geometry = geometry_of(system, config);
+    const CouplingGeometry geometry = geometry_of(system, config);
     const Real dt = 1e-6;
     FullPlate plate(std::move(system), RayleighDamping{20.0, 1e-6}, geometry,
                     {.dt = dt, .substeps = 5});
@@ -160,7 +160,7 @@ TEST_P(EnergyBalance, InputWorkIsStoredOrDissipatedToRoundOff) {
     const auto [substeps, beta] = GetParam();
     const CaseConfig config = small_plate();
     PlateSystem system = assemble_plate_system(config);
-    const ModalPlateGeometry geometry = geometry_of(system, config);
+    const CouplingGeometry geometry = geometry_of(system, config);
     const Real dt = 2e-6;
     FullPlate plate(std::move(system), RayleighDamping{beta > 0.0 ? 5.0 : 0.0, beta}, geometry,
                     {.dt = dt, .substeps = substeps});
@@ -189,7 +189,7 @@ TEST(FullPlate, ShorterStepsDuringTheImpactFollowItAndKeepTheEnergyIdentity) {
     // does, and each step, whatever its length, keeps the trapezoidal rule's energy identity.
     const CaseConfig config = small_plate();
     const PlateSystem system = assemble_plate_system(config);
-    const ModalPlateGeometry geometry = geometry_of(system, config);
+    const CouplingGeometry geometry = geometry_of(system, config);
     const Real dt = 1e-6;
     const RayleighDamping damping{5.0, 2e-6};
     FullPlate reference(system, damping, geometry, {.dt = dt, .substeps = 1});
@@ -225,7 +225,7 @@ TEST(FullPlate, ShorterStepsDuringTheImpactFollowItAndKeepTheEnergyIdentity) {
 TEST(FullPlate, SubCyclingEndsEachFemStepOnTheNewmarkStepOfTheMeanLoad) {
     const CaseConfig config = small_plate();
     const PlateSystem system = assemble_plate_system(config);
-    const ModalPlateGeometry geometry = geometry_of(system, config);
+    const CouplingGeometry geometry = geometry_of(system, config);
     const Real dt = 1e-6;
     const int n = 8;
     FullPlate cycled(system, {3.0, 1e-6}, geometry, {.dt = dt, .substeps = n});
@@ -253,7 +253,7 @@ TEST(FullPlate, SubCyclingEndsEachFemStepOnTheNewmarkStepOfTheMeanLoad) {
 TEST(FullPlate, WoodburyAndTheFilledFactorGiveOneTrajectory) {
     const CaseConfig config = small_plate();
     const PlateSystem system = assemble_plate_system(config);
-    const ModalPlateGeometry geometry = geometry_of(system, config);
+    const CouplingGeometry geometry = geometry_of(system, config);
     const Real dt = 1e-6;
     FullPlate apart(system, {3.0, 1e-6}, geometry, {.dt = dt, .substeps = 4, .woodbury = true});
     FullPlate filled(system, {3.0, 1e-6}, geometry, {.dt = dt, .substeps = 4, .woodbury = false});
@@ -271,7 +271,7 @@ TEST(FullPlate, FemStepConvergesAtSecondOrder) {
     // response falls about fourfold each time the FEM step halves.
     const CaseConfig config = small_plate();
     const PlateSystem system = assemble_plate_system(config);
-    const ModalPlateGeometry geometry = geometry_of(system, config);
+    const CouplingGeometry geometry = geometry_of(system, config);
     const Real dt = 1e-6, duration = 4e-3, sample = 2e-5;
     const auto response = [&](int substeps) {
         FullPlate plate(system, {3.0, 1e-6}, geometry, {.dt = dt, .substeps = substeps});
@@ -293,7 +293,7 @@ TEST(FullPlate, AgreesWithTheModalPlateAsModesAreAdded) {
     const Real dt = 1e-6, duration = 5e-3, sample = 1e-5;
     const CaseConfig base = small_plate();
     const PlateSystem system = assemble_plate_system(base);
-    const ModalPlateGeometry geometry = geometry_of(system, base);
+    const CouplingGeometry geometry = geometry_of(system, base);
     const RayleighDamping damping{3.0, 1e-6};
     FullPlate full(system, damping, geometry, {.dt = dt, .substeps = 1});
     const std::vector<Real> reference = pulse_response(full, dt, duration, sample);
@@ -316,7 +316,7 @@ TEST(FullPlate, AgreesWithTheModalPlateAsModesAreAdded) {
 TEST(FullPlate, RefusesAStepItWasNotFactorisedFor) {
     const CaseConfig config = small_plate();
     PlateSystem system = assemble_plate_system(config);
-    const ModalPlateGeometry geometry = geometry_of(system, config);
+    const CouplingGeometry geometry = geometry_of(system, config);
     EXPECT_THROW(FullPlate(system, {}, geometry, {.dt = 1e-6, .substeps = 0}), InputError);
     FullPlate plate(std::move(system), {}, geometry, {.dt = 1e-6, .substeps = 2});
     EXPECT_THROW(plate.advance({}, 2e-6), RunError);

@@ -140,7 +140,7 @@ TEST(ModalPlate, PreloadedPlateStaysAtRestUnderItsPreload) {
 TEST(ModalPlate, ContainerMovesRigidlyWithThePatch) {
     // One mode whose unit coordinate lifts the patch by 1 mm and tilts it by 0.01 rad about x.
     const Vec6 shape = (Vec6() << 0, 0, 1e-3, 1e-2, 0, 0).finished();
-    const ModalPlateGeometry geometry{Vec3(0, 0, -0.0025), Vec3(0, 0, -0.0125), Vec3(0, 0, 0.0025)};
+    const CouplingGeometry geometry{Vec3(0, 0, -0.0025), Vec3(0, 0, -0.0125), Vec3(0, 0, 0.0025)};
     ModalPlate plate(toy_basis({90.0}, shape), {}, geometry);
     PlateLoads loads;
     loads.container.force = Vec3(0, 0, 1.0);

@@ -289,6 +289,10 @@ ContainerConfig read_container(TableReader& reader, const PlateConfig& plate,
         reader.fail("wall_material", "unknown material '" + container.wall_material + "'");
     }
     container.mass = reader.quantity("mass", Dimension::mass, non_negative());
+    container.attachment = reader.choice<ContainerAttachment>(
+        "attachment",
+        {{"distributed", ContainerAttachment::distributed}, {"rigid", ContainerAttachment::rigid}},
+        ContainerAttachment::distributed);
     return container;
 }
 

@@ -55,6 +55,11 @@ nlohmann::json modes_json(const OfflineResult& offline, const CaseConfig& config
     };
     j["modal_mass_center_kg"] = basis.modal_mass_center_kg(0);
     j["k1_n_per_m"] = basis.k1_n_per_m;
+    j["k1_footprint_mean_n_per_m"] = basis.k1_footprint_mean_n_per_m;
+    j["k1_centre_point_n_per_m"] = basis.k1_centre_point_n_per_m;
+    if (config.container) {
+        j["container_attachment"] = to_string(config.container->attachment);
+    }
     j["m1_kg"] = basis.m1_kg;
     j["plate_mass_kg"] = basis.plate_mass_kg;
     j["container_mass_kg"] = basis.container_mass_kg;
@@ -114,7 +119,7 @@ nlohmann::json modes_json(const OfflineResult& offline, const CaseConfig& config
 }
 
 std::vector<PointField> mode_shape_fields(const OfflineResult& offline) {
-    const MatX full = offline.dofs.expand(offline.eigen.modes);
+    const MatX full = offline.dofs.expand(free_dof_vectors(offline.tie, offline.eigen.modes));
     std::vector<PointField> fields;
     const Index count = full.cols();
     const int width = count >= 100 ? 3 : (count >= 10 ? 2 : 1);

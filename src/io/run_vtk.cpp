@@ -101,14 +101,12 @@ VecX surface_displacement(const PlateSurface& surface, const PlateModel& plate) 
         }
     } else if (const auto* full = dynamic_cast<const FullPlate*>(&plate)) {
         const VecX& u = full->displacement();
-        for (Index k = 0; k < 3 * n; ++k) {
-            const int dof = surface.dofs[static_cast<std::size_t>(k)];
-            if (dof >= u.size()) {
-                throw RunError("vtk: the full plate has " + std::to_string(u.size()) +
-                               " DOFs, not the surface's mesh (DOF " + std::to_string(dof) + ")");
-            }
-            displacement(k) = dof >= 0 ? u(dof) : 0.0;
+        if (u.size() != surface.readout.cols()) {
+            throw RunError("vtk: the full plate has " + std::to_string(u.size()) +
+                           " DOFs, not the surface's mesh (" +
+                           std::to_string(surface.readout.cols()) + ")");
         }
+        displacement = surface.readout * u;
     }
     return displacement;
 }
@@ -217,20 +215,21 @@ PlateSurface plate_surface(const OfflineResult& offline) {
     }
     const auto n = static_cast<Index>(nodes.size());
     surface.rest.resize(3, n);
-    const Index modes = offline.eigen.modes.cols();
-    surface.modes = MatX::Zero(3 * n, modes);
-    surface.dofs.assign(static_cast<std::size_t>(3 * n), -1);
+    std::vector<Triplet> picks;
     for (Index i = 0; i < n; ++i) {
         const Index node = nodes[static_cast<std::size_t>(i)];
         surface.rest.col(i) = mesh.nodes.col(node);
         for (int c = 0; c < 3; ++c) {
             const int dof = offline.dofs.free_dof(node, c);
-            surface.dofs[static_cast<std::size_t>(3 * i + c)] = dof;
             if (dof >= 0) {
-                surface.modes.row(3 * i + c) = offline.eigen.modes.row(dof);
+                picks.emplace_back(static_cast<int>(3 * i + c), dof, 1.0);
             }
         }
     }
+    SpMat on_free_dofs(static_cast<int>(3 * n), static_cast<int>(offline.dofs.free_dof_count()));
+    on_free_dofs.setFromTriplets(picks.begin(), picks.end());
+    surface.readout = offline.tie ? offline.tie->restrict_operator(on_free_dofs) : on_free_dofs;
+    surface.modes = surface.readout * offline.eigen.modes;
     return surface;
 }
 

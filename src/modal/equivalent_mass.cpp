@@ -1,10 +1,29 @@
 #include "pdamp/modal/equivalent_mass.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "pdamp/core/constants.hpp"
+#include "pdamp/core/error.hpp"
 
 namespace pdamp {
+
+StaticStiffness static_stiffness(const StaticResponses& responses) {
+    const auto stiffness = [](Real displacement, const char* what) {
+        if (!(displacement > 0.0)) {
+            throw RunError("offline stage: the static displacement " + std::string(what) +
+                           " along a unit vertical load is " + std::to_string(displacement) +
+                           " m; K is not a stable plate");
+        }
+        return 1.0 / displacement;
+    };
+    StaticStiffness k;
+    k.k1_n_per_m = stiffness(responses.centre_under_container, "of the centre");
+    k.footprint_mean_n_per_m = stiffness(responses.footprint_under_container, "of the footprint");
+    k.centre_point_n_per_m =
+        stiffness(responses.centre_under_impact, "of the centre under the impact patch's load");
+    return k;
+}
 
 Real equivalent_mass_kg(Real k1_n_per_m, Real f1_hz) {
     const Real omega1 = 2.0 * pi * f1_hz;

@@ -126,6 +126,9 @@ void write_basis_file(const std::filesystem::path& path, const ModalBasis& basis
     blocks.emplace_back("frequencies_hz", &frequencies);
     blocks.emplace_back("modal_mass_center_kg", &modal_mass);
     blocks.emplace_back("scalars", &scalars);
+    MatX k1_readings(1, 2);
+    k1_readings << basis.k1_footprint_mean_n_per_m, basis.k1_centre_point_n_per_m;
+    blocks.emplace_back("k1_readings", &k1_readings);
     const MatX enrichment = MatX::Constant(1, 1, static_cast<Real>(basis.enrichment_count));
     if (basis.enrichment_count > 0) {
         blocks.emplace_back("enrichment_count", &enrichment);
@@ -246,6 +249,10 @@ BasisReadResult read_basis_file(const std::filesystem::path& path,
     }
     if (auto it = blocks.find("full"); it != blocks.end()) {
         basis.full = std::move(it->second);
+    }
+    if (auto it = blocks.find("k1_readings"); it != blocks.end() && it->second.size() == 2) {
+        basis.k1_footprint_mean_n_per_m = it->second(0);
+        basis.k1_centre_point_n_per_m = it->second(1);
     }
     if (auto it = blocks.find("enrichment_count"); it != blocks.end()) {
         const Real count = it->second.size() == 1 ? it->second(0) : -1.0;

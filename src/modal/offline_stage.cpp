@@ -78,6 +78,20 @@ ElasticMaterial plate_material(const CaseConfig& config) {
     return ElasticMaterial{m.youngs_modulus, m.poisson_ratio, m.density};
 }
 
+/// The rigid attachment: the footprint's nodes (the distributing patch's) tied to the
+/// container's six DOFs at the patch's reference point, and everything moved onto the tied
+/// system's DOFs (PlateSystem). The container's mass stays in its 6 x 6 block: T now picks q.
+void tie_container_rigidly(PlateSystem& system) {
+    RigidPatch& patch = *system.io.container;
+    RigidTie tie = make_rigid_tie(system.mesh, system.dofs, patch.nodes, patch.reference_point);
+    system.stiffness = tie.condense(system.stiffness);
+    system.mass = tie.condense(system.mass);
+    patch.operator_matrix = tie.master_operator();
+    system.io.impact.operator_matrix = tie.restrict_operator(system.io.impact.operator_matrix);
+    system.io.sensor = tie.restrict_operator(system.io.sensor);
+    system.tie = std::move(tie);
+}
+
 }  // namespace
 
 std::string basis_hash_key(const CaseConfig& config, const OfflineOptions& options) {
@@ -115,6 +129,7 @@ std::string basis_hash_key(const CaseConfig& config, const OfflineOptions& optio
         key << "container.inner_height=" << hex_real(c.inner_height) << "\n";
         key << "container.wall_thickness=" << hex_real(c.wall_thickness) << "\n";
         key << "container.mass=" << hex_real(c.mass) << "\n";
+        key << "container.attachment=" << to_string(c.attachment) << "\n";
     } else {
         key << "container=none\n";
     }
@@ -140,7 +155,11 @@ std::string basis_hash_key(const CaseConfig& config, const OfflineOptions& optio
     return key.str();
 }
 
-PlateSystem assemble_plate_system(const CaseConfig& config) {
+namespace {
+
+/// The plate and its coupling operators on the free DOFs, the container's mass in its block,
+/// before any tie.
+PlateSystem assemble_untied_plate_system(const CaseConfig& config) {
     PlateSystem system;
     auto start = Clock::now();
     system.mesh = make_mesh(config);
@@ -163,6 +182,66 @@ PlateSystem assemble_plate_system(const CaseConfig& config) {
     return system;
 }
 
+bool ties_rigidly(const CaseConfig& config) {
+    return config.container && config.container->attachment == ContainerAttachment::rigid;
+}
+
+/// The static displacements k1's readings divide (equivalent_mass.hpp), from unit vertical
+/// loads on the impact patch and on the container through its attachment (T^T e_z), read at
+/// the top-face centre (the sensor) and through the loaded operator. `bare_centre_under_impact`
+/// replaces the impact load's centre reading when the system is not the bare plate (a rigid
+/// tie stiffens its footprint).
+StaticResponses static_responses(const PlateInterface& io, Index dofs, const StaticSolver& solve,
+                                 std::optional<Real> bare_centre_under_impact) {
+    MatX loads(dofs, io.container ? 2 : 1);
+    loads.col(0) = VecX(io.impact.operator_matrix.row(2).transpose());
+    if (io.container) {
+        loads.col(1) = VecX(io.container->operator_matrix.row(2).transpose());
+    }
+    const MatX u = solve(loads);
+    const Real centre_under_impact = (io.sensor * u.col(0))(2);
+    StaticResponses responses;
+    responses.centre_under_impact = bare_centre_under_impact.value_or(centre_under_impact);
+    if (io.container) {
+        responses.centre_under_container = (io.sensor * u.col(1))(2);
+        responses.footprint_under_container = (io.container->operator_matrix * u.col(1))(2);
+    } else {
+        responses.centre_under_container = centre_under_impact;
+        responses.footprint_under_container = (io.impact.operator_matrix * u.col(0))(2);
+    }
+    return responses;
+}
+
+/// The bare plate's centre displacement under a unit vertical load on the impact patch, on
+/// its own factorisation of the untied K.
+Real bare_centre_under_impact(const PlateSystem& untied, CholeskyOrdering ordering) {
+    SparseCholesky factor(ordering);
+    factor.compute(untied.stiffness);
+    const StaticSolver solve = [&](const MatX& f) { return factor.solve_many(f); };
+    PlateInterface bare = untied.io;
+    bare.container.reset();
+    return static_responses(bare, untied.stiffness.rows(), solve, std::nullopt).centre_under_impact;
+}
+
+}  // namespace
+
+PlateSystem assemble_plate_system(const CaseConfig& config) {
+    PlateSystem system = assemble_untied_plate_system(config);
+    if (ties_rigidly(config)) {
+        const auto start = Clock::now();
+        tie_container_rigidly(system);
+        system.assembly_s += seconds_since(start);
+    }
+    return system;
+}
+
+MatX free_dof_vectors(const std::optional<RigidTie>& tie, const Eigen::Ref<const MatX>& x) {
+    if (!tie) {
+        return x;
+    }
+    return tie->expansion * x;
+}
+
 SpMat mass_with_container(const PlateSystem& system) {
     if (!system.io.container) {
         return system.mass;
@@ -179,9 +258,18 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
     result.basis.hash_key = basis_hash_key(config, options);
     result.basis.content_hash = fnv1a64(result.basis.hash_key);
 
-    PlateSystem system = assemble_plate_system(config);
+    PlateSystem system = assemble_untied_plate_system(config);
+    // A rigid tie stiffens the footprint: the bare plate's reading needs the untied K.
+    std::optional<Real> bare_centre;
+    if (ties_rigidly(config)) {
+        const auto tie_start = Clock::now();
+        bare_centre = bare_centre_under_impact(system, options.eigen.ordering);
+        result.timings.static_s += seconds_since(tie_start);
+        tie_container_rigidly(system);
+    }
     result.mesh = std::move(system.mesh);
     result.dofs = std::move(system.dofs);
+    result.tie = std::move(system.tie);
     result.material = system.material;
     result.timings.mesh_s = system.mesh_s;
     say(options, "mesh: " + std::to_string(result.mesh.node_count()) + " nodes, " +
@@ -222,13 +310,11 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
 
     // The static responses to unit loads on the coupling patches, U = K^-1 T^T (the container
     // patch's 6 rows, then the impact patch's 3), in one multi-right-hand-side solve on the
-    // shifted factorisation. k1: a unit vertical force spread over the patch, its mean
-    // vertical deflection read back through the same operator (rigid-fit translation of the
-    // container patch, or the impact patch's mean), so it is the patch's stiffness, not a
-    // node's (docs/design.md, "Known traps"). The enrichment starts from all of U.
+    // shifted factorisation: the enrichment starts from all of U. k1's readings take their
+    // own two columns (equivalent_mass.hpp).
     start = Clock::now();
     const Index container_rows = io.container ? 6 : 0;
-    MatX loads(result.dofs.free_dof_count(), container_rows + 3);
+    MatX loads(km.stiffness.rows(), container_rows + 3);
     if (io.container) {
         loads.leftCols(6) = MatX(io.container->operator_matrix.transpose());
     }
@@ -245,18 +331,11 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
         }
         return direct->solve_many(f);
     };
+    const StaticStiffness stiffness =
+        static_stiffness(static_responses(io, km.stiffness.rows(), solve_static, bare_centre));
     const bool enriched = config.modes.enrichment != ModeEnrichment::none;
-    // Without enrichment only k1's column is needed.
-    const Index k1_column = 2;
-    const MatX statics = enriched ? solve_static(loads) : solve_static(loads.col(k1_column));
-    const SpMat& load_patch =
-        io.container ? io.container->operator_matrix : io.impact.operator_matrix;
-    const Real deflection = (load_patch * statics.col(enriched ? k1_column : 0))(2);
-    if (!(deflection > 0.0)) {
-        throw RunError("offline stage: the static deflection under the unit patch load is " +
-                       std::to_string(deflection) + " m; K is not a stable plate");
-    }
-    result.timings.static_s = seconds_since(start);
+    const MatX statics = enriched ? solve_static(loads) : MatX();
+    result.timings.static_s += seconds_since(start);
 
     if (enriched) {
         start = Clock::now();
@@ -313,7 +392,9 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
     basis.frequencies_hz = omega2.cwiseSqrt() / (2.0 * pi);
     basis.enrichment_count = extra;
     basis.shift = result.eigen.shift;
-    basis.k1_n_per_m = 1.0 / deflection;
+    basis.k1_n_per_m = stiffness.footprint_mean_n_per_m;
+    basis.k1_footprint_mean_n_per_m = stiffness.footprint_mean_n_per_m;
+    basis.k1_centre_point_n_per_m = stiffness.centre_point_n_per_m;
     basis.m1_kg = equivalent_mass_kg(basis.k1_n_per_m, basis.frequencies_hz(0));
     if (io.container) {
         basis.container = io.container->operator_matrix * vectors;
@@ -323,7 +404,7 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
     basis.sensor = io.sensor * vectors;
     basis.modal_mass_center_kg = basis.sensor.row(2).transpose().array().square().inverse();
     if (options.full_modes_in_basis) {
-        basis.full = vectors;
+        basis.full = free_dof_vectors(result.tie, vectors);
     }
     Real volume = 0.0;
     for (Index e = 0; e < result.mesh.element_count(); ++e) {
@@ -332,7 +413,7 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
     basis.plate_mass_kg = result.material.density * volume;
     basis.container_mass_kg = config.container ? config.container->mass : 0.0;
     basis.nodes = result.mesh.node_count();
-    basis.dofs = result.dofs.free_dof_count();
+    basis.dofs = km.stiffness.rows();
     basis.elements = result.mesh.element_count();
     result.particles = particle_load(config.particles, config.materials, basis.m1_kg);
     result.timings.total_s = seconds_since(start_total);

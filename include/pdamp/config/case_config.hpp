@@ -61,10 +61,27 @@ struct DampingConfig {
     std::array<int, 2> zeta_modes{1, 2};
 };
 
+/// How the container is bonded to the plate over its footprint (modal/plate_interface.hpp):
+/// `distributed` (RBE3-style) leaves the footprint as flexible as the bare plate and moves the
+/// container with its nodes' weighted least-squares rigid motion; `rigid` (RBE2) makes the
+/// footprint's nodes move as one rigid body with the container (fem/rigid_tie.hpp).
+enum class ContainerAttachment { distributed, rigid };
+
+[[nodiscard]] constexpr const char* to_string(ContainerAttachment attachment) {
+    switch (attachment) {
+        case ContainerAttachment::distributed:
+            return "distributed";
+        case ContainerAttachment::rigid:
+            return "rigid";
+    }
+    return "unknown";
+}
+
 /// The rigid container under the plate centre; its inner cavity holds the particles, and its
 /// outer footprint (inner size plus two walls) is the patch it is bonded to the plate over.
 struct ContainerConfig {
     ContainerShape shape = ContainerShape::box;
+    ContainerAttachment attachment = ContainerAttachment::distributed;
     Real inner_length = 0.0;    ///< box, along x, m
     Real inner_width = 0.0;     ///< box, along y, m
     Real inner_diameter = 0.0;  ///< cylinder, m

@@ -37,13 +37,13 @@ struct PlateSurface {
     Eigen::Matrix<Real, 3, Eigen::Dynamic> rest;  ///< 3 x surface nodes
     std::vector<Tri6> triangles;                  ///< indices into rest's columns
     MatX modes;  ///< (3 surface nodes) x modes: rows 3 i + c, mass-normalised
-    /// The mesh's free DOF of component c of surface node i at 3 i + c, -1 where clamped (a
-    /// full plate's displacement vector is numbered so: modal/offline_stage.hpp, PlateSystem).
-    std::vector<int> dofs;
+    /// (3 surface nodes) x system DOFs: the surface's displacements (rows 3 i + c, zero at
+    /// clamped nodes) off a full plate's displacement vector, which lives on the system's
+    /// DOFs (modal/offline_stage.hpp, PlateSystem).
+    SpMat readout;
 };
 
-/// The top face of the offline stage's mesh, with its modes and DOFs (zero, -1 at clamped
-/// nodes).
+/// The top face of the offline stage's mesh, with its modes and its readout.
 [[nodiscard]] PlateSurface plate_surface(const OfflineResult& offline);
 
 class RunVtkWriter {

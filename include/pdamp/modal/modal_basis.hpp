@@ -20,7 +20,8 @@
 //         u64 name length, name; u64 rows, u64 cols; rows x cols f64, column-major
 //     u64 FNV-1a 64 of every byte before it (detects truncation and corruption)
 // Blocks: "eigenvalues", "frequencies_hz", "modal_mass_center_kg" (n x 1), "scalars" (1 x 8:
-// k1, m1, plate mass, container mass, shift, nodes, free DOFs, elements), "container" (6 x n,
+// k1, m1, plate mass, container mass, shift, nodes, system DOFs, elements), "k1_readings"
+// (1 x 2: the footprint-mean and centre-point readings beside k1), "container" (6 x n,
 // absent without a container), "container_reference" (3 x 1, with "container"), "impact"
 // (3 x n), "sensor" (3 x n), "full" (free DOFs x n, optional), "enrichment_count" (1 x 1,
 // absent when 0: the last columns that are enrichment vectors, not eigenmodes). Unknown blocks
@@ -47,8 +48,11 @@ struct ModalBasis {
     VecX frequencies_hz;        ///< w / (2 pi)
     VecX modal_mass_center_kg;  ///< per mode: 1 / phi_c^2, phi mass-normalised, c the sensor
 
-    Real k1_n_per_m = 0.0;  ///< static stiffness at the container (or impact) patch
-    Real m1_kg = 0.0;       ///< k1 / (2 pi f1)^2
+    /// k1 and the two other readings beside it (modal/equivalent_mass.hpp), N/m.
+    Real k1_n_per_m = 0.0;
+    Real k1_footprint_mean_n_per_m = 0.0;
+    Real k1_centre_point_n_per_m = 0.0;
+    Real m1_kg = 0.0;  ///< k1 / (2 pi f1)^2
     Real plate_mass_kg = 0.0;
     Real container_mass_kg = 0.0;
     Real shift = 0.0;  ///< the eigensolver's sigma

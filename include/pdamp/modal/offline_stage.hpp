@@ -23,10 +23,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "pdamp/config/case_config.hpp"
 #include "pdamp/fem/dof_map.hpp"
+#include "pdamp/fem/rigid_tie.hpp"
 #include "pdamp/fem/tet10_element.hpp"
 #include "pdamp/mesh/tet10_mesh.hpp"
 #include "pdamp/modal/basis_enrichment.hpp"
@@ -72,8 +74,9 @@ struct OfflineTimings {
 struct OfflineResult {
     Tet10Mesh mesh;
     DofMap dofs;
+    std::optional<RigidTie> tie;  ///< PlateSystem::tie: the modes live on its DOFs
     ElasticMaterial material;
-    EigenResult eigen;      ///< modes on the free DOFs
+    EigenResult eigen;      ///< modes on the system's DOFs (PlateSystem)
     Enrichment enrichment;  ///< the vectors appended to them (basis_enrichment.hpp)
     ModalBasis basis;
     ParticleLoad particles;
@@ -81,11 +84,16 @@ struct OfflineResult {
     std::string blas;  ///< the BLAS CHOLMOD ran on (loaded_blas())
 };
 
-/// A case's plate assembled on its free DOFs, what both the modal basis and the full plate
-/// model are built from (one assembly, so the full model is the system the basis reduces):
-/// K, the plate's own M, the container's rigid mass M_c in the patch coordinates (t, theta) at
-/// the patch reference point (zero without a container), and the coupling operators. The
-/// whole mass is M + T^T M_c T (mass_with_container).
+/// A case's plate assembled, what both the modal basis and the full plate model are built
+/// from (one assembly, so the full model is the system the basis reduces): K, the plate's own
+/// M, the container's rigid mass M_c in the patch coordinates (t, theta) at the patch
+/// reference point (zero without a container), and the coupling operators. The whole mass is
+/// M + T^T M_c T (mass_with_container).
+///
+/// The system's DOFs are the mesh's free DOFs (`dofs`), except with the rigid attachment:
+/// then the footprint's nodes are eliminated for the container's six DOFs (`tie`,
+/// fem/rigid_tie.hpp), K and M are P^T K P and P^T M P, the impact patch and sensor read
+/// through P, and the container's operator T picks the six DOFs of q.
 struct PlateSystem {
     Tet10Mesh mesh;
     DofMap dofs;
@@ -94,12 +102,17 @@ struct PlateSystem {
     SpMat mass;       ///< the plate alone, full storage, compressed, K's pattern
     Mat6 container_mass = Mat6::Zero();
     PlateInterface io;
-    Real mesh_s = 0.0;      ///< wall seconds of the mesh and DOF map
-    Real assembly_s = 0.0;  ///< of K, M, the interface operators and M_c
+    std::optional<RigidTie> tie;  ///< the rigid attachment, when the case asks for it
+    Real mesh_s = 0.0;            ///< wall seconds of the mesh and DOF map
+    Real assembly_s = 0.0;        ///< of K, M, the interface operators and M_c
 };
 
 /// Meshes the case's plate and assembles it. InputError for a bad mesh or patch.
 [[nodiscard]] PlateSystem assemble_plate_system(const CaseConfig& config);
+
+/// Vectors on a system's DOFs on the mesh's free DOFs: P x with a rigid tie, x without.
+[[nodiscard]] MatX free_dof_vectors(const std::optional<RigidTie>& tie,
+                                    const Eigen::Ref<const MatX>& x);
 
 /// M + T^T M_c T: the plate's mass with the container carried by its patch (the plate's own M
 /// without a container).

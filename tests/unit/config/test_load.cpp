@@ -192,6 +192,18 @@ TEST(LoadCase, ContainerLargerThanThePlate) {
                 HasSubstr("footprint (inner size plus two walls) must lie within the plate"));
 }
 
+TEST(LoadCase, ContainerAttachmentIsOneOfTheModels) {
+    const CaseConfig distributed = parse_case(box_case + "count = 1\n", virtual_case_file());
+    EXPECT_EQ(distributed.container->attachment, ContainerAttachment::distributed);
+    EXPECT_NE(distributed.resolved_toml.find("attachment = \"distributed\""), std::string::npos);
+    const CaseConfig rigid =
+        parse_case(box_case + "count = 1\n", virtual_case_file(), {"container.attachment=rigid"});
+    EXPECT_EQ(rigid.container->attachment, ContainerAttachment::rigid);
+    EXPECT_THAT(input_error(box_case + "count = 1\n", {"container.attachment=glued"}),
+                HasSubstr("key 'container.attachment': expected one of \"distributed\", "
+                          "\"rigid\""));
+}
+
 TEST(LoadCase, DampingEitherRayleighOrRatios) {
     EXPECT_THAT(
         input_error(std::string(minimal_case) + "[damping]\nalpha = 1\nzeta = [0.01, 0.01]\n"),

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -256,6 +257,28 @@ TEST(ImpactRun, FullAndModalPlatesRunOneCase) {
     EXPECT_GT(m.peak_displacement_m, f.peak_displacement_m);
     EXPECT_LT(m.peak_displacement_m, 1.25 * f.peak_displacement_m);
     EXPECT_LT(full.energy.balance_relative_error, 0.05);
+}
+
+// The rigid attachment (the footprint tied to the container by master-slave elimination) in
+// the coupled run, undamped: the plate, the container and the ball exchange energy without
+// creating or losing any beyond the contacts' own dissipation, in both plate models.
+TEST(ImpactRun, RigidAttachmentConservesEnergyUndamped) {
+    const CaseConfig config = coarse_case(
+        "fig8a_empty",
+        {"time.duration=0.01", "container.attachment=\"rigid\"", "damping.zeta=[0.0, 0.0]"});
+    for (const PlateModelKind kind : {PlateModelKind::modal, PlateModelKind::full}) {
+        RunOptions options;
+        options.model = kind;
+        const RunResult run = run_impact(config, options);
+        ASSERT_EQ(run.status, RunStatus::completed) << run.error;
+        const RunEnergy& e = run.energy;
+        std::printf("%s: balance %.2e of the input, Rayleigh %.2e J\n", run.model.c_str(),
+                    e.balance_relative_error, e.dissipated_rayleigh_j);
+        EXPECT_LT(std::abs(e.dissipated_rayleigh_j), 1e-9 * e.input_j);
+        EXPECT_LT(e.balance_relative_error, 2e-3) << run.model;
+        // The ball has left the plate and most of its energy is in the plate's vibration.
+        EXPECT_GT(e.kinetic_j + e.strain_j, 0.2 * e.input_j) << run.model;
+    }
 }
 
 TEST(ImpactRun, FullPlateRefusesAFemStepOfOneDemStep) {

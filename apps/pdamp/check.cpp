@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include <fmt/core.h>
 
@@ -52,9 +53,22 @@ void print_derived(const CaseConfig& config) {
     if (cached.basis) {
         const ModalBasis& basis = *cached.basis;
         m1_estimate = basis.m1_kg;
-        fmt::print("FEM (cached basis {}): f1 {:.2f} Hz, k1 {:.5g} N/m, m1 {:.4f} kg\n",
-                   basis_cache_path(hash).filename().string(), basis.frequencies_hz(0),
-                   basis.k1_n_per_m, basis.m1_kg);
+        fmt::print("FEM (cached basis {}{}):\n", basis_cache_path(hash).filename().string(),
+                   config.container
+                       ? std::string(", ") + to_string(config.container->attachment) + " attachment"
+                       : std::string());
+        fmt::print("  f1                       {:.2f} Hz\n", basis.frequencies_hz(0));
+        fmt::print("  k1                       {:.5g} N/m\n    {}\n", basis.k1_n_per_m,
+                   k1_definition);
+        fmt::print(
+            "  k1, footprint mean       {:.5g} N/m  (the same load over the footprint's "
+            "mean deflection)\n",
+            basis.k1_footprint_mean_n_per_m);
+        fmt::print(
+            "  k1, centre point         {:.5g} N/m  (a load on the bare plate's impact "
+            "patch over the centre's deflection)\n",
+            basis.k1_centre_point_n_per_m);
+        fmt::print("  m1 = k1 / (2 pi f1)^2    {:.4f} kg\n", basis.m1_kg);
     } else {
         fmt::print("FEM values: not computed yet (pdamp modes {} computes and caches them)\n",
                    config.source_file.string());

@@ -38,8 +38,13 @@ void print_summary(const OfflineResult& offline, const CaseConfig& config,
             basis.frequencies_hz(basis.mode_count() - 1), offline.enrichment.dropped,
             offline.enrichment.candidates);
     }
-    fmt::print("k1 = {:.5g} N/m ({} patch), m1 = k1 / (2 pi f1)^2 = {:.5g} kg\n", basis.k1_n_per_m,
-               config.container ? "container" : "impact", basis.m1_kg);
+    fmt::print(
+        "k1 = {:.5g} N/m (load on the {}, top-face centre read), m1 = k1 / (2 pi f1)^2 "
+        "= {:.5g} kg\n",
+        basis.k1_n_per_m, config.container ? "container" : "impact patch", basis.m1_kg);
+    fmt::print(
+        "   beside it: footprint mean {:.5g} N/m, centre point on the bare plate {:.5g} N/m\n",
+        basis.k1_footprint_mean_n_per_m, basis.k1_centre_point_n_per_m);
     fmt::print("modal mass at the centre = {:.5g} kg, plate {:.4f} kg, container {:.4f} kg\n",
                basis.modal_mass_center_kg(0), basis.plate_mass_kg, basis.container_mass_kg);
     if (offline.particles.count > 0) {

@@ -57,6 +57,7 @@ nlohmann::json modes_json(const OfflineResult& offline, const CaseConfig& config
     j["k1_n_per_m"] = basis.k1_n_per_m;
     j["k1_footprint_mean_n_per_m"] = basis.k1_footprint_mean_n_per_m;
     j["k1_centre_point_n_per_m"] = basis.k1_centre_point_n_per_m;
+    j["k1_definition"] = k1_definition;
     if (config.container) {
         j["container_attachment"] = to_string(config.container->attachment);
     }

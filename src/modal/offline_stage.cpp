@@ -392,7 +392,7 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
     basis.frequencies_hz = omega2.cwiseSqrt() / (2.0 * pi);
     basis.enrichment_count = extra;
     basis.shift = result.eigen.shift;
-    basis.k1_n_per_m = stiffness.footprint_mean_n_per_m;
+    basis.k1_n_per_m = stiffness.k1_n_per_m;
     basis.k1_footprint_mean_n_per_m = stiffness.footprint_mean_n_per_m;
     basis.k1_centre_point_n_per_m = stiffness.centre_point_n_per_m;
     basis.m1_kg = equivalent_mass_kg(basis.k1_n_per_m, basis.frequencies_hz(0));

@@ -20,8 +20,8 @@ namespace pdamp {
 /// k1_n_per_m, m1_kg, plate_mass_kg, container_mass_kg, nodes, dofs, elements, eigensolver
 /// {name, converged, time_s}, particle_count, particle_mass_kg, plate {length, width, thickness,
 /// density, youngs_modulus, poisson_ratio}, config (the resolved config as an object). Added:
-/// k1_footprint_mean_n_per_m and k1_centre_point_n_per_m (the readings beside k1:
-/// modal/equivalent_mass.hpp), container_attachment (with a container),
+/// k1_footprint_mean_n_per_m, k1_centre_point_n_per_m (the readings beside k1) and
+/// k1_definition (modal/equivalent_mass.hpp), container_attachment (with a container),
 /// relative_residuals, mass_ratio (as realised by the integer count), mesh, timings_s,
 /// basis {file, content_hash}, and eigensolver details (shift, requested, ncv, iterations,
 /// operator applications, orthogonality error, ordering, nnz_factor, blas).

@@ -11,8 +11,9 @@
 // top-face centre (the laser's spot). Two other readings are reported beside it, since they
 // are what other codes (and pdamp before) call k1: the same load over the footprint's mean
 // deflection, and a load on the bare plate's impact patch over the same centre displacement.
-// The footprint's mean moves less than the centre under the container's load (the plate sags
-// most in the middle), so that reading is the stiffest of the three. All are static (K only:
+// On a flexible footprint (the distributed attachment) its mean moves less than the centre,
+// which sags most, so that reading is the stiffest of the three; on a rigid one the two nearly
+// agree. Without a container the load is on the impact patch. All are static (K only:
 // masses have no stiffness) and read patches or a face point, never a loaded node
 // (docs/design.md, "Known traps": a node's displacement under a point force is mesh dependent).
 //
@@ -28,9 +29,9 @@ namespace pdamp {
 /// The sentence modes.json gives as `k1_definition`.
 inline constexpr const char* k1_definition =
     "k1 = F / w_c: a vertical force F on the container, reaching the plate through its "
-    "attachment, over the vertical displacement w_c it causes at the centre of the plate's top "
-    "face (the study's weight on the container read by the laser at the plate centre); static, "
-    "from K alone";
+    "attachment (on the impact patch when there is no container), over the vertical "
+    "displacement w_c it causes at the centre of the plate's top face (the study's weight on "
+    "the container, read by the laser at the plate centre); static, from K alone";
 
 /// The static displacements per unit vertical force that the readings divide, m/N.
 struct StaticResponses {

@@ -3,14 +3,13 @@
 // DOFs, add the container's rigid mass (T^T M_c T), extract the lowest modes by shift-invert
 // ARPACK on one CHOLMOD factorisation, and derive what the online stage and the study need:
 //
-//   k1 = 1 / (mean vertical deflection of the container patch under a unit vertical force
-//        spread over it); the impact patch on a bare plate (docs/design.md, "Known traps": a
-//        patch, never a node); static, K only: the container's mass has no stiffness
-//   m1, and the particle count for lambda (equivalent_mass.hpp)
+//   k1 as the study measured it (a vertical load on the container over the top-face centre's
+//        displacement) and the two other readings, m1, and the particle count for lambda
+//        (equivalent_mass.hpp)
 //   modal mass at the centre = 1 / phi_c^2 (mass-normalised mode, phi_c at the sensor)
 //   enrichment (modes.enrichment): vectors appended after the modes.count eigenmodes, from
-//        the static responses K^-1 T^T to unit loads on the coupling patches (the same
-//        factorisation and solve as k1; basis_enrichment.hpp)
+//        the static responses K^-1 T^T to unit loads on the coupling patches (on the
+//        factorisation k1's solves use; basis_enrichment.hpp)
 //
 //     OfflineResult offline = compute_modes(load_case("configs/plate_bare.toml"));
 //     offline.basis.frequencies_hz(0);  // f1

@@ -137,5 +137,32 @@ TEST(RigidAttachment, FootprintMovesRigidlyInEveryBasisVector) {
     EXPECT_NE(rigid.basis.content_hash, distributed.basis.content_hash);
 }
 
+// k1 as the study measured it (a load on the container, read at the top-face centre) against
+// the two other readings. A load spread over the footprint bends the plate less at the centre
+// than one on the small impact patch, and the footprint's mean sags less than its centre:
+// centre point < k1 < footprint mean on a flexible footprint. A rigid one moves as a whole,
+// so the centre (on the top face, over the tied bottom) reads nearly its translation.
+TEST(RigidAttachment, K1ReadingsOrderAsTheirLoadsAndReadings) {
+    const OfflineResult distributed = compute_modes(small_plate());
+    const OfflineResult rigid = compute_modes(small_plate({"container.attachment=rigid"}));
+    const ModalBasis& d = distributed.basis;
+    const ModalBasis& r = rigid.basis;
+    std::printf("k1 distributed %.5g, footprint %.5g, centre point %.5g; rigid %.5g, %.5g N/m\n",
+                d.k1_n_per_m, d.k1_footprint_mean_n_per_m, d.k1_centre_point_n_per_m, r.k1_n_per_m,
+                r.k1_footprint_mean_n_per_m);
+    EXPECT_LT(d.k1_centre_point_n_per_m, d.k1_n_per_m);
+    EXPECT_LT(d.k1_n_per_m, d.k1_footprint_mean_n_per_m);
+    EXPECT_NEAR(r.k1_n_per_m / r.k1_footprint_mean_n_per_m, 1.0, 0.01);
+    EXPECT_GT(r.k1_n_per_m, d.k1_footprint_mean_n_per_m);
+    // m1 follows the study's k1.
+    EXPECT_NEAR(d.m1_kg, d.k1_n_per_m / std::pow(2.0 * pi * d.frequencies_hz(0), 2), 1e-15);
+    // Without a container the load is on the impact patch: k1 is the centre-point reading.
+    const OfflineResult bare =
+        compute_modes(load_case(fs::path(PDAMP_SOURCE_DIR) / "configs" / "plate_bare.toml",
+                                {"mesh.nx=12", "mesh.ny=12", "modes.count=4",
+                                 "damping.zeta_modes=[1, 4]", "modes.enrichment=none"}));
+    EXPECT_EQ(bare.basis.k1_n_per_m, bare.basis.k1_centre_point_n_per_m);
+}
+
 }  // namespace
 }  // namespace pdamp

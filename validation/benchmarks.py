@@ -4,7 +4,9 @@
 Runs the Google Benchmark programs of tests/bench (the DEM step on settled beds and a shaken
 layer, the modal plate's step, the offline stage) and times the two commands users wait on:
 `pdamp run configs/default.toml` (its impact phase and the plate's share of it, from
-summary.json) and `pdamp modes configs/plate_bare.toml`. Each figure is the median of
+summary.json) and `pdamp modes configs/plate_bare.toml`; `--only study` times the study a user
+waits on longest, the fig5 sweep of 7 lambdas x 10 seeds with `--jobs 2` from an empty cache
+(basis and beds computed), once, its wall and CPU seconds. Each figure is the median of
 --repetitions runs, and the report says what the machine was doing (its load average), since
 a busy machine's figures are not comparable with an idle one's: compare builds in one run of
 this script, not against numbers written down earlier.
@@ -62,6 +64,24 @@ def time_command(command, repetitions, cache_dir):
     return statistics.median(seconds), summary
 
 
+def time_fig5_study(pdamp, configs):
+    """Wall and CPU seconds of the fig5 sweep, 7 lambdas x 10 seeds, --jobs 2, empty cache."""
+    lambdas = ", ".join(f'"{p} %"' for p in range(0, 35, 5))
+    with tempfile.TemporaryDirectory() as work:
+        sweep = Path(work) / "fig5_ten_seeds.toml"
+        sweep.write_text(f'base = "{configs / "fig5_lambda_15.toml"}"\n'
+                         f"seeds = [{', '.join(str(s) for s in range(1, 11))}]\n"
+                         f'[vary]\n"particles.mass_ratio" = [{lambdas}]\n')
+        before, start = os.times(), time.monotonic()
+        subprocess.run([str(pdamp), "sweep", str(sweep), "--jobs", "2", "--out",
+                        str(Path(work) / "out"), "--quiet"], check=True,
+                       env=dict(os.environ, PDAMP_CACHE_DIR=str(Path(work) / "cache")))
+        wall, after = time.monotonic() - start, os.times()
+    return {"cases": 70, "jobs": 2, "wall_s": wall,
+            "cpu_s": (after.children_user + after.children_system)
+            - (before.children_user + before.children_system)}
+
+
 def git_describe(source):
     try:
         return subprocess.run(["git", "-C", str(source), "describe", "--always", "--dirty"],
@@ -76,10 +96,11 @@ def main():
     parser.add_argument("--source", type=Path, default=Path(__file__).resolve().parent.parent)
     parser.add_argument("--out", type=Path, required=True)
     parser.add_argument("--repetitions", type=int, default=3)
-    parser.add_argument("--only", choices=sorted(PROGRAMS) + ["commands"], action="append",
+    parser.add_argument("--only", choices=sorted(PROGRAMS) + ["commands", "study"],
+                        action="append",
                         help="measure only these (repeatable); default all")
     args = parser.parse_args()
-    wanted = set(args.only or list(PROGRAMS) + ["commands"])
+    wanted = set(args.only or list(PROGRAMS) + ["commands", "study"])
     args.out.mkdir(parents=True, exist_ok=True)
     load_before = os.getloadavg()[0]
     results = {"commit": git_describe(args.source), "cores": os.cpu_count(), "benchmarks": {}}
@@ -120,6 +141,13 @@ def main():
                   f"(impact phase {impact_s:.2f} s, plate {100 * summary['plate_time_share']:.1f} %, "
                   f"{summary['particle_steps_per_s']:.3g} particle-steps/s) |",
                   f"| `pdamp modes configs/plate_bare.toml` | {modes_s:.2f} s |", ""]
+
+    if "study" in wanted:
+        study = time_fig5_study(args.build / "bin/pdamp", args.source / "configs")
+        results["study"] = study
+        lines += ["## Study", "", "| study | wall time | CPU time |", "| --- | --- | --- |",
+                  f"| fig5, 7 lambdas x 10 seeds, `pdamp sweep --jobs 2`, empty cache | "
+                  f"{study['wall_s']:.0f} s | {study['cpu_s']:.0f} s |", ""]
 
     load_after = os.getloadavg()[0]
     results["load_average"] = [load_before, load_after]

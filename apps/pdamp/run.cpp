@@ -115,6 +115,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
         if (!options->common.quiet) {
             print_summary(result, files);
         }
+        for (const std::string& warning : result.warnings) {
+            fmt::print(stderr, "warning: {}\n", warning);
+        }
         if (result.status != RunStatus::completed) {
             fmt::print(stderr, "run {}: {}; the results so far are in {}\n",
                        to_string(result.status), result.error,

@@ -151,6 +151,10 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
                                 ? result.plate_time_s / impact->second
                                 : 0.0;
     j["particle_steps_per_s"] = result.particle_steps_per_s;
+    j["fewest_steps_per_contact"] = std::isfinite(result.fewest_steps_per_contact)
+                                        ? nlohmann::json(result.fewest_steps_per_contact)
+                                        : nlohmann::json(nullptr);
+    j["warnings"] = result.warnings;
     j["config_hash"] = hash_hex(case_config_hash(config));
     j["ensemble_hash"] = hash_hex(ensemble_config_hash(config));
     j["settled_bed_hash"] = settled_bed_of(config, result);

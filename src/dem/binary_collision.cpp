@@ -69,6 +69,25 @@ BinaryCollisionResult simulate_binary_collision(const BinaryCollision& collision
             fmt::format("impact angle {} deg is not in [0, 90)", collision.angle * 180.0 / pi));
     }
 
+    // Hertz's law is small-strain elasticity of a contact much smaller than the spheres: an
+    // approach whose elastic overlap would reach a sphere's radius is far outside it (and a
+    // step that resolves it would see the sphere pass through).
+    const Real e_star =
+        effective_modulus(collision.body.youngs_modulus, collision.body.poisson_ratio,
+                          collision.other.youngs_modulus, collision.other.poisson_ratio);
+    const Real smaller_radius = std::min(collision.body.radius, collision.other.radius);
+    const Real normal_speed = collision.speed * std::cos(collision.angle);
+    const Real hertz_overlap = hertz_max_overlap(
+        effective_mass(collision.body.mass, collision.other.mass),
+        effective_radius(collision.body.radius, collision.other.radius), e_star, normal_speed);
+    if (!(hertz_overlap < smaller_radius)) {
+        throw InputError(fmt::format(
+            "a normal approach at {:g} m/s gives a Hertz overlap of {:.4g} m, beyond the sphere "
+            "radius {:.4g} m: outside the contact model (Hertz: overlaps much smaller than the "
+            "radius)",
+            normal_speed, hertz_overlap, smaller_radius));
+    }
+
     const std::array<HertzPair, 1> pairs{
         hertz_pair(collision.body, collision.other, collision.pair.restitution)};
     const Real dt = collision.dt > 0.0 ? checked_time_step(collision.dt, pairs, collision.speed)

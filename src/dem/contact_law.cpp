@@ -81,6 +81,8 @@ ContactParameters make_contact_parameters(const ContactBody& a, const ContactBod
     p.tangential_damping = alpha * std::sqrt(m_star * p.tangential_stiffness);
     p.friction_static = pair.friction_static;
     p.friction_kinetic = pair.friction_kinetic;
+    p.effective_radius = r_star;
+    p.contact_time_at_unit_speed = hertz_contact_time(m_star, r_star, e_star, 1.0);
     return p;
 }
 

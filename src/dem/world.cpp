@@ -330,6 +330,68 @@ void DemWorld::impactor_force(Real dt) {
     m_flows.friction += c.energy.friction;
     m_flows.tangential_stiffening += c.energy.tangential_stiffening;
     m_flows.plate_work += c.force.dot(m_plate_velocity) * dt;
+    // The ball against the plate surface: R* is the ball's radius.
+    detail::PassTotals ball;
+    ball.max_overlap_ratio = overlap / imp.radius;
+    if (state.overlap <= 0.0 && -normal.dot(urel) > 0.0) {
+        ball.shortest_contact_time = detail::contact_time_at(m_plate_params, -normal.dot(urel));
+    }
+    m_watch.deepest_plate_overlap_m = std::max(m_watch.deepest_plate_overlap_m, overlap);
+    watch(ball, "ball-plate", dt);
+}
+
+void DemWorld::watch(const detail::PassTotals& totals, const char* kind, Real dt) {
+    if (totals.shortest_contact_time < m_watch.shortest_contact_time_s) {
+        m_watch.shortest_contact_time_s = totals.shortest_contact_time;
+        m_watch.shortest_contact_step = dt > 0.0 ? m_steps + 1 : m_steps;
+        m_watch.shortest_contact_at_s = m_time + dt;
+        m_watch.shortest_contact_kind = kind;
+    }
+    if (!(totals.max_overlap_ratio <= m_options.max_overlap_fraction)) {
+        stop_for_overlap(dt);
+    }
+}
+
+void DemWorld::stop_for_overlap(Real dt) const {
+    // The deepest contact, found again by a scan (this runs once, when the run stops).
+    Real ratio = 0.0, overlap = 0.0, r_star = 0.0;
+    std::string who;
+    const auto consider = [&](Real d, Real radius, const std::string& name) {
+        if (d / radius > ratio || who.empty()) {
+            ratio = d / radius;
+            overlap = d;
+            r_star = radius;
+            who = name;
+        }
+    };
+    const Particles& p = m_particles;
+    for (std::size_t c = 0; c < m_contact_list.size(); ++c) {
+        const std::int32_t i = m_contact_list.first()[c];
+        const std::int32_t j = m_contact_list.second()[c];
+        const Real d = m_contact_list.reach()[c] - (p.position[i] - p.position[j]).norm();
+        consider(d,
+                 m_pair_params[static_cast<std::size_t>(m_contact_list.kind()[c])].effective_radius,
+                 fmt::format("particles {} and {}", i, j));
+    }
+    for (Index k = 0; k < p.size(); ++k) {
+        const Vec3 centre = m_container_motion.to_body(p.position[k]);
+        for (int f = 0; f < m_container.feature_count(); ++f) {
+            consider(p.radius[k] - m_container.wall_distance(centre, f), p.radius[k],
+                     fmt::format("particle {} with wall {}", k, f));
+        }
+    }
+    if (m_impactor) {
+        const Impactor& imp = *m_impactor;
+        consider(imp.radius - (imp.position.z() - m_plate_point.z()), imp.radius,
+                 "the ball with the plate");
+    }
+    throw RunError(fmt::format(
+        "DEM: at step {} (t = {:.9g} s, dt = {:g} s) the contact of {} overlaps {:.4g} m, "
+        "{:.3g} of R* = {:.4g} m, beyond the {:g} to which Hertz's law holds (or the sphere "
+        "went through within one step): the contact is faster than the time step resolves "
+        "(time.max_contact_speed, time.dt) or than the model holds",
+        dt > 0.0 ? m_steps + 1 : m_steps, m_time + dt, dt, who, overlap, ratio, r_star,
+        m_options.max_overlap_fraction));
 }
 
 void DemWorld::compute_forces(Real dt, bool reset) {
@@ -351,11 +413,13 @@ void DemWorld::compute_forces(Real dt, bool reset) {
     const detail::PassTotals pairs =
         detail::pair_pass(m_contact_list, m_pair_params, motion, loads, m_scratch, dt);
     book(pairs);
+    watch(pairs, "particle-particle", dt);
     m_pair_contacts = pairs.contacts;
     const detail::PassTotals walls =
         detail::wall_pass(m_walls, {m_container, m_container_motion, m_previous_container_motion},
                           m_wall_params, motion, loads, m_scratch, dt);
     book(walls);
+    watch(walls, "particle-wall", dt);
     m_wrench = walls.wrench;
     m_wall_contacts = walls.contacts;
     m_max_wall_overlap_ratio = walls.max_overlap_ratio;

@@ -5,6 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
 
 #include "pdamp/core/constants.hpp"
 #include "pdamp/core/error.hpp"
@@ -187,6 +191,7 @@ class ImpactRun {
     RunResult summarise();
 
   private:
+    [[nodiscard]] std::vector<std::string> validity_warnings() const;
     void report(const std::string& phase, Real fraction) const {
         if (m_options.progress) {
             m_options.progress({phase, fraction});
@@ -434,6 +439,51 @@ void ImpactRun::integrate() {
     }
 }
 
+/// The impact phase's departures from the models' validity that do not stop it: too few steps
+/// per contact, an energy ledger that does not close, a plate deflection linear theory does not
+/// hold at, a ball that sinks into the plate deeper than its thickness.
+std::vector<std::string> ImpactRun::validity_warnings() const {
+    std::vector<std::string> warnings;
+    const ContactWatch& watch = m_world->contact_watch();
+    const Real steps_per_contact = m_result.fewest_steps_per_contact;
+    if (steps_per_contact < min_steps_per_contact) {
+        warnings.push_back(fmt::format(
+            "only {:.3g} steps per contact (fewer than {:g}): the {} contact that began at step "
+            "{} (t = {:.6g} s) lasts about {:.3g} s at dt = {:.3g} s; its restitution and "
+            "energy are not resolved (raise time.max_contact_speed or lower time.dt)",
+            steps_per_contact, min_steps_per_contact, watch.shortest_contact_kind,
+            watch.shortest_contact_step, watch.shortest_contact_at_s, watch.shortest_contact_time_s,
+            m_dt));
+    }
+    const Real balance = m_result.energy.balance_relative_error;
+    if (balance > max_energy_balance_error) {
+        warnings.push_back(fmt::format(
+            "the energy balance closes only to {:.3g} of the input (more than {:g}) at the end "
+            "(step {}, t = {:.6g} s): energy was created or lost unbooked, usually by too "
+            "coarse a time step",
+            balance, max_energy_balance_error, m_result.steps,
+            static_cast<Real>(m_result.steps) * m_dt));
+    }
+    const Real thickness = m_config.plate.thickness;
+    const std::vector<Real>& w = m_result.series.w_center_m;
+    const auto deepest = std::max_element(w.begin(), w.end(),
+                                          [](Real a, Real b) { return std::abs(a) < std::abs(b); });
+    if (deepest != w.end() && std::abs(*deepest) > max_deflection_over_thickness * thickness) {
+        warnings.push_back(fmt::format(
+            "the plate's centre deflects {:.4g} m at t = {:.6g} s, {:.3g} of its thickness "
+            "{:.4g} m (more than {:g}): linear plate theory does not hold there",
+            std::abs(*deepest), m_result.series.t_s[static_cast<std::size_t>(deepest - w.begin())],
+            std::abs(*deepest) / thickness, thickness, max_deflection_over_thickness));
+    }
+    if (watch.deepest_plate_overlap_m > thickness) {
+        warnings.push_back(fmt::format(
+            "the ball sinks {:.4g} m into the plate, more than its thickness {:.4g} m: a "
+            "Hertz contact on a half-space does not describe it",
+            watch.deepest_plate_overlap_m, thickness));
+    }
+    return warnings;
+}
+
 /// The energy ledger of the whole system since the start of the impact phase, and what the
 /// plate's solver cost.
 RunResult ImpactRun::summarise() {
@@ -459,6 +509,8 @@ RunResult ImpactRun::summarise() {
                            energy.dissipated_friction_j + energy.dissipated_rayleigh_j;
     const Real scale = energy.input_j > 0.0 ? energy.input_j : exchanged;
     energy.balance_relative_error = scale > 0.0 ? std::abs(now - start) / scale : 0.0;
+    m_result.fewest_steps_per_contact = m_world->contact_watch().shortest_contact_time_s / m_dt;
+    m_result.warnings = validity_warnings();
     m_result.wall_time_s = seconds_since(m_run_start);
     return std::move(m_result);
 }

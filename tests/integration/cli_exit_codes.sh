@@ -51,7 +51,7 @@ for key in model particle_count mass_ratio m1_kg f1_hz rayleigh_alpha rayleigh_b
     peak_displacement_m equivalent_damping_ratio log_decrement settling_time_s rms_displacement_m \
     dominant_frequency_hz energy input_j kinetic_j potential_j strain_j dissipated_contact_j \
     dissipated_friction_j dissipated_rayleigh_j balance_relative_error wall_time_s phase_times_s \
-    particle_steps_per_s config; do
+    particle_steps_per_s fewest_steps_per_contact warnings config; do
     grep -q "\"$key\":" "$work/run/summary.json" ||
         { echo "FAIL: summary.json has no $key"; failures=$((failures + 1)); }
 done
@@ -91,6 +91,22 @@ expect 2 "time.full_dt" -- "$pdamp" check "$configs/default.toml" --set time.ful
 expect 2 "time.modal_dt" -- "$pdamp" run "$configs/default.toml" "${coarse[@]}" \
     --set time.modal_dt=1e-3 --out "$work/long_plate_step"
 expect 2 "" -- "$pdamp" run "$configs/default.toml" --model wobbly
+# Contacts outside the model's validity: refused before any work (a Hertz overlap beyond the
+# radius), stopped naming step, time and culprit (the ball through the plate), or warned about
+# in summary.json and on stderr (too few steps per contact, an energy balance that does not close).
+expect 2 "beyond the sphere radius" -- "$pdamp" contact --materials "$configs/materials.toml" \
+    --material steel --target wall --other steel \
+    --diameter 4mm --speed 1e6 --out "$work/fast"
+expect 1 "the contact of the ball with the plate overlaps" -- "$pdamp" run "$configs/default.toml" \
+    "${coarse[@]}" --set impactor.drop_height=1e4 --out "$work/deep" --quiet
+grep -q '"status": "failed"' "$work/deep/summary.json" ||
+    { echo "FAIL: the stopped run kept no summary"; failures=$((failures + 1)); }
+expect 0 "warning: the energy balance" -- "$pdamp" run "$configs/default.toml" "${coarse[@]}" \
+    --set time.max_contact_speed=1e-6 --out "$work/coarse_step" --quiet
+grep -q '"warnings": \[$' "$work/coarse_step/summary.json" ||
+    { echo "FAIL: summary.json lists no warnings"; failures=$((failures + 1)); }
+grep -q '"warnings": \[\]' "$work/run/summary.json" ||
+    { echo "FAIL: the default run has warnings"; failures=$((failures + 1)); }
 
 if [ "$failures" -eq 0 ]; then
     echo "cli_exit_codes: all passed"

@@ -36,6 +36,11 @@ struct ContactParameters {
     Real tangential_damping = 0.0;    ///< alpha sqrt(m* k_T), N s/m^{5/4}
     Real friction_static = 0.0;       ///< mu_s
     Real friction_kinetic = 0.0;      ///< mu_k <= mu_s
+    // Not the law's, its validity's (DemWorld's contact watch):
+    Real effective_radius = 0.0;  ///< R*, m
+    /// Hertz's elastic contact time at an approach speed of 1 m/s, s: at v it is this
+    /// v^{-1/5} (hertz.hpp, hertz_contact_time).
+    Real contact_time_at_unit_speed = 0.0;
 };
 
 namespace kernel {

@@ -38,6 +38,7 @@
 // Every loop runs in index order on one thread, so the same inputs give bit-identical results.
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -63,6 +64,24 @@ struct DemOptions {
     Vec3 gravity = Vec3(0.0, 0.0, -standard_gravity);
     /// Neighbour-list skin, m; 0: a tenth of the largest particle diameter.
     Real skin = 0.0;
+    /// The deepest overlap, over R* (a wall's: over the sphere's radius), that Hertz's law is
+    /// taken to hold at: small-strain elasticity of a contact area much smaller than the
+    /// sphere (Johnson 1985, section 4.2). A contact beyond it, or a sphere that crossed a wall
+    /// or the impact plane within one step, stops the run (RunError).
+    Real max_overlap_fraction = 0.1;
+};
+
+/// What the contacts showed of the model's validity since the world began (contact_watch()).
+struct ContactWatch {
+    /// The shortest Hertz contact time of any contact at the approach speed it began with, s
+    /// (infinite: none began), and where: the step, its end time and which kind of contact
+    /// ("particle-particle", "particle-wall", "ball-plate").
+    Real shortest_contact_time_s = std::numeric_limits<Real>::infinity();
+    Index shortest_contact_step = 0;
+    Real shortest_contact_at_s = 0.0;
+    std::string shortest_contact_kind;
+    /// The impactor's deepest overlap into the plate surface, m.
+    Real deepest_plate_overlap_m = 0.0;
 };
 
 /// The falling ball: a sphere of its own, integrated like the particles.
@@ -151,6 +170,8 @@ class DemWorld {
     [[nodiscard]] Index wall_contacts_now() const { return m_wall_contacts; }
     /// Largest overlap over radius of any particle-wall contact at the last evaluation.
     [[nodiscard]] Real max_wall_overlap_ratio() const { return m_max_wall_overlap_ratio; }
+    /// The validity watch of every step so far.
+    [[nodiscard]] const ContactWatch& contact_watch() const { return m_watch; }
 
     /// The energy ledger now (stored terms are computed from the state on each call).
     [[nodiscard]] EnergyLedger energy() const;
@@ -178,6 +199,10 @@ class DemWorld {
     /// A contact pass's energies into the ledger's flows.
     void book(const detail::PassTotals& totals);
     void impactor_force(Real dt);
+    /// The watch's record of a pass (or the ball's contact); RunError naming the deepest
+    /// contact when an overlap is beyond DemOptions::max_overlap_fraction.
+    void watch(const detail::PassTotals& totals, const char* kind, Real dt);
+    [[noreturn]] void stop_for_overlap(Real dt) const;
     [[nodiscard]] Real elastic_energy() const;
 
     MaterialTable m_materials;
@@ -225,6 +250,7 @@ class DemWorld {
     Index m_pair_contacts = 0;
     Index m_wall_contacts = 0;
     Real m_max_wall_overlap_ratio = 0.0;
+    ContactWatch m_watch;
 
     std::size_t m_sized_for = 0;  // particle count the per-particle arrays were sized for
     EnergyLedger m_flows;         // the cumulative terms and `initial`

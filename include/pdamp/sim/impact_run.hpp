@@ -19,6 +19,7 @@
 
 #include <atomic>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -100,7 +101,25 @@ struct RunResult {
 
     RunStatus status = RunStatus::completed;
     std::string error;  ///< why the run stopped early
+    /// The fewest steps per contact of the impact phase: the shortest Hertz time of the
+    /// contacts that began in it, at their approach speeds, over dt (infinite: none began).
+    Real fewest_steps_per_contact = std::numeric_limits<Real>::infinity();
+    /// Where the run left the models' validity without being stopped (validity_warnings()),
+    /// one sentence each naming the step, time and culprit; empty for a clean run.
+    std::vector<std::string> warnings;
 };
+
+/// Below this many steps per contact (the shortest Hertz time of the contacts that happened,
+/// at their approach speed, over dt) velocity Verlet no longer returns the law's restitution
+/// and energy (contact_law.hpp, "Which velocity": 1.7 % off at 30 steps).
+inline constexpr Real min_steps_per_contact = 20.0;
+/// Above this relative error the energy ledger no longer closes to the integrator's order
+/// (1e-4 or less at the automatic step).
+inline constexpr Real max_energy_balance_error = 1e-3;
+/// Linear plate theory holds while the deflection is small against the thickness: at
+/// w = 0.3 h a clamped plate's membrane stiffening adds 0.488 (w/h)^2 = 4 % to its bending
+/// stiffness (Timoshenko & Woinowsky-Krieger 1959, section 96, the clamped circular plate).
+inline constexpr Real max_deflection_over_thickness = 0.3;
 
 struct RunProgress {
     std::string phase;

@@ -3,6 +3,7 @@
 // touches, so the lanes are the list's own order and the law reads and writes the history in
 // place in the list's arrays (no index, no copy).
 
+#include <algorithm>
 #include <cmath>
 
 #include "lane_helpers.hpp"
@@ -53,9 +54,10 @@ PDAMP_VECTOR_CLONES void normals_and_overlaps(std::size_t n, ContactBatch& __res
 /// Gather: the window's geometry (normals_and_overlaps) and contact-point velocities,
 /// v = (v_i + w_i x arm_i) - (v_j + w_j x arm_j) with arm_i = -r_i n, arm_j = r_j n, that is
 /// (v_i - v_j) - (r_i w_i + r_j w_j) x n, and u likewise from the predicted velocities. A
-/// contact that ended adds what its springs held at its last step to `separation`.
+/// contact that ended adds what its springs held at its last step to the separation; one that
+/// begins, its Hertz contact time at its approach speed n.(u_j - u_i) to the watch.
 inline void gather(const PairWindow& w, const PairContacts& list, const ContactParameters& p,
-                   const ParticleMotion& particles, ContactBatch& batch, Real& separation) {
+                   const ParticleMotion& particles, ContactBatch& batch, PassTotals& totals) {
     const std::int32_t* fi = list.first() + w.first;
     const std::int32_t* fj = list.second() + w.first;
     const Vec3* x = particles.position;
@@ -72,11 +74,13 @@ inline void gather(const PairWindow& w, const PairContacts& list, const ContactP
     const Vec3* pv = particles.predicted_velocity;
     const Vec3* rw = particles.spin_arm;
     const Vec3* rpw = particles.predicted_spin_arm;
+    Real fastest_start = 0.0;
     for (std::size_t b = 0; b < w.size; ++b) {
         const std::int32_t i = fi[b];
         const std::int32_t j = fj[b];
+        const bool begins = batch.touching[b] != 0.0 && !history.active(w.first + b);
         if (batch.touching[b] == 0.0) {
-            separation += history.stored_energy(p, w.first + b);
+            totals.separation += history.stored_energy(p, w.first + b);
         }
         const Real nx = batch.normal_x[b];
         const Real ny = batch.normal_y[b];
@@ -100,6 +104,15 @@ inline void gather(const PairWindow& w, const PairContacts& list, const ContactP
         batch.correction_x[b] = ((ui[0] - uj[0]) - d.x) - vx;
         batch.correction_y[b] = ((ui[1] - uj[1]) - d.y) - vy;
         batch.correction_z[b] = ((ui[2] - uj[2]) - d.z) - vz;
+        if (begins) {
+            const Real approach =
+                -((nx * (ui[0] - uj[0]) + ny * (ui[1] - uj[1])) + nz * (ui[2] - uj[2]));
+            fastest_start = std::max(fastest_start, approach);
+        }
+    }
+    if (fastest_start > 0.0) {
+        totals.shortest_contact_time =
+            std::min(totals.shortest_contact_time, contact_time_at(p, fastest_start));
     }
     batch.size = w.size;
 }
@@ -128,8 +141,8 @@ inline void torques(const PairWindow& w, const PairContacts& list, ContactScratc
 /// the totals. Particle i's force and torque are held in registers over its run of contacts
 /// (the list is (i, j)-sorted and j > i, so no other contact of the run touches them): the same
 /// additions in the same order, without a load and a store each.
-inline void scatter(const PairWindow& w, const PairContacts& list, const ContactScratch& s,
-                    const ParticleLoads& loads, PassTotals& totals) {
+inline void scatter(const PairWindow& w, const PairContacts& list, const ContactParameters& p,
+                    const ContactScratch& s, const ParticleLoads& loads, PassTotals& totals) {
     const ContactBatch& batch = s.batch;
     const std::int32_t* fi = list.first() + w.first;
     const std::int32_t* fj = list.second() + w.first;
@@ -141,6 +154,7 @@ inline void scatter(const PairWindow& w, const PairContacts& list, const Contact
     Real friction = totals.energy.friction;
     Real stiffening = totals.energy.tangential_stiffening;
     Index touching = 0;
+    Real deepest = 0.0;
     std::int32_t held = -1;
     Real hfx = 0.0, hfy = 0.0, hfz = 0.0, htx = 0.0, hty = 0.0, htz = 0.0;
     const auto release = [&]() {
@@ -188,9 +202,11 @@ inline void scatter(const PairWindow& w, const PairContacts& list, const Contact
         tangential_damping += batch.tangential_damping[b];
         friction += batch.friction[b];
         stiffening += batch.stiffening[b];
+        deepest = std::max(deepest, batch.overlap[b]);
         ++touching;
     }
     release();
+    totals.max_overlap_ratio = std::max(totals.max_overlap_ratio, deepest / p.effective_radius);
     totals.energy = {normal_damping, tangential_damping, friction, stiffening};
     totals.contacts += touching;
 }
@@ -205,11 +221,11 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES PassTotals pair_pass(
     for (std::size_t first = 0; first < list.size();) {
         const PairWindow w = window_at(list, first);
         const ContactParameters& p = parameters[static_cast<std::size_t>(w.kind)];
-        gather(w, list, p, particles, batch, totals.separation);
+        gather(w, list, p, particles, batch, totals);
         contact_forces(p, batch, history_window(list.history(), w.first), dt);
         batch.size = 0;
         torques(w, list, scratch);
-        scatter(w, list, scratch, loads, totals);
+        scatter(w, list, p, scratch, loads, totals);
         first += w.size;
     }
     return totals;

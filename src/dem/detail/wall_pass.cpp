@@ -163,6 +163,12 @@ class WallWindows {
         batch.correction_x[b] = ((pvk[0] + cq.x) - wvx) - vx;
         batch.correction_y[b] = ((pvk[1] + cq.y) - wvy) - vy;
         batch.correction_z[b] = ((pvk[2] + cq.z) - wvz) - vz;
+        if (!m_history.active(t.candidate)) {
+            // A contact that begins: its approach speed -n.u for the watch (flush()).
+            const Real approach =
+                -((t.nx * (pvk[0] - wvx) + t.ny * (pvk[1] - wvy)) + t.nz * (pvk[2] - wvz));
+            m_fastest_start = std::max(m_fastest_start, approach);
+        }
         batch.overlap[b] = t.overlap;
         batch.normal_x[b] = t.nx;
         batch.normal_y[b] = t.ny;
@@ -174,6 +180,11 @@ class WallWindows {
     void flush() {
         ContactBatch& batch = m_scratch.batch;
         batch.size = m_lanes;
+        if (m_fastest_start > 0.0) {
+            m_totals.shortest_contact_time = std::min(
+                m_totals.shortest_contact_time, contact_time_at(*m_parameters, m_fastest_start));
+            m_fastest_start = 0.0;
+        }
         contact_forces(*m_parameters, batch, history_window(m_history, m_first), m_dt);
         lanes();
         scatter();
@@ -271,7 +282,8 @@ class WallWindows {
     PassTotals m_totals;
     std::size_t m_lanes = 0;  // lanes of the open window; 0: none open
     const ContactParameters* m_parameters = nullptr;
-    Real m_radius = 0.0;  // one parameter set, one species: one radius
+    Real m_radius = 0.0;         // one parameter set, one species: one radius
+    Real m_fastest_start = 0.0;  // the window's fastest approach of a contact that begins
     std::size_t m_first = 0;
 };
 

@@ -285,6 +285,12 @@ TEST(BinaryCollisionInput, RefusesBadInput) {
     c = steel_on_wall(0.5, 0.3, 30.0, 0.0);
     c.dt = 1e-5;  // the contact lasts about 1e-5 s
     EXPECT_THROW((void)simulate_binary_collision(c), InputError);
+    // A speed whose Hertz overlap would exceed the radius is outside the model.
+    c = steel_on_wall(0.5, 0.3, 30.0, 0.0);
+    c.speed = 1e6;
+    EXPECT_THROW((void)simulate_binary_collision(c), InputError);
+    c.speed = 100.0;  // fast, but an overlap of a few per cent of the radius
+    EXPECT_NO_THROW((void)simulate_binary_collision(c));
 }
 
 }  // namespace

@@ -721,4 +721,37 @@ TEST(DemWorld, RestoredContactsKeepTheBedsFriction) {
     EXPECT_THROW(copy(false)->restore_contacts(swapped), RunError);
 }
 
+// A sphere thrown at a wall faster than the step resolves: the run stops at the step its
+// overlap passes a tenth of the radius, naming the particle, the wall, the step and dt; at a
+// step that resolves the contact, the watch holds its steps per contact.
+TEST(DemWorld, ContactBeyondHertzValidityStopsTheRunAndNamesIt) {
+    const ContainerGeometry box = ContainerGeometry::box(0.02, 0.02, 0.02);
+    const auto thrown = [&](Real dt) {
+        DemWorld world(materials(0.5, 0.3, 0.3), box, "aluminium", {.gravity = Vec3::Zero()});
+        world.add_particle(Vec3(0.0, 0.0, -0.01 + radius + 1e-6), radius, "steel");
+        world.particles().velocity[0] = Vec3(0.0, 0.0, -50.0);
+        for (int s = 0; s < 200; ++s) {
+            world.step(dt);
+        }
+        return world.contact_watch();
+    };
+    try {
+        (void)thrown(1e-5);
+        ADD_FAILURE() << "a sphere 5e-4 m into the floor within a step passed";
+    } catch (const RunError& error) {
+        const std::string message = error.what();
+        EXPECT_NE(message.find("particle 0 with wall"), std::string::npos) << message;
+        EXPECT_NE(message.find("at step 1 "), std::string::npos) << message;
+        EXPECT_NE(message.find("dt = 1e-05 s"), std::string::npos) << message;
+    }
+    const Real dt = 1e-8;
+    const ContactWatch watch = thrown(dt);
+    EXPECT_EQ(watch.shortest_contact_kind, "particle-wall");
+    // Hertz's time at 50 m/s, steel on aluminium: 2.868 (m^2 / (R E*^2 v))^{1/5}.
+    const Real mass = 7850.0 * 4.0 / 3.0 * pi * radius * radius * radius;
+    const Real e_star = 1.0 / ((1.0 - 0.09) / 210e9 + (1.0 - 0.33 * 0.33) / 70e9);
+    const Real hertz = 2.86827 * std::pow(mass * mass / (radius * e_star * e_star * 50.0), 0.2);
+    EXPECT_NEAR(watch.shortest_contact_time_s, hertz, 1e-3 * hertz);
+}
+
 }  // namespace pdamp

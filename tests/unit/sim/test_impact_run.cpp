@@ -98,6 +98,9 @@ TEST(ImpactRun, EnergyBalancesAndDampingRises) {
                     e.dissipated_friction_j + e.dissipated_rayleigh_j,
                 e.input_j, 0.01 * e.input_j);
     EXPECT_NEAR(run.mass_ratio, 0.188, 0.002);
+    // At the automatic step every contact is resolved, and nothing leaves the models' validity.
+    EXPECT_GT(run.fewest_steps_per_contact, min_steps_per_contact);
+    EXPECT_TRUE(run.warnings.empty()) << run.warnings.front();
 }
 
 TEST(ImpactRun, SameSeedSameSeriesBitForBit) {

@@ -17,8 +17,10 @@
 // Every sum runs in list order, one contact at a time, so a pass gives the same bits as one
 // contact at a time would (and the same whatever the windows).
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 
 #include "pdamp/core/types.hpp"
@@ -72,9 +74,17 @@ struct PassTotals {
     Real separation = 0.0;         ///< the springs' energy of contacts that ended, J
     Real wall_work = 0.0;          ///< F . v_wall(t_{n+1}) dt over the wall contacts, J
     Index contacts = 0;            ///< touching now
-    Real max_overlap_ratio = 0.0;  ///< wall contacts' largest overlap over radius
-    Wrench wrench;                 ///< the wall contacts' reaction on the container
+    Real max_overlap_ratio = 0.0;  ///< largest overlap over R* (a wall's: over the radius)
+    /// The shortest Hertz contact time of the contacts that began this step, at the approach
+    /// speed they began with, s (infinite: none began).
+    Real shortest_contact_time = std::numeric_limits<Real>::infinity();
+    Wrench wrench;  ///< the wall contacts' reaction on the container
 };
+
+/// Hertz's elastic contact time of a contact of `p` that begins at `approach_speed` (> 0), s.
+[[nodiscard]] inline Real contact_time_at(const ContactParameters& p, Real approach_speed) {
+    return p.contact_time_at_unit_speed * std::pow(approach_speed, -0.2);
+}
 
 /// The container as the wall pass sees it: its cavity, and its motion at the end of the step
 /// (now) and at its start (before).

@@ -217,6 +217,9 @@ MeshConfig read_mesh(TableReader& reader, const fs::path& case_file) {
         mesh.edge_grading = reader.quantity("edge_grading", Dimension::dimensionless, grading, 0.7);
         mesh.centre_grading =
             reader.quantity("centre_grading", Dimension::dimensionless, grading, 0.0);
+        if (reader.has("conform_to_container")) {
+            mesh.conform_to_container = reader.boolean("conform_to_container", false);
+        }
     }
     return mesh;
 }
@@ -253,7 +256,7 @@ DampingConfig read_damping(TableReader& reader, int mode_count) {
 }
 
 ContainerConfig read_container(TableReader& reader, const PlateConfig& plate,
-                               const MaterialTable& materials) {
+                               const MeshConfig& mesh, const MaterialTable& materials) {
     ContainerConfig container;
     container.shape = reader.choice<ContainerShape>(
         "shape", {{"box", ContainerShape::box}, {"cylinder", ContainerShape::cylinder}});
@@ -289,10 +292,18 @@ ContainerConfig read_container(TableReader& reader, const PlateConfig& plate,
         reader.fail("wall_material", "unknown material '" + container.wall_material + "'");
     }
     container.mass = reader.quantity("mass", Dimension::mass, non_negative());
-    container.attachment = reader.choice<ContainerAttachment>(
-        "attachment",
-        {{"distributed", ContainerAttachment::distributed}, {"rigid", ContainerAttachment::rigid}},
-        ContainerAttachment::distributed);
+    container.attachment =
+        reader.choice<ContainerAttachment>("attachment",
+                                           {{"distributed", ContainerAttachment::distributed},
+                                            {"rigid", ContainerAttachment::rigid},
+                                            {"meshed", ContainerAttachment::meshed}},
+                                           ContainerAttachment::distributed);
+    if (container.attachment == ContainerAttachment::meshed &&
+        (container.shape != ContainerShape::box || mesh.source != MeshSource::structured)) {
+        reader.fail("attachment",
+                    "\"meshed\" meshes a box container with a structured plate mesh; use "
+                    "\"rigid\" or \"distributed\" for a cylinder or a Gmsh plate");
+    }
     return container;
 }
 
@@ -480,7 +491,7 @@ CaseConfig read_case(toml::table root, const fs::path& source,
     if (container_table) {
         TableReader container(container_table, "container", file, section(resolved, "container"),
                               locations);
-        config.container = read_container(container, config.plate, config.materials);
+        config.container = read_container(container, config.plate, config.mesh, config.materials);
         container.finish();
     }
 

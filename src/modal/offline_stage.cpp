@@ -15,6 +15,7 @@
 #include "pdamp/core/timing.hpp"
 #include "pdamp/fem/assembly.hpp"
 #include "pdamp/fem/interface_operators.hpp"
+#include "pdamp/fem/tet10_geometry.hpp"
 #include "pdamp/mesh/gmsh_reader.hpp"
 #include "pdamp/mesh/structured_plate.hpp"
 #include "pdamp/mesh/topology.hpp"
@@ -70,7 +71,50 @@ Tet10Mesh make_mesh(const CaseConfig& config) {
     spec.nz = config.mesh.nz;
     spec.edge_grading = config.mesh.edge_grading;
     spec.centre_grading = config.mesh.centre_grading;
+    if (config.container && config.container->shape == ContainerShape::box) {
+        const ContainerConfig& c = *config.container;
+        if (c.attachment == ContainerAttachment::meshed) {
+            spec.box = ContainerBoxSpec{.inner_length = c.inner_length,
+                                        .inner_width = c.inner_width,
+                                        .inner_height = c.inner_height,
+                                        .wall_thickness = c.wall_thickness};
+        } else if (config.mesh.conform_to_container) {
+            spec.x_lines = {0.5 * c.inner_length, 0.5 * c.inner_length + c.wall_thickness};
+            spec.y_lines = {0.5 * c.inner_width, 0.5 * c.inner_width + c.wall_thickness};
+        }
+    }
     return make_plate_mesh(spec);
+}
+
+bool meshes_the_container(const CaseConfig& config) {
+    return config.container && config.container->attachment == ContainerAttachment::meshed;
+}
+
+/// The meshed box's material: the wall material's stiffness, its density scaled so that the
+/// box weighs container.mass (the attachments then differ in stiffness alone); the material's
+/// own density when the mass is zero.
+ElasticMaterial container_box_material(const CaseConfig& config, const Tet10Mesh& box) {
+    const ContainerConfig& c = *config.container;
+    const Material& m = config.materials.material(c.wall_material);
+    const Real volume = mesh_volume(box);
+    return ElasticMaterial{m.youngs_modulus, m.poisson_ratio,
+                           c.mass > 0.0 ? c.mass / volume : m.density};
+}
+
+/// K and M of the plate, and of the meshed container in its own material.
+PlateMatrices assemble_matrices(const CaseConfig& config, const Tet10Mesh& mesh,
+                                const ElasticMaterial& plate, const DofMap& dofs) {
+    if (!meshes_the_container(config)) {
+        return assemble_stiffness_and_mass(mesh, plate, dofs);
+    }
+    const std::vector<Index>& box_elements = mesh.element_sets.at("container_box");
+    const Tet10Mesh box = mesh.with_elements(box_elements);
+    const PlateMatrices plate_part =
+        assemble_stiffness_and_mass(mesh.without_elements(box_elements), plate, dofs);
+    const PlateMatrices box_part =
+        assemble_stiffness_and_mass(box, container_box_material(config, box), dofs);
+    return PlateMatrices{plate_part.stiffness + box_part.stiffness,
+                         plate_part.mass + box_part.mass};
 }
 
 ElasticMaterial plate_material(const CaseConfig& config) {
@@ -119,6 +163,9 @@ std::string basis_hash_key(const CaseConfig& config, const OfflineOptions& optio
             << "\nmesh.ny=" << config.mesh.ny << "\nmesh.nz=" << config.mesh.nz
             << "\nmesh.edge_grading=" << hex_real(config.mesh.edge_grading)
             << "\nmesh.centre_grading=" << hex_real(config.mesh.centre_grading) << "\n";
+        if (config.mesh.conform_to_container) {
+            key << "mesh.conform_to_container=1\n";
+        }
     }
     if (config.container) {
         const ContainerConfig& c = *config.container;
@@ -130,6 +177,12 @@ std::string basis_hash_key(const CaseConfig& config, const OfflineOptions& optio
         key << "container.wall_thickness=" << hex_real(c.wall_thickness) << "\n";
         key << "container.mass=" << hex_real(c.mass) << "\n";
         key << "container.attachment=" << to_string(c.attachment) << "\n";
+        if (c.attachment == ContainerAttachment::meshed) {
+            const Material& wall = config.materials.material(c.wall_material);
+            key << "container.youngs_modulus=" << hex_real(wall.youngs_modulus)
+                << "\ncontainer.poisson_ratio=" << hex_real(wall.poisson_ratio)
+                << "\ncontainer.density=" << hex_real(wall.density) << "\n";
+        }
     } else {
         key << "container=none\n";
     }
@@ -168,13 +221,13 @@ PlateSystem assemble_untied_plate_system(const CaseConfig& config) {
     system.mesh_s = seconds_since(start);
 
     start = Clock::now();
-    PlateMatrices km = assemble_stiffness_and_mass(system.mesh, system.material, system.dofs);
+    PlateMatrices km = assemble_matrices(config, system.mesh, system.material, system.dofs);
     system.stiffness = std::move(km.stiffness);
     system.mass = std::move(km.mass);
     system.stiffness.makeCompressed();
     system.mass.makeCompressed();
     system.io = make_plate_interface(system.mesh, system.dofs, config);
-    if (system.io.container) {
+    if (system.io.container && !meshes_the_container(config)) {
         system.container_mass =
             rigid_body_mass_matrix(*system.io.container_body, system.io.container->reference_point);
     }
@@ -266,6 +319,15 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
         bare_centre = bare_centre_under_impact(system, options.eigen.ordering);
         result.timings.static_s += seconds_since(tie_start);
         tie_container_rigidly(system);
+    } else if (meshes_the_container(config)) {
+        // The meshed box stiffens the footprint likewise: the bare plate on the same grid.
+        const auto bare_start = Clock::now();
+        CaseConfig bare = config;
+        bare.container->attachment = ContainerAttachment::distributed;
+        bare.mesh.conform_to_container = true;
+        bare_centre =
+            bare_centre_under_impact(assemble_untied_plate_system(bare), options.eigen.ordering);
+        result.timings.static_s += seconds_since(bare_start);
     }
     result.mesh = std::move(system.mesh);
     result.dofs = std::move(system.dofs);
@@ -409,6 +471,11 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
     Real volume = 0.0;
     for (Index e = 0; e < result.mesh.element_count(); ++e) {
         volume += vertex_volume(result.mesh.element_coordinates(e));
+    }
+    if (meshes_the_container(config)) {
+        for (const Index e : result.mesh.element_sets.at("container_box")) {
+            volume -= vertex_volume(result.mesh.element_coordinates(e));
+        }
     }
     basis.plate_mass_kg = result.material.density * volume;
     basis.container_mass_kg = config.container ? config.container->mass : 0.0;

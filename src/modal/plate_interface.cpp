@@ -21,10 +21,16 @@ PlateInterface make_plate_interface(const Tet10Mesh& mesh, const DofMap& dofs,
     PlateInterface io;
     if (config.container) {
         const ContainerConfig& c = *config.container;
-        io.container = make_rigid_patch(mesh, dofs, "bottom", container_footprint(c));
+        // A meshed box moves the DEM's cavity with its floor's outer face (the box is stiff:
+        // its walls and lid follow within a fraction of the plate's own bending).
+        const bool meshed = c.attachment == ContainerAttachment::meshed;
+        io.container = make_rigid_patch(mesh, dofs, meshed ? "container_floor" : "bottom",
+                                        container_footprint(c));
         // The container hangs under the bottom face: its centre of mass half its outer height
-        // below it, its walls lumped into a closed shell of the outer size.
-        const Real bottom = mesh.nodes.row(2).minCoeff();
+        // below it, its walls lumped into a closed shell of the outer size. (A meshed box
+        // carries its own mass in M; this body is then not used.)
+        const Real bottom =
+            meshed ? mesh.nodes(2, mesh.node_set("bottom").front()) : mesh.nodes.row(2).minCoeff();
         const Real height = c.inner_height + 2.0 * c.wall_thickness;
         const Vec3 centre(0.0, 0.0, bottom - 0.5 * height);
         const PlanarRegion footprint = container_footprint(c);

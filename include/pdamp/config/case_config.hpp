@@ -40,6 +40,9 @@ struct MeshConfig {
     /// in [0, 1) (mesh/structured_plate.hpp); 0 and 0 give a uniform mesh.
     Real edge_grading = 0.0;
     Real centre_grading = 0.0;
+    /// structured: grid lines on the container's footprint outline and cavity walls (always
+    /// with container.attachment = "meshed"), so that attachments compare on one plate mesh.
+    bool conform_to_container = false;
 };
 
 struct ModesConfig {
@@ -64,8 +67,10 @@ struct DampingConfig {
 /// How the container is bonded to the plate over its footprint (modal/plate_interface.hpp):
 /// `distributed` (RBE3-style) leaves the footprint as flexible as the bare plate and moves the
 /// container with its nodes' weighted least-squares rigid motion; `rigid` (RBE2) makes the
-/// footprint's nodes move as one rigid body with the container (fem/rigid_tie.hpp).
-enum class ContainerAttachment { distributed, rigid };
+/// footprint's nodes move as one rigid body with the container (fem/rigid_tie.hpp); `meshed`
+/// meshes the box itself (lid, walls, floor) in TET10 with the plate, bonded by shared nodes
+/// (mesh/structured_plate.hpp), the physical reference the other two are judged against.
+enum class ContainerAttachment { distributed, rigid, meshed };
 
 [[nodiscard]] constexpr const char* to_string(ContainerAttachment attachment) {
     switch (attachment) {
@@ -73,6 +78,8 @@ enum class ContainerAttachment { distributed, rigid };
             return "distributed";
         case ContainerAttachment::rigid:
             return "rigid";
+        case ContainerAttachment::meshed:
+            return "meshed";
     }
     return "unknown";
 }

@@ -41,6 +41,8 @@ struct Tet10Mesh {
     NodeCoordinates nodes;
     Tet10Connectivity elements;
     std::map<std::string, std::vector<Index>, std::less<>> node_sets;
+    /// Named element sets (ascending), e.g. "container_box": a part of another material.
+    std::map<std::string, std::vector<Index>, std::less<>> element_sets;
 
     [[nodiscard]] Index node_count() const { return nodes.cols(); }
     [[nodiscard]] Index element_count() const { return elements.cols(); }
@@ -52,6 +54,11 @@ struct Tet10Mesh {
 
     /// The named node set; RunError naming the sets the mesh has when there is none by that name.
     [[nodiscard]] const std::vector<Index>& node_set(std::string_view name) const;
+
+    /// The mesh with only the listed elements (all nodes kept, so DOF numberings agree), or
+    /// all elements but the listed ones; node and element sets dropped.
+    [[nodiscard]] Tet10Mesh with_elements(const std::vector<Index>& elements) const;
+    [[nodiscard]] Tet10Mesh without_elements(const std::vector<Index>& elements) const;
 };
 
 }  // namespace pdamp

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -135,6 +136,96 @@ TEST(StructuredPlate, NodeSetsAreTheFaces) {
         EXPECT_DOUBLE_EQ(mesh.nodes(2, n), H / 2);
     }
     EXPECT_THROW((void)mesh.node_set("nonexistent"), RunError);
+}
+
+// Grid lines: the vertices reach each line on both sides, the axis stays symmetric and
+// monotone, and no cell away from two close lines is thinner than a quarter of the graded
+// spacing there.
+TEST(StructuredPlate, GridLinesFallOnVertices) {
+    const VecX graded = graded_axis(L, 24, 0.6, 0.0);
+    const std::vector<Real> lines{0.030, 0.032, 0.1};
+    const VecX axis = axis_through_lines(graded, lines);
+    for (const Real line : lines) {
+        for (const Real side : {-1.0, 1.0}) {
+            EXPECT_TRUE(((axis.array() - side * line).abs() < 1e-15).any()) << side * line;
+        }
+    }
+    const Index n = axis.size() - 1;
+    EXPECT_DOUBLE_EQ(axis(0), -L / 2);
+    EXPECT_DOUBLE_EQ(axis(n), L / 2);
+    for (Index i = 0; i < n; ++i) {
+        EXPECT_EQ(axis(i), -axis(n - i));
+        const Real cell = axis(i + 1) - axis(i);
+        EXPECT_GT(cell, 0.0);
+        const bool wall = std::abs(std::abs(axis(i) + 0.5 * cell) - 0.031) < 1e-12;
+        if (!wall) {
+            EXPECT_GT(cell, 0.25 * (L / 24) * (1.0 - 0.6)) << "cell " << i;
+        }
+    }
+    EXPECT_EQ(axis_through_lines(graded, {}), graded);
+    EXPECT_THROW(
+        (void)make_plate_mesh(PlateMeshSpec{
+            .length = L, .width = W, .thickness = H, .nx = 4, .ny = 4, .nz = 1, .x_lines = {L}}),
+        InputError);
+}
+
+// A box meshed with the plate: one conforming mesh (no face in three elements, none
+// mismatched), the box's volume its walls', lid's and floor's, its lid's top face the plate's
+// bottom nodes (bonded by sharing them), the plate's elements and the clamped set as without
+// the box.
+TEST(StructuredPlate, ContainerBoxIsBondedByItsSharedNodes) {
+    const ContainerBoxSpec box{.inner_length = 0.06,
+                               .inner_width = 0.05,
+                               .inner_height = 0.008,
+                               .wall_thickness = 0.002,
+                               .wall_layers = 2};
+    PlateMeshSpec with_box = spec(10, 8, 1, 0.5, 0.0);
+    with_box.box = box;
+    PlateMeshSpec lines_only = with_box;
+    lines_only.box.reset();
+    lines_only.x_lines = {0.03, 0.032};
+    lines_only.y_lines = {0.025, 0.027};
+    const Tet10Mesh mesh = make_plate_mesh(with_box);
+    const Tet10Mesh plate = make_plate_mesh(lines_only);
+    testing::expect_valid_tet10_geometry(mesh, L);
+    const FaceCensus census = face_census(mesh);
+    EXPECT_EQ(census.overshared_faces, 0);
+    EXPECT_EQ(census.mismatched_faces, 0);
+    EXPECT_EQ(census.inconsistent_pairs, 0);
+
+    const auto& box_elements = mesh.element_sets.at("container_box");
+    ASSERT_FALSE(box_elements.empty());
+    EXPECT_EQ(mesh.element_count() - static_cast<Index>(box_elements.size()),
+              plate.element_count());
+    const Real outer_x = 0.064, outer_y = 0.054, outer_z = 0.008 + 0.004;
+    const Real box_volume = outer_x * outer_y * outer_z - 0.06 * 0.05 * 0.008;
+    EXPECT_NEAR(testing::vertex_volume_sum(mesh.with_elements(box_elements)), box_volume,
+                1e-12 * box_volume);
+    EXPECT_NEAR(testing::vertex_volume_sum(mesh.without_elements(box_elements)), L * W * H, 1e-14);
+    EXPECT_EQ(mesh.node_set("clamped").size(), plate.node_set("clamped").size());
+    EXPECT_EQ(mesh.node_set("bottom").size(), plate.node_set("bottom").size());
+
+    // The box's nodes at the plate's bottom face are plate nodes: every one is in "bottom".
+    const auto& bottom = mesh.node_set("bottom");
+    Index shared = 0;
+    for (const Index n : mesh.node_set("container_box")) {
+        if (std::abs(mesh.nodes(2, n) + H / 2) < 1e-12) {
+            EXPECT_TRUE(std::binary_search(bottom.begin(), bottom.end(), n));
+            EXPECT_LE(std::abs(mesh.nodes(0, n)), outer_x / 2 + 1e-12);
+            ++shared;
+        }
+    }
+    EXPECT_GT(shared, 0);
+    for (const Index n : mesh.node_set("container_floor")) {
+        EXPECT_NEAR(mesh.nodes(2, n), -H / 2 - outer_z, 1e-12);
+    }
+    // The cavity is empty: no element's centroid inside it.
+    for (const Index e : box_elements) {
+        const Vec3 c = mesh.element_coordinates(e).leftCols<4>().rowwise().mean();
+        const bool in_cavity = std::abs(c.x()) < 0.03 && std::abs(c.y()) < 0.025 &&
+                               c.z() < -H / 2 - 0.002 && c.z() > -H / 2 - 0.010;
+        EXPECT_FALSE(in_cavity) << "element " << e;
+    }
 }
 
 TEST(StructuredPlate, BadSpecIsAnInputError) {

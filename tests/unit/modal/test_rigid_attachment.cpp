@@ -113,7 +113,8 @@ TEST(RigidAttachment, FootprintMovesRigidlyInEveryBasisVector) {
     OfflineOptions options;
     options.full_modes_in_basis = true;
     const OfflineResult rigid = compute_modes(small_plate({"container.attachment=rigid"}), options);
-    const OfflineResult distributed = compute_modes(small_plate(), options);
+    const OfflineResult distributed =
+        compute_modes(small_plate({"container.attachment=distributed"}), options);
     ASSERT_TRUE(rigid.tie.has_value());
     EXPECT_FALSE(distributed.tie.has_value());
     for (Index mode = 0; mode < rigid.basis.mode_count(); ++mode) {
@@ -143,7 +144,8 @@ TEST(RigidAttachment, FootprintMovesRigidlyInEveryBasisVector) {
 // centre point < k1 < footprint mean on a flexible footprint. A rigid one moves as a whole,
 // so the centre (on the top face, over the tied bottom) reads nearly its translation.
 TEST(RigidAttachment, K1ReadingsOrderAsTheirLoadsAndReadings) {
-    const OfflineResult distributed = compute_modes(small_plate());
+    const OfflineResult distributed =
+        compute_modes(small_plate({"container.attachment=distributed"}));
     const OfflineResult rigid = compute_modes(small_plate({"container.attachment=rigid"}));
     const ModalBasis& d = distributed.basis;
     const ModalBasis& r = rigid.basis;
@@ -162,6 +164,35 @@ TEST(RigidAttachment, K1ReadingsOrderAsTheirLoadsAndReadings) {
                                 {"mesh.nx=12", "mesh.ny=12", "modes.count=4",
                                  "damping.zeta_modes=[1, 4]", "modes.enrichment=none"}));
     EXPECT_EQ(bare.basis.k1_n_per_m, bare.basis.k1_centre_point_n_per_m);
+}
+
+// The box meshed with the plate (the physical reference) is stiffer than the distributing
+// coupling, which leaves the footprint as flexible as bare PMMA, and softer than the rigid
+// tie, which makes it infinitely stiff: f1 and k1 lie between theirs, on one plate mesh (the
+// grid through the box's walls). The box's mass is the container's: the plate's own mass is
+// unchanged.
+TEST(RigidAttachment, MeshedBoxLiesBetweenTheDistributedAndTheRigidAttachment) {
+    const OfflineResult distributed = compute_modes(
+        small_plate({"mesh.conform_to_container=true", "container.attachment=distributed"}));
+    const OfflineResult rigid = compute_modes(
+        small_plate({"mesh.conform_to_container=true", "container.attachment=rigid"}));
+    const OfflineResult meshed = compute_modes(small_plate({"container.attachment=meshed"}));
+    const ModalBasis& d = distributed.basis;
+    const ModalBasis& r = rigid.basis;
+    const ModalBasis& m = meshed.basis;
+    std::printf("f1 distributed %.3f, meshed %.3f, rigid %.3f Hz; k1 %.5g, %.5g, %.5g N/m\n",
+                d.frequencies_hz(0), m.frequencies_hz(0), r.frequencies_hz(0), d.k1_n_per_m,
+                m.k1_n_per_m, r.k1_n_per_m);
+    EXPECT_GT(m.frequencies_hz(0), d.frequencies_hz(0));
+    EXPECT_LT(m.frequencies_hz(0), r.frequencies_hz(0));
+    EXPECT_GT(m.k1_n_per_m, d.k1_n_per_m);
+    EXPECT_LT(m.k1_n_per_m, r.k1_n_per_m);
+    EXPECT_NEAR(m.plate_mass_kg, d.plate_mass_kg, 1e-12 * d.plate_mass_kg);
+    // The bare plate's reading is the same plate's whatever is bonded under it.
+    EXPECT_NEAR(m.k1_centre_point_n_per_m / d.k1_centre_point_n_per_m, 1.0, 1e-9);
+    EXPECT_NEAR(r.k1_centre_point_n_per_m / d.k1_centre_point_n_per_m, 1.0, 1e-9);
+    EXPECT_GT(meshed.mesh.element_count(), distributed.mesh.element_count());
+    EXPECT_NE(m.content_hash, d.content_hash);
 }
 
 }  // namespace

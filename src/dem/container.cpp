@@ -9,11 +9,8 @@
 namespace pdamp {
 
 ContainerGeometry ContainerGeometry::box(Real inner_length, Real inner_width, Real inner_height) {
-    if (!(inner_length > 0.0 && inner_width > 0.0 && inner_height > 0.0)) {
-        throw InputError(
-            "container: a box needs positive inner_length, inner_width and "
-            "inner_height");
-    }
+    PDAMP_VERIFY(inner_length > 0.0 && inner_width > 0.0 && inner_height > 0.0,
+                 "container: a box needs positive inner_length, inner_width and inner_height");
     ContainerGeometry g;
     g.shape = ContainerShape::box;
     g.length = inner_length;
@@ -23,9 +20,8 @@ ContainerGeometry ContainerGeometry::box(Real inner_length, Real inner_width, Re
 }
 
 ContainerGeometry ContainerGeometry::cylinder(Real inner_diameter, Real inner_height) {
-    if (!(inner_diameter > 0.0 && inner_height > 0.0)) {
-        throw InputError("container: a cylinder needs positive inner_diameter and inner_height");
-    }
+    PDAMP_VERIFY(inner_diameter > 0.0 && inner_height > 0.0,
+                 "container: a cylinder needs positive inner_diameter and inner_height");
     ContainerGeometry g;
     g.shape = ContainerShape::cylinder;
     g.diameter = inner_diameter;

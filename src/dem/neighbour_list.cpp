@@ -13,9 +13,8 @@ NeighbourList::NeighbourList(Real skin) {
 }
 
 void NeighbourList::set_skin(Real skin) {
-    if (!(skin > 0.0) || !std::isfinite(skin)) {
-        throw InputError("neighbour list: the skin distance must be positive");
-    }
+    PDAMP_VERIFY(skin > 0.0 && std::isfinite(skin),
+                 "neighbour list: the skin distance must be positive");
     m_skin = skin;
     m_stale = true;
 }
@@ -92,9 +91,9 @@ bool NeighbourList::update(const Particles& particles, Real reserve) {
 
 void NeighbourList::build(const Particles& particles) {
     const Index n = particles.size();
-    if (n > std::numeric_limits<std::int32_t>::max() / 2) {
-        throw InputError("neighbour list: too many particles for 32-bit indices");
-    }
+    // The case's reader bounds particles.count far below this.
+    PDAMP_VERIFY(n <= std::numeric_limits<std::int32_t>::max() / 2,
+                 "neighbour list: too many particles for 32-bit indices");
     m_old_pairs.swap(m_pairs);
     m_pairs.clear();
     m_built_position.assign(particles.position.begin(), particles.position.end());

@@ -27,9 +27,8 @@ Real kinetic_ratio(const DemWorld& world) {
 }
 
 SettleResult settle(DemWorld& world, const SettleOptions& options) {
-    if (!(options.dt > 0.0) || !(options.max_time > 0.0)) {
-        throw InputError("settling: the time step and the settling time must be positive");
-    }
+    PDAMP_VERIFY(options.dt > 0.0 && options.max_time > 0.0,
+                 "settling: the time step and the settling time must be positive");
     const auto check_every =
         std::max<Index>(1, static_cast<Index>(std::llround(options.check_interval / options.dt)));
     const auto max_steps =

@@ -71,16 +71,14 @@ FullPlate::FullPlate(PlateSystem system, const RayleighDamping& damping,
                      const CouplingGeometry& geometry, const FullPlateOptions& options)
     : m_damping(damping), m_geometry(geometry), m_dt(options.dt), m_woodbury(options.woodbury) {
     const auto start = Clock::now();
-    if (!(options.dt > 0.0)) {
-        throw InputError("full plate: the DEM step " + std::to_string(options.dt) +
-                         " s is not positive");
-    }
-    if (options.substeps < 1 || options.impact_substeps < 0 ||
-        (options.impact_substeps > 0 && options.substeps % options.impact_substeps != 0)) {
-        throw InputError("full plate: " + std::to_string(options.substeps) + " (impact " +
-                         std::to_string(options.impact_substeps) +
-                         ") DEM steps a FEM step; expected at least 1, the impact's a divisor");
-    }
+    PDAMP_VERIFY(options.dt > 0.0,
+                 "full plate: the DEM step " + std::to_string(options.dt) + " s is not positive");
+    PDAMP_VERIFY(
+        options.substeps >= 1 && options.impact_substeps >= 0 &&
+            (options.impact_substeps == 0 || options.substeps % options.impact_substeps == 0),
+        "full plate: " + std::to_string(options.substeps) + " (impact " +
+            std::to_string(options.impact_substeps) +
+            ") DEM steps per FEM step; expected at least 1, the impact's a divisor");
     m_stiffness = std::move(system.stiffness);
     m_mass = std::move(system.mass);
     m_stiffness.makeCompressed();

@@ -290,14 +290,11 @@ RayleighDamping RayleighDamping::from_ratios(Real omega1, Real zeta1, Real omega
 ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
                        const CouplingGeometry& geometry, int substeps, int pose_interval)
     : m_geometry(geometry), m_substeps(substeps), m_pose_interval(pose_interval) {
-    if (substeps < 1) {
-        throw InputError("modal plate: " + std::to_string(substeps) +
-                         " DEM steps a plate step; it needs at least one");
-    }
-    if (pose_interval < 1) {
-        throw InputError("modal plate: a pose node every " + std::to_string(pose_interval) +
-                         " DEM steps; it needs at least one");
-    }
+    PDAMP_VERIFY(substeps >= 1, "modal plate: " + std::to_string(substeps) +
+                                    " DEM steps per plate step; it needs at least one");
+    PDAMP_VERIFY(pose_interval >= 1, "modal plate: a pose node every " +
+                                         std::to_string(pose_interval) +
+                                         " DEM steps; it needs at least one");
     const Index n = basis.mode_count();
     if (n == 0) {
         throw RunError("modal plate: the basis has no modes");

@@ -1,7 +1,12 @@
 #pragma once
-// Error types and checks. Two kinds of failure reach the user (deal.II's Assert / AssertThrow
-// split): InputError for a bad command line or config (exit code 2) and RunError for a run that
-// fails midway (exit code 1). PDAMP_ASSERT guards programming errors in debug builds only.
+// Error types and checks. Two kinds of failure reach the user: InputError for a bad command
+// line, config or input file (exit code 2), raised where the input is read and checked, and
+// RunError for a run that fails midway (exit code 1). A third is a bug: an invariant that no
+// checked input can break, tested by PDAMP_VERIFY in every build (MFEM's MFEM_VERIFY) and, where
+// the test is too costly outside a debug build, by PDAMP_ASSERT (MFEM_ASSERT). A failed
+// PDAMP_VERIFY throws InternalError, which says where and asks for a report; a library function
+// that receives an impossible argument is such a bug, since every user-facing value has been
+// refused already with its file, line and key.
 
 #include <cassert>
 #include <stdexcept>
@@ -40,7 +45,30 @@ class RunError : public Error {
     using Error::Error;
 };
 
+/// A broken invariant: a bug in pdamp, not bad input (PDAMP_VERIFY).
+class InternalError : public Error {
+  public:
+    using Error::Error;
+};
+
+namespace detail {
+
+/// Throws InternalError: "internal error at FILE:LINE: CONDITION failed: MESSAGE".
+[[noreturn]] void verify_failed(const char* condition, const char* file, int line,
+                                const std::string& message);
+
+}  // namespace detail
+
 }  // namespace pdamp
+
+/// Checks an invariant in every build; `message` (anything a std::string is made from) is
+/// evaluated only when the check fails.
+#define PDAMP_VERIFY(condition, message)                                               \
+    do {                                                                               \
+        if (!(condition)) [[unlikely]] {                                               \
+            ::pdamp::detail::verify_failed(#condition, __FILE__, __LINE__, (message)); \
+        }                                                                              \
+    } while (false)
 
 #ifdef NDEBUG
 #define PDAMP_ASSERT(condition) static_cast<void>(0)

@@ -57,7 +57,7 @@ struct ContainerGeometry {
     [[nodiscard]] static ContainerGeometry box(Real inner_length, Real inner_width,
                                                Real inner_height);
     [[nodiscard]] static ContainerGeometry cylinder(Real inner_diameter, Real inner_height);
-    /// From a case's container; InputError for a non-positive size.
+    /// From a case's container (checked by its reader: a non-positive size is a bug here).
     [[nodiscard]] static ContainerGeometry from_config(const ContainerConfig& config);
 
     /// Number of wall features: 6 faces (-x, +x, -y, +y, -z, +z) for a box; wall, floor, lid for

@@ -30,7 +30,7 @@ struct SettleResult {
 };
 
 /// Steps the world (its walls as they are: normally the rigid container at rest) until at rest
-/// or max_time. InputError for a non-positive dt or max_time.
+/// or max_time. InternalError for a non-positive dt or max_time.
 [[nodiscard]] SettleResult settle(DemWorld& world, const SettleOptions& options);
 
 /// The world's particle kinetic energy over N m g d (see above); 0 without particles.

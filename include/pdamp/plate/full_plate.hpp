@@ -79,7 +79,7 @@ struct FullPlateStats {
 
 class FullPlate final : public PlateModel {
   public:
-    /// InputError for a step or sub-step count that is not positive; RunError when K_eff
+    /// InternalError for a step or sub-step count that is not positive; RunError when K_eff
     /// is not positive definite.
     FullPlate(PlateSystem system, const RayleighDamping& damping, const CouplingGeometry& geometry,
               const FullPlateOptions& options);

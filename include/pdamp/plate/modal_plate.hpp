@@ -77,7 +77,7 @@ class ModalPlate final : public PlateModel {
     /// `substeps`: DEM steps a plate step (1: the plate steps with the DEM); `pose_interval`:
     /// DEM steps between pose nodes ("Pose ramps"; 1: none, substeps or more: one a plate
     /// step). RunError for a basis without modes, with a non-positive eigenvalue, or whose
-    /// coupling blocks do not match its mode count; InputError for substeps or pose_interval
+    /// coupling blocks do not match its mode count; InternalError for substeps or pose_interval
     /// below 1.
     ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
                const CouplingGeometry& geometry, int substeps = 1, int pose_interval = 1);

@@ -317,7 +317,7 @@ TEST(FullPlate, RefusesAStepItWasNotFactorisedFor) {
     const CaseConfig config = small_plate();
     PlateSystem system = assemble_plate_system(config);
     const CouplingGeometry geometry = geometry_of(system, config);
-    EXPECT_THROW(FullPlate(system, {}, geometry, {.dt = 1e-6, .substeps = 0}), InputError);
+    EXPECT_THROW(FullPlate(system, {}, geometry, {.dt = 1e-6, .substeps = 0}), InternalError);
     FullPlate plate(std::move(system), {}, geometry, {.dt = 1e-6, .substeps = 2});
     EXPECT_THROW(plate.advance({}, 2e-6), RunError);
     plate.advance({}, 1e-6);

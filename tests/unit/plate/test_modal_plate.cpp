@@ -377,8 +377,8 @@ TEST(ModalPlate, RefusesAStepChangeWithinASubCycledStep) {
     ModalPlate plate(toy_basis({90.0}), {}, {}, 4);
     plate.advance(impact_load(1.0), 1e-6);
     EXPECT_THROW(plate.advance(impact_load(1.0), 2e-6), RunError);
-    EXPECT_THROW(ModalPlate(toy_basis({90.0}), {}, {}, 0), InputError);
-    EXPECT_THROW(ModalPlate(toy_basis({90.0}), {}, {}, 4, 0), InputError);
+    EXPECT_THROW(ModalPlate(toy_basis({90.0}), {}, {}, 0), InternalError);
+    EXPECT_THROW(ModalPlate(toy_basis({90.0}), {}, {}, 4, 0), InternalError);
 }
 
 TEST(RayleighDamping, FromTwoRatiosReproducesThem) {

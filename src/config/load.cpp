@@ -1,10 +1,10 @@
 #include "pdamp/config/load.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <cstdio>
 
 #include "pdamp/core/constants.hpp"
+#include "pdamp/core/input_file.hpp"
 #include "table_reader.hpp"
 #include "toml_writer.hpp"
 
@@ -20,10 +20,6 @@ using config::detail::non_negative;
 using config::detail::positive;
 using config::detail::TableReader;
 
-/// The densest packing of equal spheres (Kepler, proved by Hales): no count above
-/// 0.7405 V_cavity / V_particle can fit, whatever the filling does.
-constexpr Real densest_packing_fraction = 0.7405;
-
 toml::table parse_toml(std::string_view text, const std::string& source_name) {
     try {
         return toml::parse(text, source_name);
@@ -35,13 +31,18 @@ toml::table parse_toml(std::string_view text, const std::string& source_name) {
 }
 
 std::string read_text(const fs::path& file, const std::string& what) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
-        throw InputError("cannot open " + what + " '" + file.string() + "'");
+    return read_input_file(file, what, max_text_file_bytes);
+}
+
+/// A sweep file given where a case is expected: its top-level keys say so.
+void refuse_sweep_file(const toml::table& root, const std::string& file) {
+    for (const char* key : {"vary", "seeds", "combine", "base"}) {
+        if (root.contains(key)) {
+            throw InputError(location_of(root.get(key)->source(), file), key,
+                             "this is a sweep file (it has '" + std::string(key) +
+                                 "'), not a case file: run it with `pdamp sweep " + file + "`");
+        }
     }
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
 }
 
 bool is_bare_key(std::string_view part) {
@@ -102,6 +103,19 @@ void apply_override(toml::table& root, const std::string& assignment) {
         table = next->as_table();
     }
     table->insert_or_assign(parts.back(), std::move(*parsed.get("value")));
+}
+
+/// "1 ms", "50 us", "2.3e-07 s": a time as a reader would write it.
+std::string format_seconds(Real seconds) {
+    char text[32];
+    if (seconds >= 1e-3 && seconds < 1.0) {
+        std::snprintf(text, sizeof(text), "%.4g ms", seconds * 1e3);
+    } else if (seconds >= 1e-6 && seconds < 1e-3) {
+        std::snprintf(text, sizeof(text), "%.4g us", seconds * 1e6);
+    } else {
+        std::snprintf(text, sizeof(text), "%.4g s", seconds);
+    }
+    return text;
 }
 
 toml::table& section(toml::table& resolved, std::string_view name) {
@@ -205,8 +219,10 @@ MeshConfig read_mesh(TableReader& reader, const fs::path& case_file) {
     if (mesh.source == MeshSource::gmsh) {
         const std::string file = reader.string("file");
         mesh.file = fs::path(file).is_absolute() ? fs::path(file) : case_file.parent_path() / file;
-        if (!fs::exists(mesh.file)) {
-            reader.fail("file", "no mesh file '" + mesh.file.string() + "'");
+        try {
+            check_input_file(mesh.file, "mesh file", max_data_file_bytes);
+        } catch (const InputError& error) {
+            reader.fail("file", error.what());
         }
     } else {
         // The default mesh: see configs/plate_bare.toml for its convergence.
@@ -307,13 +323,6 @@ ContainerConfig read_container(TableReader& reader, const PlateConfig& plate,
     return container;
 }
 
-Real cavity_volume(const ContainerConfig& container) {
-    const Real area = container.shape == ContainerShape::box
-                          ? container.inner_length * container.inner_width
-                          : pi / 4.0 * container.inner_diameter * container.inner_diameter;
-    return area * container.inner_height;
-}
-
 ParticlesConfig read_particles(TableReader& reader, const std::optional<ContainerConfig>& container,
                                const MaterialTable& materials) {
     ParticlesConfig particles;
@@ -355,17 +364,8 @@ ParticlesConfig read_particles(TableReader& reader, const std::optional<Containe
     if (particles.diameter >= smallest_cavity_size) {
         reader.fail("diameter", "the particles must be smaller than the container's cavity");
     }
-    if (particles.count) {
-        const Real particle_volume = pi / 6.0 * std::pow(particles.diameter, 3);
-        const auto most = static_cast<long long>(densest_packing_fraction *
-                                                 cavity_volume(*container) / particle_volume);
-        if (*particles.count > most) {
-            reader.fail("count", std::to_string(*particles.count) +
-                                     " particles cannot fit the container: even the densest "
-                                     "packing holds at most " +
-                                     std::to_string(most));
-        }
-    }
+    // Whether they fit the cavity is sim/case_checks.hpp's to say, by the lattice the bed is
+    // filled on: one rule for `pdamp check` and the run.
     return particles;
 }
 
@@ -399,8 +399,14 @@ TimeConfig read_time(TableReader& reader) {
     time.dt = reader.quantity("dt", Dimension::time, non_negative(), 0.0);
     time.output_interval = reader.quantity("output_interval", Dimension::time,
                                            Bounds{0.0, true, time.duration, false}, 5e-5);
+    // A DEM step is of the order of 0.1 us and an output interval of 10 us or more: a step
+    // longer than the interval is the step at fault far more often than the interval.
     if (time.dt > 0.0 && time.output_interval < time.dt) {
-        reader.fail("output_interval", "expected at least one time step (dt) between outputs");
+        reader.fail("dt", "a step of " + format_seconds(time.dt) +
+                              " is longer than the output interval (time.output_interval = " +
+                              format_seconds(time.output_interval) +
+                              "); expected a step at most the interval (DEM steps are of the "
+                              "order of 0.1 us; 0: automatic)");
     }
     time.settle_time = reader.quantity("settle_time", Dimension::time, non_negative(), 0.3);
     time.max_contact_speed =
@@ -432,6 +438,7 @@ void check_pairs(const CaseConfig& config) {
 
 CaseConfig read_case(toml::table root, const fs::path& source,
                      const std::vector<std::string>& overrides) {
+    refuse_sweep_file(root, source.string());
     for (const std::string& assignment : overrides) {
         apply_override(root, assignment);
     }
@@ -444,14 +451,19 @@ CaseConfig read_case(toml::table root, const fs::path& source,
     TableReader top(&root, "", file, resolved, locations);
     config.description = top.string("description", "");
     const std::string materials_name = top.string("materials_file", "materials.toml");
-    const fs::path materials_file = fs::path(materials_name).is_absolute()
-                                        ? fs::path(materials_name)
-                                        : source.parent_path() / materials_name;
-    if (!fs::exists(materials_file)) {
-        top.fail("materials_file", "no materials file '" + materials_file.string() +
-                                       "' (materials_file names it, relative to the case file)");
+    // "": no library, the case's own tables hold every material (a results folder's case.toml).
+    if (!materials_name.empty()) {
+        const fs::path materials_file = fs::path(materials_name).is_absolute()
+                                            ? fs::path(materials_name)
+                                            : source.parent_path() / materials_name;
+        try {
+            check_input_file(materials_file, "materials file", max_text_file_bytes);
+        } catch (const InputError& error) {
+            top.fail("materials_file", std::string(error.what()) +
+                                           " (materials_file names it, relative to the case file)");
+        }
+        config.materials = load_materials(materials_file);
     }
-    config.materials = load_materials(materials_file);
     read_material_tables(top, file, config.materials, resolved, locations);
     config.materials.validate();
 

@@ -2,7 +2,6 @@
 
 #include <array>
 #include <charconv>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -10,6 +9,7 @@
 
 #include "pdamp/core/atomic_file.hpp"
 #include "pdamp/core/error.hpp"
+#include "pdamp/core/input_file.hpp"
 
 namespace pdamp {
 namespace {
@@ -62,12 +62,14 @@ void write_timeseries_csv(const std::filesystem::path& path, const RunSeries& se
 }
 
 RunSeries read_timeseries_csv(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    if (!in) {
-        throw InputError("cannot open '" + path.string() + "'");
-    }
+    return parse_timeseries_csv(read_input_file(path, "timeseries file", max_data_file_bytes),
+                                path.string());
+}
+
+RunSeries parse_timeseries_csv(std::string_view text, const std::string& name) {
+    std::istringstream in{std::string(text)};
     const auto fail = [&](int line, const std::string& what) {
-        throw InputError(path.string() + ":" + std::to_string(line) + ": " + what);
+        throw InputError(name + ":" + std::to_string(line) + ": " + what);
     };
     std::string line;
     if (!std::getline(in, line)) {

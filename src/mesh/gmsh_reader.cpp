@@ -2,15 +2,14 @@
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "pdamp/core/error.hpp"
+#include "pdamp/core/input_file.hpp"
 #include "pdamp/mesh/topology.hpp"
 
 namespace pdamp {
@@ -21,7 +20,7 @@ constexpr int gmsh_tet10 = 11;
 // A cursor over the file's text that knows the line it is on, for error messages.
 class Cursor {
   public:
-    Cursor(std::string text, std::string file) : m_text(std::move(text)), m_file(std::move(file)) {}
+    Cursor(std::string_view text, std::string file) : m_text(text), m_file(std::move(file)) {}
 
     [[noreturn]] void fail(const std::string& what) const {
         throw InputError(SourceLocation{m_file, m_line}.to_string() + ": " + what);
@@ -106,7 +105,7 @@ class Cursor {
         }
     }
 
-    std::string m_text;
+    std::string_view m_text;
     std::string m_file;
     std::size_t m_pos = 0;
     int m_line = 1;
@@ -258,13 +257,11 @@ void read_elements(Cursor& in, RawMesh& raw) {
 }  // namespace
 
 Tet10Mesh read_gmsh_mesh(const std::filesystem::path& path) {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) {
-        throw InputError(path.string() + ": cannot open the mesh file");
-    }
-    std::ostringstream buffer;
-    buffer << file.rdbuf();
-    Cursor in(buffer.str(), path.string());
+    return parse_gmsh_mesh(read_input_file(path, "mesh file", max_data_file_bytes), path.string());
+}
+
+Tet10Mesh parse_gmsh_mesh(std::string_view text, const std::string& name) {
+    Cursor in(text, name);
 
     RawMesh raw;
     bool has_format = false;
@@ -296,7 +293,7 @@ Tet10Mesh read_gmsh_mesh(const std::filesystem::path& path) {
             in.skip_section(std::string_view(section).substr(1));
         }
     }
-    const std::string where = path.string() + ": ";
+    const std::string where = name + ": ";
     if (!has_format) {
         throw InputError(where + "empty file: not a Gmsh MSH file");
     }
@@ -319,7 +316,7 @@ Tet10Mesh read_gmsh_mesh(const std::filesystem::path& path) {
     for (std::size_t e = 0; e < raw.tets.size(); ++e) {
         for (const long long t : raw.tets[e]) {
             if (raw.nodes.find(t) == raw.nodes.end()) {
-                throw InputError(SourceLocation{path.string(), raw.tet_lines[e]}.to_string() +
+                throw InputError(SourceLocation{name, raw.tet_lines[e]}.to_string() +
                                  ": element refers to node " + std::to_string(t) +
                                  ", which $Nodes does not define");
             }
@@ -344,7 +341,7 @@ Tet10Mesh read_gmsh_mesh(const std::filesystem::path& path) {
         }
         const Real volume = vertex_volume(mesh.element_coordinates(c));
         if (volume == 0.0) {
-            throw InputError(SourceLocation{path.string(), raw.tet_lines[e]}.to_string() +
+            throw InputError(SourceLocation{name, raw.tet_lines[e]}.to_string() +
                              ": degenerate tetrahedron (zero volume)");
         }
         if (volume < 0.0) {

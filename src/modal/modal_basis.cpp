@@ -1,6 +1,7 @@
 #include "pdamp/modal/modal_basis.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -159,7 +160,11 @@ BasisReadResult read_basis_file(const std::filesystem::path& path,
     }
     std::ostringstream content;
     content << file.rdbuf();
-    const std::string bytes = content.str();
+    return parse_basis_file(content.str(), path, expected_hash);
+}
+
+BasisReadResult parse_basis_file(std::string_view bytes, const std::filesystem::path& path,
+                                 std::optional<std::uint64_t> expected_hash) {
     if (bytes.size() < sizeof(magic) || std::memcmp(bytes.data(), magic, sizeof(magic)) != 0) {
         return failure(BasisStatus::not_a_basis_file,
                        "'" + path.string() + "' is not a pdamp basis file");
@@ -183,7 +188,7 @@ BasisReadResult read_basis_file(const std::filesystem::path& path,
     }
     std::uint64_t stored_checksum = 0;
     std::memcpy(&stored_checksum, bytes.data() + bytes.size() - 8, 8);
-    if (fnv1a64(std::string_view(bytes).substr(0, bytes.size() - 8)) != stored_checksum) {
+    if (fnv1a64(bytes.substr(0, bytes.size() - 8)) != stored_checksum) {
         return failure(BasisStatus::corrupt,
                        "'" + path.string() + "' fails its checksum (truncated or damaged)");
     }
@@ -222,9 +227,12 @@ BasisReadResult read_basis_file(const std::filesystem::path& path,
     }
     const MatX& scalars = blocks["scalars"];
     const Index n = blocks["eigenvalues"].size();
+    // Mesh counts stored as doubles: whole numbers an Index holds, or the file is damaged.
+    const auto whole = [](Real x) { return x >= 0.0 && x < 1e15 && x == std::floor(x); };
     if (scalars.size() != 8 || blocks["frequencies_hz"].size() != n ||
         blocks["modal_mass_center_kg"].size() != n || blocks["impact"].cols() != n ||
-        blocks["sensor"].cols() != n) {
+        blocks["sensor"].cols() != n || !whole(scalars(5)) || !whole(scalars(6)) ||
+        !whole(scalars(7))) {
         return failure(BasisStatus::corrupt, "'" + path.string() + "' has inconsistent blocks");
     }
     basis.eigenvalues = blocks["eigenvalues"].reshaped();

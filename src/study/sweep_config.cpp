@@ -12,6 +12,7 @@
 
 #include "pdamp/config/load.hpp"
 #include "pdamp/config/toml_value.hpp"
+#include "pdamp/core/input_file.hpp"
 #include "pdamp/core/units.hpp"
 #include "pdamp/study/sweep_design.hpp"
 
@@ -386,9 +387,13 @@ int SweepDesign::point_count() const {
 }
 
 SweepConfig load_sweep(const fs::path& file) {
+    return parse_sweep(read_input_file(file, "sweep file", max_text_file_bytes), file);
+}
+
+SweepConfig parse_sweep(std::string_view text, const fs::path& file) {
     toml::table root;
     try {
-        root = toml::parse_file(file.string());
+        root = toml::parse(text, file.string());
     } catch (const toml::parse_error& error) {
         const auto& begin = error.source().begin;
         if (begin.line == 0) {
@@ -522,6 +527,11 @@ SweepConfig load_sweep(const fs::path& file) {
     if (base) {
         sweep.base_location = location_of(*base, file);
         sweep.base = resolve(sweep, string_of(*base, "base"));
+        std::error_code ignored;
+        if (fs::equivalent(sweep.base, file, ignored)) {
+            throw InputError(sweep.base_location, "base",
+                             "names this sweep file itself; expected the case file it varies");
+        }
     }
     read_precision(precision_keys, file, sweep);
     if (sweep.axes.empty() && sweep.seeds.empty() && !sweep.design) {

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "pdamp/sim/impact_run.hpp"
 
@@ -20,5 +21,8 @@ void write_timeseries_csv(const std::filesystem::path& path, const RunSeries& se
 /// Reads a timeseries.csv back (the columns it knows; modal columns too). InputError naming the
 /// file and line for a malformed file.
 [[nodiscard]] RunSeries read_timeseries_csv(const std::filesystem::path& path);
+
+/// The same from the file's text; `name` stands for the file in messages.
+[[nodiscard]] RunSeries parse_timeseries_csv(std::string_view text, const std::string& name);
 
 }  // namespace pdamp

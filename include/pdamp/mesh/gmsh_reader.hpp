@@ -16,6 +16,8 @@
 // and "bottom" (the nodes within 1e-6 of the thickness of the largest / smallest z).
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 #include "pdamp/mesh/tet10_mesh.hpp"
 
@@ -23,7 +25,11 @@ namespace pdamp {
 
 /// InputError with the file and line for a malformed or unsupported file (not version 4.1,
 /// binary, truncated, an unknown node tag), for a mesh without type-11 elements, and for a
-/// missing or empty "clamped" group.
+/// missing or empty "clamped" group; for a path that is not a regular file of at most
+/// max_data_file_bytes (core/input_file.hpp).
 [[nodiscard]] Tet10Mesh read_gmsh_mesh(const std::filesystem::path& path);
+
+/// The same from the file's text; `name` stands for the file in messages.
+[[nodiscard]] Tet10Mesh parse_gmsh_mesh(std::string_view text, const std::string& name);
 
 }  // namespace pdamp

@@ -97,4 +97,9 @@ struct BasisReadResult {
 [[nodiscard]] BasisReadResult read_basis_file(const std::filesystem::path& path,
                                               std::optional<std::uint64_t> expected_hash = {});
 
+/// The same from the file's bytes; `path` names it in messages.
+[[nodiscard]] BasisReadResult parse_basis_file(std::string_view bytes,
+                                               const std::filesystem::path& path,
+                                               std::optional<std::uint64_t> expected_hash);
+
 }  // namespace pdamp

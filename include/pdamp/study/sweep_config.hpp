@@ -145,6 +145,10 @@ struct SweepCase {
 /// zipped lists of unequal length or a repeated seed is an InputError naming file, line, key.
 [[nodiscard]] SweepConfig load_sweep(const std::filesystem::path& file);
 
+/// The same from the sweep file's text; `file` names it in messages and locates the case
+/// files it names (relative to its folder).
+[[nodiscard]] SweepConfig parse_sweep(std::string_view text, const std::filesystem::path& file);
+
 /// The design's range keys, the varied keys in file order, then "particles.seed" when the
 /// sweep repeats seeds.
 [[nodiscard]] std::vector<std::string> sweep_columns(const SweepConfig& sweep);

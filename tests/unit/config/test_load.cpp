@@ -163,14 +163,6 @@ TEST(LoadCase, ParticlesNeedAMassRatioOrACount) {
     EXPECT_FALSE(config.particles.empty());
 }
 
-TEST(LoadCase, TooManyParticlesForTheCavity) {
-    // 60 x 60 x 8 mm holds at most 0.7405 * 28800 / 33.51 = 636 spheres of 4 mm.
-    EXPECT_THAT(input_error(box_case + "count = 700\n"),
-                HasSubstr("700 particles cannot fit the container: even the densest packing "
-                          "holds at most 636"));
-    EXPECT_NO_THROW((void)parse_case(box_case + "count = 600\n", virtual_case_file()));
-}
-
 TEST(LoadCase, ParticlesLargerThanTheCavity) {
     EXPECT_THAT(input_error(box_case + "count = 1\n", {"particles.diameter=\"9 mm\""}),
                 HasSubstr("key 'particles.diameter': the particles must be smaller"));

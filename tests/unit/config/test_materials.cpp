@@ -106,7 +106,7 @@ TEST(Materials, BadValuesAreRefused) {
 
 TEST(Materials, CaseMaterialsFileMustExist) {
     EXPECT_THAT(input_error(std::string("materials_file = \"nope.toml\"\n") + minimal_case),
-                HasSubstr("key 'materials_file': no materials file"));
+                HasSubstr("key 'materials_file': cannot open materials file"));
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ RunMetrics run_metrics(const RunResult& result) {
 }
 
 nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& result,
-                                const RunMetrics& metrics) {
+                                const RunMetrics& metrics, const Provenance& provenance) {
     nlohmann::json j;
     j["model"] = result.model;
     j["status"] = to_string(result.status);
@@ -155,16 +155,17 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
                                         ? nlohmann::json(result.fewest_steps_per_contact)
                                         : nlohmann::json(nullptr);
     j["warnings"] = result.warnings;
-    j["config_hash"] = hash_hex(case_config_hash(config));
     j["ensemble_hash"] = hash_hex(ensemble_config_hash(config));
     j["settled_bed_hash"] = settled_bed_of(config, result);
     j["config"] = config_json(config);
+    add_provenance(j, config, provenance);
     return j;
 }
 
 RunFiles write_run_outputs(const std::filesystem::path& folder, const CaseConfig& config,
-                           const RunResult& result) {
+                           const RunResult& result, const Provenance& provenance) {
     RunFiles files;
+    write_case_toml(folder, config, provenance);
     files.metrics = run_metrics(result);
     files.timeseries = folder / "timeseries.csv";
     write_timeseries_csv(files.timeseries, result.series);
@@ -190,8 +191,8 @@ RunFiles write_run_outputs(const std::filesystem::path& folder, const CaseConfig
                 : std::vector<AmplitudeDamping>{}));
 
     files.summary = folder / "summary.json";
-    write_file_atomically(files.summary,
-                          run_summary_json(config, result, files.metrics).dump(2) + "\n");
+    write_file_atomically(
+        files.summary, run_summary_json(config, result, files.metrics, provenance).dump(2) + "\n");
     return files;
 }
 

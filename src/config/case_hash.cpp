@@ -44,6 +44,11 @@ std::string case_identity_text(const CaseConfig& config, bool with_seed) {
     toml::table resolved = toml::parse(config.resolved_toml);
     resolved.erase("description");
     resolved.erase("materials_file");
+    // The case's own material and pair tables (case.toml holds the whole library in them) are
+    // in the merged table below: where they were given does not make another case.
+    for (const char* table : {"materials", "restitution", "friction_static", "friction_kinetic"}) {
+        resolved.erase(table);
+    }
     if (!with_seed) {
         if (toml::table* particles = resolved["particles"].as_table()) {
             particles->erase("seed");

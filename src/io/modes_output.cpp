@@ -6,7 +6,10 @@
 
 #include <toml++/toml.h>
 
+#include "pdamp/config/case_hash.hpp"
+#include "pdamp/config/standalone_case.hpp"
 #include "pdamp/core/atomic_file.hpp"
+#include "pdamp/core/hash.hpp"
 
 namespace pdamp {
 
@@ -33,8 +36,28 @@ nlohmann::json config_json(const CaseConfig& config) {
     }
 }
 
+void add_provenance(nlohmann::json& j, const CaseConfig& config, const Provenance& provenance) {
+    const auto text_or_null = [](const std::string& text) {
+        return text.empty() ? nlohmann::json(nullptr) : nlohmann::json(text);
+    };
+    j["pdamp_version"] = std::string(pdamp_version());
+    j["command_line"] = text_or_null(provenance.command_line);
+    j["started_at"] = text_or_null(provenance.started_at);
+    j["config_hash"] = hash_hex(case_config_hash(config));
+}
+
+void write_case_toml(const std::filesystem::path& folder, const CaseConfig& config,
+                     const Provenance& provenance) {
+    std::string made_by = "Made by pdamp " + std::string(pdamp_version());
+    if (!provenance.command_line.empty()) {
+        made_by += " (" + provenance.command_line + ", " + provenance.started_at + ")";
+    }
+    write_file_atomically(folder / "case.toml",
+                          case_toml_file(config, made_by + " from " + config.source_file.string()));
+}
+
 nlohmann::json modes_json(const OfflineResult& offline, const CaseConfig& config,
-                          const std::string& basis_file_name) {
+                          const std::string& basis_file_name, const Provenance& provenance) {
     const ModalBasis& basis = offline.basis;
     const EigenResult& eigen = offline.eigen;
     nlohmann::json j;
@@ -116,6 +139,7 @@ nlohmann::json modes_json(const OfflineResult& offline, const CaseConfig& config
     };
     j["basis"] = {{"file", basis_file_name}, {"content_hash", hash_hex(basis.content_hash)}};
     j["config"] = config_json(config);
+    add_provenance(j, config, provenance);
     return j;
 }
 
@@ -137,16 +161,18 @@ std::vector<PointField> mode_shape_fields(const OfflineResult& offline) {
 }
 
 ModesFiles write_modes_outputs(const std::filesystem::path& folder, const OfflineResult& offline,
-                               const CaseConfig& config) {
+                               const CaseConfig& config, const Provenance& provenance) {
     const auto start = std::chrono::steady_clock::now();
     ModesFiles files;
     files.json = folder / "modes.json";
     files.basis = folder / "modes.basis";
     files.vtu = folder / "modes.vtu";
+    write_case_toml(folder, config, provenance);
     write_basis_file(files.basis, offline.basis);
     write_vtu(files.vtu, offline.mesh, mode_shape_fields(offline));
     write_file_atomically(
-        files.json, modes_json(offline, config, files.basis.filename().string()).dump(2) + "\n");
+        files.json,
+        modes_json(offline, config, files.basis.filename().string(), provenance).dump(2) + "\n");
     files.write_s = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
     return files;
 }

@@ -4,6 +4,7 @@
 #include <mutex>
 #include <optional>
 
+#include "pdamp/core/staged_folder.hpp"
 #include "pdamp/dem/container.hpp"
 #include "pdamp/io/run_vtk.hpp"
 #include "pdamp/modal/offline_stage.hpp"
@@ -11,7 +12,11 @@
 namespace pdamp {
 
 CaseRun run_case(const CaseConfig& config, const std::filesystem::path& folder, RunOptions options,
-                 const std::function<void(const std::string&)>& note) {
+                 const std::function<void(const std::string&)>& note,
+                 const Provenance& provenance) {
+    // The outputs go to a staging folder that replaces `folder` at the end: the folder never
+    // mixes two runs, and an exception (a case refused after the basis) leaves it as it was.
+    StagedFolder staged(folder);
     // VTK frames need the modes on the plate's top face, which the cached basis does not keep:
     // the offline stage is run again for them, one case at a time, so that CHOLMOD and the
     // BLAS (which set their thread count process-wide) never run from two sweep workers.
@@ -27,7 +32,7 @@ CaseRun run_case(const CaseConfig& config, const std::filesystem::path& folder, 
         }
         {
             const std::lock_guard<std::mutex> lock(offline_stage);
-            vtk = std::make_unique<RunVtkWriter>(folder / "vtk",
+            vtk = std::make_unique<RunVtkWriter>(staged.path() / "vtk",
                                                  plate_surface(compute_modes(config)), container);
         }
         options.frame_interval_s = config.output.vtk_interval;
@@ -37,7 +42,13 @@ CaseRun run_case(const CaseConfig& config, const std::filesystem::path& folder, 
     }
     CaseRun run;
     run.result = run_impact(config, options);
-    run.files = write_run_outputs(folder, config, run.result);
+    run.files = write_run_outputs(staged.path(), config, run.result, provenance);
+    vtk.reset();
+    staged.commit();
+    run.files.summary = folder / run.files.summary.filename();
+    run.files.timeseries = folder / run.files.timeseries.filename();
+    run.files.damping_per_cycle = folder / run.files.damping_per_cycle.filename();
+    run.files.damping_vs_amplitude = folder / run.files.damping_vs_amplitude.filename();
     return run;
 }
 

@@ -1,7 +1,10 @@
 #pragma once
 // The results folder of `pdamp run` (docs/interface.md, "Outputs"):
 //
-//   summary.json            every key docs/interface.md lists, the fit window, the status
+//   case.toml               the resolved case, runnable as is (config/standalone_case.hpp)
+//   summary.json            every key docs/interface.md lists, the fit window, the status, and
+//                           how the run was made (pdamp_version, command_line, started_at,
+//                           config_hash)
 //   timeseries.csv          io/timeseries_csv.hpp
 //   damping_per_cycle.csv   time_s, amplitude_m, damping_ratio: one row a cycle of the
 //                           centre displacement (particle damping depends on the amplitude)
@@ -21,6 +24,7 @@
 
 #include "pdamp/analysis/response_metrics.hpp"
 #include "pdamp/config/case_config.hpp"
+#include "pdamp/core/version.hpp"
 #include "pdamp/sim/impact_run.hpp"
 
 namespace pdamp {
@@ -35,7 +39,8 @@ struct RunMetrics {
 [[nodiscard]] RunMetrics run_metrics(const RunResult& result);
 
 [[nodiscard]] nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& result,
-                                              const RunMetrics& metrics);
+                                              const RunMetrics& metrics,
+                                              const Provenance& provenance = {});
 
 struct RunFiles {
     std::filesystem::path summary, timeseries, damping_per_cycle, damping_vs_amplitude;
@@ -43,6 +48,6 @@ struct RunFiles {
 };
 
 RunFiles write_run_outputs(const std::filesystem::path& folder, const CaseConfig& config,
-                           const RunResult& result);
+                           const RunResult& result, const Provenance& provenance = {});
 
 }  // namespace pdamp

@@ -62,11 +62,17 @@ class MaterialTable {
     /// kinetic <= static; InputError at the value's location otherwise.
     void validate() const;
 
-  private:
+    /// What a pair has been given (each property may be unset) and where.
     struct PairEntry {
         std::optional<Real> restitution, friction_static, friction_kinetic;
         SourceLocation where;
     };
+    /// Every pair given a property, by pair_key.
+    [[nodiscard]] const std::map<std::string, PairEntry, std::less<>>& pair_entries() const {
+        return m_pairs;
+    }
+
+  private:
     std::map<std::string, Material, std::less<>> m_materials;
     std::map<std::string, PairEntry, std::less<>> m_pairs;
     std::map<std::string, SourceLocation, std::less<>> m_material_locations;

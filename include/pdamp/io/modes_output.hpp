@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pdamp/config/case_config.hpp"
+#include "pdamp/core/version.hpp"
 #include "pdamp/io/vtu_writer.hpp"
 #include "pdamp/modal/offline_stage.hpp"
 
@@ -26,11 +27,20 @@ namespace pdamp {
 /// basis {file, content_hash}, and eigensolver details (shift, requested, ncv, iterations,
 /// operator applications, orthogonality error, ordering, nnz_factor, blas).
 [[nodiscard]] nlohmann::json modes_json(const OfflineResult& offline, const CaseConfig& config,
-                                        const std::string& basis_file_name = "modes.basis");
+                                        const std::string& basis_file_name = "modes.basis",
+                                        const Provenance& provenance = {});
 
 /// The resolved config (CaseConfig::resolved_toml) as JSON: an object, or the TOML text as a
 /// string should it not parse.
 [[nodiscard]] nlohmann::json config_json(const CaseConfig& config);
+
+/// Adds how a result was made to its JSON: pdamp_version, command_line, started_at (each
+/// null when unknown) and config_hash.
+void add_provenance(nlohmann::json& j, const CaseConfig& config, const Provenance& provenance);
+
+/// Writes case.toml (config/standalone_case.hpp) into `folder`, atomically.
+void write_case_toml(const std::filesystem::path& folder, const CaseConfig& config,
+                     const Provenance& provenance);
 
 /// The mode shapes as point fields: mode i as "mode_<i>_<f>Hz", 3 x nodes (zero at clamped
 /// nodes), mass-normalised.
@@ -41,8 +51,8 @@ struct ModesFiles {
     Real write_s = 0.0;
 };
 
-/// Writes modes.json, modes.basis and modes.vtu in `folder`.
+/// Writes case.toml, modes.json, modes.basis and modes.vtu in `folder`.
 ModesFiles write_modes_outputs(const std::filesystem::path& folder, const OfflineResult& offline,
-                               const CaseConfig& config);
+                               const CaseConfig& config, const Provenance& provenance = {});
 
 }  // namespace pdamp

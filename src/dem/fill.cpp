@@ -16,27 +16,26 @@ struct Lattice {
     std::vector<std::size_t> layer_start;
 };
 
-Lattice lattice(const ContainerGeometry& g, Real radius, const FillOptions& options) {
-    if (!(radius > 0.0)) {
-        throw InputError("filling: the particle radius must be positive");
-    }
+/// Calls visit(site, layer) for every lattice site in the cavity, layer by layer from the floor.
+template <class Visit>
+void for_each_site(const ContainerGeometry& g, Real radius, const FillOptions& options,
+                   Visit&& visit) {
+    PDAMP_VERIFY(radius > 0.0, "filling: the particle radius must be positive");
     const Real a = 2.0 * radius * (1.0 + options.gap);
     // The jitter keeps each centre within (a - d)/2 of its site, so the centre must keep that
     // much plus a radius from every wall.
     const Real margin = radius + 0.5 * (a - 2.0 * radius);
     const Real row = a * std::sqrt(3.0) / 2.0;
     const Real layer = a * std::sqrt(2.0 / 3.0);
-    Lattice out;
     const Real z_lo = -0.5 * g.height + margin;
     const Real z_hi = 0.5 * g.height - margin;
     if (z_hi < z_lo) {
-        return out;
+        return;
     }
     const Real half_x = g.shape == ContainerShape::box ? 0.5 * g.length : 0.5 * g.diameter;
     const Real half_y = g.shape == ContainerShape::box ? 0.5 * g.width : 0.5 * g.diameter;
     const auto layers = static_cast<int>(std::floor((z_hi - z_lo) / layer)) + 1;
     for (int k = 0; k < layers; ++k) {
-        out.layer_start.push_back(out.sites.size());
         const Real z = z_lo + k * layer;
         // ABC stacking: each layer's triangular lattice shifted by a third of the cell diagonal.
         const Real shift_x = (k % 3) * 0.5 * a;
@@ -56,11 +55,21 @@ Lattice lattice(const ContainerGeometry& g, Real radius, const FillOptions& opti
                 }
                 const Vec3 site(x, y, z);
                 if (g.contains(site, radius, margin - radius)) {
-                    out.sites.push_back(site);
+                    visit(site, k);
                 }
             }
         }
     }
+}
+
+Lattice lattice(const ContainerGeometry& g, Real radius, const FillOptions& options) {
+    Lattice out;
+    for_each_site(g, radius, options, [&](const Vec3& site, int layer) {
+        while (out.layer_start.size() <= static_cast<std::size_t>(layer)) {
+            out.layer_start.push_back(out.sites.size());
+        }
+        out.sites.push_back(site);
+    });
     out.layer_start.push_back(out.sites.size());
     return out;
 }
@@ -68,22 +77,24 @@ Lattice lattice(const ContainerGeometry& g, Real radius, const FillOptions& opti
 }  // namespace
 
 Index fill_capacity(const ContainerGeometry& geometry, Real radius, const FillOptions& options) {
-    return static_cast<Index>(lattice(geometry, radius, options).sites.size());
+    // Counted, not stored: a case of tiny spheres asks this of tens of millions of sites.
+    Index count = 0;
+    for_each_site(geometry, radius, options, [&](const Vec3&, int) { ++count; });
+    return count;
 }
 
 std::vector<Vec3> fill_container(const ContainerGeometry& geometry, Index count, Real radius,
                                  std::uint64_t seed, const FillOptions& options) {
-    if (count < 0) {
-        throw InputError("filling: the particle count must not be negative");
-    }
+    PDAMP_VERIFY(count >= 0, "filling: the particle count must not be negative");
     const Lattice grid = lattice(geometry, radius, options);
     const auto capacity = static_cast<Index>(grid.sites.size());
-    if (count > capacity) {
-        throw InputError("filling: " + std::to_string(count) + " particles of diameter " +
-                         std::to_string(2e3 * radius) + " mm do not fit the container; at most " +
-                         std::to_string(capacity) + " fit (a close-packed lattice with gap " +
-                         std::to_string(options.gap) + " d)");
-    }
+    // A case's count is checked against fill_capacity before anything runs
+    // (sim/case_checks.hpp).
+    PDAMP_VERIFY(count <= capacity,
+                 "filling: " + std::to_string(count) + " particles of diameter " +
+                     std::to_string(2e3 * radius) + " mm do not fit the container; at most " +
+                     std::to_string(capacity) + " fit (a close-packed lattice with gap " +
+                     std::to_string(options.gap) + " d)");
     Random random(seed);
     std::vector<Vec3> centres;
     centres.reserve(static_cast<std::size_t>(count));

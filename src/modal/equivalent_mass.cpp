@@ -42,8 +42,10 @@ ParticleLoad particle_load(const ParticlesConfig& particles, const MaterialTable
     if (particles.count) {
         load.count = *particles.count;
     } else {
-        load.count =
-            static_cast<int>(std::lround(*particles.mass_ratio * m1_kg / load.particle_mass_kg));
+        // check_particle_fit (sim/case_checks.hpp) refuses a count beyond the container first.
+        const Real count = std::round(*particles.mass_ratio * m1_kg / load.particle_mass_kg);
+        PDAMP_VERIFY(count <= 1e9, "particle load: " + std::to_string(count) + " particles");
+        load.count = static_cast<int>(count);
     }
     load.total_mass_kg = load.count * load.particle_mass_kg;
     load.mass_ratio = m1_kg > 0.0 ? load.total_mass_kg / m1_kg : 0.0;

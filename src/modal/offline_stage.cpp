@@ -8,6 +8,8 @@
 #include <iterator>
 #include <optional>
 #include <sstream>
+#include <system_error>
+#include <unistd.h>
 
 #include "pdamp/core/constants.hpp"
 #include "pdamp/core/error.hpp"
@@ -137,6 +139,10 @@ void tie_container_rigidly(PlateSystem& system) {
 }
 
 }  // namespace
+
+Tet10Mesh case_mesh(const CaseConfig& config) {
+    return make_mesh(config);
+}
 
 std::string basis_hash_key(const CaseConfig& config, const OfflineOptions& options) {
     std::ostringstream key;
@@ -492,6 +498,32 @@ std::filesystem::path basis_cache_dir() {
         return dir;
     }
     return std::filesystem::path("results") / ".cache";
+}
+
+void check_cache_dir() {
+    const std::filesystem::path dir = basis_cache_dir();
+    const char* variable = std::getenv("PDAMP_CACHE_DIR");
+    const std::string named = variable != nullptr && *variable != '\0'
+                                  ? "PDAMP_CACHE_DIR=" + std::string(variable)
+                                  : "the cache folder " + dir.string();
+    std::error_code error;
+    std::filesystem::create_directories(dir, error);
+    const std::filesystem::path probe = dir / (".write-test-" + std::to_string(::getpid()));
+    if (!error) {
+        std::ofstream out(probe);
+        out << "pdamp\n";
+        out.close();
+        if (!out) {
+            error = std::make_error_code(std::errc::permission_denied);
+        }
+        std::error_code ignored;
+        std::filesystem::remove(probe, ignored);
+    }
+    if (error) {
+        throw InputError(named + ": cannot make or write the cache of bases and settled beds (" +
+                         error.message() +
+                         "); set PDAMP_CACHE_DIR to a folder this user may write");
+    }
 }
 
 std::filesystem::path basis_cache_path(std::uint64_t content_hash) {

@@ -19,18 +19,8 @@ int substeps_of(Real plate_dt, Real dt) {
 std::unique_ptr<ModalPlate> make_modal_plate(const CaseConfig& config, const ModalBasis& basis,
                                              const RayleighDamping& damping,
                                              const CouplingGeometry& geometry, Real dt) {
-    const int substeps = substeps_of(config.time.modal_dt, dt);
-    // The Hermite interpolant within a plate step follows a vector to (w H)^4 / 384 of its
-    // share; past w H = 1 (a sixth of its period) it no longer does.
-    const Real omega_max = std::sqrt(basis.eigenvalues.maxCoeff());
-    const Real plate_dt = substeps * dt;
-    if (substeps > 1 && omega_max * plate_dt > 1.0) {
-        throw InputError(config.location_of("time.modal_dt"), "time.modal_dt",
-                         "a plate step of " + std::to_string(plate_dt * 1e6) +
-                             " us is over a sixth of the basis's shortest period; "
-                             "expected at most " +
-                             std::to_string(1e6 / omega_max) + " us (or 0)");
-    }
+    const int substeps =
+        modal_plate_substeps(config, dt, std::sqrt(basis.eigenvalues.maxCoeff()), "basis's");
     // The DEM sees the container on one pose ramp per plate step, and on the interpolant every
     // DEM step while the ball is on the plate or about to strike it (modal_plate.hpp, "Pose
     // ramps").
@@ -39,6 +29,31 @@ std::unique_ptr<ModalPlate> make_modal_plate(const CaseConfig& config, const Mod
 
 std::unique_ptr<FullPlate> make_full_plate(const CaseConfig& config, const RayleighDamping& damping,
                                            const CouplingGeometry& geometry, Real dt) {
+    const auto [substeps, impact_substeps] = full_plate_substeps(config, dt);
+    return std::make_unique<FullPlate>(
+        assemble_plate_system(config), damping, geometry,
+        FullPlateOptions{.dt = dt, .substeps = substeps, .impact_substeps = impact_substeps});
+}
+
+}  // namespace
+
+int modal_plate_substeps(const CaseConfig& config, Real dt, Real omega_max_rad_s,
+                         std::string_view whose) {
+    const int substeps = substeps_of(config.time.modal_dt, dt);
+    // The Hermite interpolant within a plate step follows a vector to (w H)^4 / 384 of its
+    // share; past w H = 1 (a sixth of its period) it no longer does.
+    const Real plate_dt = substeps * dt;
+    if (substeps > 1 && omega_max_rad_s * plate_dt > 1.0) {
+        throw InputError(config.location_of("time.modal_dt"), "time.modal_dt",
+                         "a plate step of " + std::to_string(plate_dt * 1e6) + " us is over a " +
+                             "sixth of the " + std::string(whose) +
+                             " shortest period; expected at most " +
+                             std::to_string(1e6 / omega_max_rad_s) + " us (or 0)");
+    }
+    return substeps;
+}
+
+FullPlateSubsteps full_plate_substeps(const CaseConfig& config, Real dt) {
     // A FEM step of one DEM step holds the load of the step's start over it, with no in-step
     // response to the current load: an explicit coupling, which the stiff local response of
     // the impact patch under the ball makes unstable. From two on, each sub-step's predicted
@@ -57,18 +72,15 @@ std::unique_ptr<FullPlate> make_full_plate(const CaseConfig& config, const Rayle
         return n;
     };
     // With impact steps, the usual step is a whole number of them (full_plate.hpp).
-    int substeps = fem_substeps(config.time.full_dt, "full_dt");
-    int impact_substeps = 0;
+    FullPlateSubsteps steps;
+    steps.substeps = fem_substeps(config.time.full_dt, "full_dt");
     if (config.time.full_impact_dt > 0.0) {
-        impact_substeps = fem_substeps(config.time.full_impact_dt, "full_impact_dt");
-        substeps = substeps_of(static_cast<Real>(substeps), impact_substeps) * impact_substeps;
+        steps.impact_substeps = fem_substeps(config.time.full_impact_dt, "full_impact_dt");
+        steps.substeps = substeps_of(static_cast<Real>(steps.substeps), steps.impact_substeps) *
+                         steps.impact_substeps;
     }
-    return std::make_unique<FullPlate>(
-        assemble_plate_system(config), damping, geometry,
-        FullPlateOptions{.dt = dt, .substeps = substeps, .impact_substeps = impact_substeps});
+    return steps;
 }
-
-}  // namespace
 
 CouplingGeometry coupling_geometry(const CaseConfig& config, const ModalBasis& basis) {
     const Real half_thickness = config.plate.thickness / 2.0;

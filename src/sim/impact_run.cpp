@@ -19,6 +19,7 @@
 #include "pdamp/modal/offline_stage.hpp"
 #include "pdamp/plate/make_plate.hpp"
 #include "pdamp/sim/bed_phase.hpp"
+#include "pdamp/sim/case_checks.hpp"
 #include "pdamp/sim/case_estimates.hpp"
 #include "pdamp/sim/impact_tracker.hpp"
 #include "pdamp/sim/time_share.hpp"
@@ -243,6 +244,8 @@ void ImpactRun::set_up() {
     m_result.m1_kg = basis.m1_kg;
     m_result.f1_hz = basis.frequencies_hz(0);
     m_result.mode_count = static_cast<int>(basis.mode_count());
+    // The count the basis's m1 asks for, checked against the cavity again now that m1 is exact.
+    check_particle_fit(m_config, basis.m1_kg, true);
     m_load = particle_load(m_config.particles, m_config.materials, basis.m1_kg);
     m_result.particle_count = m_load.count;
     m_result.particle_mass_kg = m_load.particle_mass_kg;

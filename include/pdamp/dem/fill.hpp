@@ -28,8 +28,8 @@ struct FillOptions {
 [[nodiscard]] Index fill_capacity(const ContainerGeometry& geometry, Real radius,
                                   const FillOptions& options = {});
 
-/// N centres in the container frame. InputError when N exceeds fill_capacity (the message
-/// gives that maximum) or the radius is not positive.
+/// N centres in the container frame. InternalError when N exceeds fill_capacity (the message
+/// gives that maximum: a case's count is checked first) or the radius is not positive.
 [[nodiscard]] std::vector<Vec3> fill_container(const ContainerGeometry& geometry, Index count,
                                                Real radius, std::uint64_t seed,
                                                const FillOptions& options = {});

@@ -59,6 +59,10 @@ struct OfflineOptions {
     std::function<void(const std::string&)> progress;
 };
 
+/// The case's plate mesh: the structured one, or its Gmsh file read and checked (InputError
+/// naming mesh.file for a mesh that is not the configured plate where pdamp places it).
+[[nodiscard]] Tet10Mesh case_mesh(const CaseConfig& config);
+
 /// Wall-clock seconds of each step.
 struct OfflineTimings {
     Real mesh_s = 0.0;
@@ -128,6 +132,10 @@ struct PlateSystem {
 
 /// The cache folder (see above) and a basis's file in it.
 [[nodiscard]] std::filesystem::path basis_cache_dir();
+
+/// InputError naming PDAMP_CACHE_DIR (or the default folder) unless the cache folder exists or
+/// can be made, and takes a file: checked when a command starts, not after its first basis.
+void check_cache_dir();
 [[nodiscard]] std::filesystem::path basis_cache_path(std::uint64_t content_hash);
 
 struct CachedBasis {

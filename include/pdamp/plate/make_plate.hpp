@@ -8,6 +8,7 @@
 //         make_plate(PlateModelKind::modal, config, basis, damping, geometry, dt, preload);
 
 #include <memory>
+#include <string_view>
 
 #include "pdamp/config/case_config.hpp"
 #include "pdamp/modal/modal_basis.hpp"
@@ -21,6 +22,22 @@ namespace pdamp {
 /// cavity below the face's centre. The basis gives the container patch's motion at the
 /// patch's weighted centroid (the face centre on a symmetric mesh).
 [[nodiscard]] CouplingGeometry coupling_geometry(const CaseConfig& config, const ModalBasis& basis);
+
+/// DEM steps per modal plate step: time.modal_dt rounded to whole DEM steps of `dt`.
+/// InputError naming time.modal_dt when the plate step is over a sixth of the period at
+/// `omega_max_rad_s`, the fastest vector of the basis (`whose`: "basis's"), or a frequency no
+/// basis of the case lies below (sim/case_checks.hpp, before there is a basis).
+[[nodiscard]] int modal_plate_substeps(const CaseConfig& config, Real dt, Real omega_max_rad_s,
+                                       std::string_view whose);
+
+/// DEM steps per FEM step of the full model, usual and during impacts (0: none).
+struct FullPlateSubsteps {
+    int substeps = 1;
+    int impact_substeps = 0;
+};
+/// time.full_dt and time.full_impact_dt rounded to whole DEM steps of `dt`, the usual step a
+/// whole number of impact steps; InputError naming the key of a step under two DEM steps.
+[[nodiscard]] FullPlateSubsteps full_plate_substeps(const CaseConfig& config, Real dt);
 
 /// The `kind` of plate for the case, stepping every `substeps()` DEM steps of `dt` (the case's
 /// time.modal_dt or time.full_dt, rounded to whole DEM steps), in static equilibrium under

@@ -131,14 +131,16 @@ TEST(Fill, NoOverlapInBoxAndCylinderAndReproducible) {
     EXPECT_LT(static_cast<Real>(cyl_max), 2 * per_layer);
 }
 
-TEST(Fill, RefusesACountThatCannotFitAndSaysTheMaximum) {
+// A case's count is refused before the fill (sim/case_checks.hpp): one beyond the capacity
+// here is a bug, and says the maximum.
+TEST(Fill, CountBeyondTheCapacityIsAnInternalErrorSayingTheMaximum) {
     const ContainerGeometry box = ContainerGeometry::box(0.02, 0.02, 0.02);
     const Index max = fill_capacity(box, 0.002);
     EXPECT_NO_THROW((void)fill_container(box, max, 0.002, 1));
     try {
         (void)fill_container(box, max + 1, 0.002, 1);
         FAIL() << "no error for too many particles";
-    } catch (const InputError& error) {
+    } catch (const InternalError& error) {
         const std::string message = error.what();
         EXPECT_NE(message.find("at most " + std::to_string(max)), std::string::npos) << message;
     }

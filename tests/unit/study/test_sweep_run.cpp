@@ -213,15 +213,15 @@ TEST_F(SweepRun, APrecisionDrivenSweepStoppedAndResumedRunsTheSameSeeds) {
 }
 
 TEST_F(SweepRun, AFailingCaseIsARowAndTheOthersRunOn) {
-    // 90 % of m1 in 4 mm spheres is more than the box holds: the fill refuses it at run time,
-    // once m1 is known.
+    // 90 % of m1 in 4 mm spheres is more than the box holds: the run refuses it once m1 is known
+    // (pdamp sweep refuses it before any case starts; the runner alone goes on).
     make("[vary]\n\"particles.mass_ratio\" = [0.9, 0.05]\n");
     const SweepOutcome outcome = run("out", 2);
     EXPECT_EQ(outcome.completed, 1);
     EXPECT_EQ(outcome.failed, 1);
     const std::string csv = read_text(m_folder / "out" / "sweep.csv");
     EXPECT_NE(csv.find("\n0.9,,,,,,,,failed,0,"), std::string::npos) << csv;
-    EXPECT_NE(csv.find("do not fit"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("fit the container's cavity"), std::string::npos) << csv;
     EXPECT_NE(csv.find(",completed,1,\n"), std::string::npos) << csv;
     EXPECT_TRUE(fs::exists(case_folder(m_folder / "out", 0) / "failure.json"));
 }

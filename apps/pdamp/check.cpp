@@ -11,6 +11,7 @@
 #include "pdamp/config/load.hpp"
 #include "pdamp/modal/equivalent_mass.hpp"
 #include "pdamp/modal/offline_stage.hpp"
+#include "pdamp/sim/case_checks.hpp"
 #include "pdamp/sim/case_estimates.hpp"
 #include "pdamp/sim/time_step_choice.hpp"
 
@@ -119,6 +120,22 @@ void print_derived(const CaseConfig& config) {
                std::ceil(config.time.duration / step.dt_s), config.time.duration);
 }
 
+void print_estimate(const CaseEstimate& e, PlateModelKind model) {
+    fmt::print("\n# Estimates (pdamp run, {} plate)\n", model == PlateModelKind::modal  ? "modal"
+                                                        : model == PlateModelKind::full ? "full"
+                                                                                        : "rigid");
+    fmt::print("plate DOFs                 {}\n", e.dofs);
+    fmt::print("particles                  {} ({} m1 = {:.4f} kg), at most {} fit\n",
+               e.particle_count, e.m1_from_basis ? "basis" : "thin-plate estimate", e.m1_kg,
+               e.particle_capacity);
+    fmt::print(
+        "DEM steps                  {} settling (at most), {} impact, {:.3g} particle-steps\n",
+        e.settle_steps, e.impact_steps, e.particle_steps);
+    fmt::print("memory                     {} offline stage, {} run, {} on this machine\n",
+               memory_text(e.offline_memory_bytes), memory_text(e.run_memory_bytes),
+               memory_text(machine_memory_bytes()));
+}
+
 }  // namespace
 
 void add_check_command(CLI::App& app, int& exit_code) {
@@ -132,13 +149,21 @@ void add_check_command(CLI::App& app, int& exit_code) {
         "Validate a config and print the resolved values, derived quantities and the "
         "time step; runs nothing");
     command->add_option("CONFIG", options->config, "Case file (TOML)")->required();
-    add_common_options(*command, options->common);
+    add_common_options(*command, options->common, set_option | quiet_option | force_option);
     command->callback([options, &exit_code] {
         const CaseConfig config = load_case(options->config, options->common.overrides);
+        // What `pdamp run` checks before it starts (sim/case_checks.hpp), the budget too.
+        const CaseEstimate estimate = estimate_case(config, config.plate.model);
+        if (!options->common.force) {
+            check_budget(estimate, WorkBudget{}, "pdamp run");
+        }
         fmt::print("# {}: valid{}\n", options->config,
                    config.description.empty() ? "" : " - " + config.description);
-        fmt::print("# Resolved config (SI units)\n{}", config.resolved_toml);
-        print_derived(config);
+        if (!options->common.quiet) {
+            fmt::print("# Resolved config (SI units)\n{}", config.resolved_toml);
+            print_derived(config);
+            print_estimate(estimate, config.plate.model);
+        }
         exit_code = 0;
     });
 }

@@ -5,23 +5,31 @@
 #include <atomic>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "pdamp/core/version.hpp"
+
 namespace pdamp::app {
 
-/// Options every subcommand takes (docs/interface.md, "Commands").
+/// Options most subcommands take (docs/interface.md, "Commands"), each where it means something.
 struct CommonOptions {
     std::vector<std::string> overrides;  ///< --set KEY=VALUE, in order
     std::string out_dir;                 ///< --out DIR; empty: results/<config stem>
     bool quiet = false;                  ///< --quiet: no progress output
+    bool force = false;                  ///< --force: run beyond the work or memory budget
 
-    /// The results folder for a config file: --out, or results/<config stem>.
-    [[nodiscard]] std::filesystem::path results_dir(const std::filesystem::path& config) const;
+    /// The results folder for a config file: --out, or results/<config stem><suffix>.
+    [[nodiscard]] std::filesystem::path results_dir(const std::filesystem::path& config,
+                                                    std::string_view suffix = "") const;
 };
 
-void add_common_options(CLI::App& command, CommonOptions& options);
+/// Which of the common options a subcommand takes.
+enum CommonOption : unsigned { set_option = 1, out_option = 2, quiet_option = 4, force_option = 8 };
+
+void add_common_options(CLI::App& command, CommonOptions& options, unsigned which);
 
 /// Each adds its subcommand to `app`; when the subcommand runs, it stores its exit code in
 /// `exit_code` (0 success, 1 failure while running). Bad input throws pdamp::InputError.
@@ -31,6 +39,10 @@ void add_run_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);
 void add_contact_command(CLI::App& app, int& exit_code);
+
+/// This command's version, command line and start (set by main before the subcommand runs).
+[[nodiscard]] const Provenance& invocation();
+void record_invocation(int argc, char** argv);
 
 /// A flag that SIGINT and SIGTERM set from now on, so a run stops after its current step and
 /// keeps what it has.

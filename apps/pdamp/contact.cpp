@@ -24,6 +24,7 @@
 #include "pdamp/core/units.hpp"
 #include "pdamp/dem/binary_collision.hpp"
 #include "pdamp/dem/hertz.hpp"
+#include "pdamp/sim/case_checks.hpp"
 
 namespace pdamp::app {
 namespace {
@@ -137,6 +138,9 @@ int run_contact(const ContactOptions& options) {
     }
     const Material& material = table.material(options.material);
     const Real radius = 0.5 * quantity("--diameter", options.diameter, Dimension::length);
+    if (!(radius > 0.0)) {
+        throw InputError("--diameter " + options.diameter + ": expected a diameter > 0");
+    }
 
     BinaryCollision collision;
     collision.body = sphere_body(material, radius);
@@ -154,25 +158,39 @@ int run_contact(const ContactOptions& options) {
             options.other_diameter.empty()
                 ? radius
                 : 0.5 * quantity("--other-diameter", options.other_diameter, Dimension::length);
+        if (!(other_radius > 0.0)) {
+            throw InputError("--other-diameter " + options.other_diameter +
+                             ": expected a diameter > 0");
+        }
         collision.other = sphere_body(other_material, other_radius);
     }
     // The pair's table values; a rigid wall takes those of the sphere's material with itself.
     collision.pair = table.pair(options.material, rigid ? options.material : other_name);
     if (options.restitution) {
+        if (!(*options.restitution > 0.0 && *options.restitution <= 1.0)) {
+            throw InputError(fmt::format("--restitution {}: expected a value > 0 and <= 1",
+                                         *options.restitution));
+        }
         collision.pair.restitution = *options.restitution;
     }
     if (options.friction) {
+        if (!(*options.friction >= 0.0)) {
+            throw InputError(
+                fmt::format("--friction {}: expected a value >= 0", *options.friction));
+        }
         collision.pair.friction_static = *options.friction;
         collision.pair.friction_kinetic = *options.friction;
     }
     collision.speed = quantity("--speed", options.speed, Dimension::velocity);
-    collision.angle = angle_radians(options.angle);
-    collision.spin = quantity("--omega", options.omega, Dimension::angular_velocity);
-    if (!options.dt.empty()) {
-        collision.dt = quantity("--dt", options.dt, Dimension::time);
+    if (!(collision.speed > 0.0)) {
+        throw InputError("--speed " + options.speed + ": expected a speed of approach > 0");
     }
-
-    const BinaryCollisionResult r = simulate_binary_collision(collision);
+    collision.angle = angle_radians(options.angle);
+    if (!(collision.angle >= 0.0 && collision.angle < 0.5 * pi)) {
+        throw InputError("--angle " + options.angle +
+                         ": expected an angle from the normal of at least 0 and under 90 degrees");
+    }
+    collision.spin = quantity("--omega", options.omega, Dimension::angular_velocity);
 
     const ContactBody& a = collision.body;
     const ContactBody& b = collision.other;
@@ -180,6 +198,22 @@ int run_contact(const ContactOptions& options) {
         effective_modulus(a.youngs_modulus, a.poisson_ratio, b.youngs_modulus, b.poisson_ratio);
     const Real r_star = effective_radius(a.radius, b.radius);
     const Real m_star = effective_mass(a.mass, b.mass);
+    if (!options.dt.empty()) {
+        collision.dt = quantity("--dt", options.dt, Dimension::time);
+        // The collision lasts about a Hertz contact time: refuse a step that would take
+        // beyond the budget to cross it (sim/case_checks.hpp's WorkBudget).
+        const Real contact_s = hertz_contact_time(m_star, r_star, e_star, collision.speed);
+        const Real steps = contact_s / collision.dt;
+        const Index budget = WorkBudget{}.dem_steps;
+        if (collision.dt > 0.0 && steps > static_cast<Real>(budget) && !options.common.force) {
+            throw InputError(fmt::format(
+                "--dt {}: the contact lasts about {:.3g} s, some {:.3g} steps of {:.3g} s, "
+                "beyond the budget of {} steps; --force runs it anyway",
+                options.dt, contact_s, steps, collision.dt, budget));
+        }
+    }
+
+    const BinaryCollisionResult r = simulate_binary_collision(collision);
     nlohmann::json out;
     out["contact_time_s"] = r.contact_time;
     out["max_overlap_m"] = r.max_overlap;
@@ -252,7 +286,8 @@ void add_contact_command(CLI::App& app, int& exit_code) {
     auto options = std::make_shared<ContactOptions>();
     CLI::App* command = app.add_subcommand(
         "contact", "A binary collision (sphere-sphere or sphere-wall) with the contact law");
-    add_common_options(*command, options->common);
+    add_common_options(*command, options->common,
+                       set_option | out_option | quiet_option | force_option);
     command->add_option("--materials", options->materials_file, "Material library (TOML)")
         ->capture_default_str();
     command->add_option("--material", options->material, "The sphere's material")->required();

@@ -1,6 +1,7 @@
 // pdamp: particle-damper plate impact simulations (see README.md).
 //
-// Exit codes: 0 success, 1 failure while running, 2 bad command line or bad config.
+// Exit codes: 0 success, 1 failure while running, 2 bad command line or bad config, 3 an
+// internal error (a bug: core/error.hpp's PDAMP_VERIFY).
 
 #include <csignal>
 #include <exception>
@@ -13,25 +14,38 @@
 
 namespace pdamp::app {
 
-std::filesystem::path CommonOptions::results_dir(const std::filesystem::path& config) const {
+std::filesystem::path CommonOptions::results_dir(const std::filesystem::path& config,
+                                                 std::string_view suffix) const {
     if (!out_dir.empty()) {
         return out_dir;
     }
-    return std::filesystem::path("results") / config.stem();
+    return std::filesystem::path("results") / (config.stem().string() + std::string(suffix));
 }
 
-void add_common_options(CLI::App& command, CommonOptions& options) {
-    command
-        .add_option("--set", options.overrides,
-                    "Override a config value: KEY=VALUE with a dotted TOML key (repeatable)")
-        ->take_all()
-        ->allow_extra_args(false);
-    command.add_option("--out", options.out_dir, "Results folder (default: results/<config stem>)");
-    command.add_flag("--quiet", options.quiet, "No progress output");
+void add_common_options(CLI::App& command, CommonOptions& options, unsigned which) {
+    if (which & set_option) {
+        command
+            .add_option("--set", options.overrides,
+                        "Override a config value: KEY=VALUE with a dotted TOML key (repeatable)")
+            ->take_all()
+            ->allow_extra_args(false);
+    }
+    if (which & out_option) {
+        command.add_option("--out", options.out_dir,
+                           "Results folder (default: results/<config stem>)");
+    }
+    if (which & quiet_option) {
+        command.add_flag("--quiet", options.quiet, "No progress output");
+    }
+    if (which & force_option) {
+        command.add_flag("--force", options.force,
+                         "Run even beyond the step budget or the machine's memory");
+    }
 }
 
 namespace {
 
+Provenance this_invocation;
 std::atomic<bool> stop_requested{false};
 
 extern "C" void request_stop(int) {
@@ -39,6 +53,14 @@ extern "C" void request_stop(int) {
 }
 
 }  // namespace
+
+const Provenance& invocation() {
+    return this_invocation;
+}
+
+void record_invocation(int argc, char** argv) {
+    this_invocation = command_provenance(argc, argv);
+}
 
 const std::atomic<bool>* stop_on_interrupt() {
     stop_requested.store(false);
@@ -57,7 +79,8 @@ int not_built_yet(const std::string& command, const std::string& what) {
 int main(int argc, char** argv) {
     CLI::App app{"pdamp: a clamped plate with a particle damper, struck by a falling ball"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", "pdamp 0.1.0");
+    app.set_version_flag("--version", "pdamp " + std::string(pdamp::pdamp_version()));
+    pdamp::app::record_invocation(argc, argv);
 
     int exit_code = 0;
     pdamp::app::add_check_command(app, exit_code);
@@ -75,6 +98,9 @@ int main(int argc, char** argv) {
     } catch (const pdamp::InputError& error) {
         fmt::print(stderr, "error: {}\n", error.what());
         return 2;
+    } catch (const pdamp::InternalError& error) {
+        fmt::print(stderr, "{}\n", error.what());
+        return 3;
     } catch (const std::exception& error) {
         fmt::print(stderr, "failed: {}\n", error.what());
         return 1;

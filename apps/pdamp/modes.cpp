@@ -10,8 +10,10 @@
 
 #include "commands.hpp"
 #include "pdamp/config/load.hpp"
+#include "pdamp/core/staged_folder.hpp"
 #include "pdamp/io/modes_output.hpp"
 #include "pdamp/modal/offline_stage.hpp"
+#include "pdamp/sim/case_checks.hpp"
 
 namespace pdamp::app {
 namespace {
@@ -76,9 +78,18 @@ void add_modes_command(CLI::App& app, int& exit_code) {
         "Offline stage: mesh, K, M, eigenmodes, k1, m1 and the particle count for lambda; "
         "writes modes.json, modes.basis and modes.vtu");
     command->add_option("CONFIG", options->config, "Case file (TOML)")->required();
-    add_common_options(*command, options->common);
+    add_common_options(*command, options->common,
+                       set_option | out_option | quiet_option | force_option);
     command->callback([options, &exit_code] {
         const CaseConfig config = load_case(options->config, options->common.overrides);
+        // Not the run's folder: a results folder holds one command's results.
+        const std::filesystem::path folder = options->common.results_dir(options->config, "-modes");
+        check_results_folder(folder, "--out");
+        check_cache_dir();
+        const CaseEstimate estimate = estimate_case(config, config.plate.model);
+        if (!options->common.force) {
+            check_budget(estimate, WorkBudget{}, "pdamp modes", true);
+        }
         OfflineOptions offline_options;
         if (!options->common.quiet) {
             offline_options.progress = [](const std::string& line) {
@@ -87,8 +98,12 @@ void add_modes_command(CLI::App& app, int& exit_code) {
             };
         }
         const OfflineResult offline = compute_modes(config, offline_options);
-        const ModesFiles files =
-            write_modes_outputs(options->common.results_dir(options->config), offline, config);
+        StagedFolder staged(folder);
+        ModesFiles files = write_modes_outputs(staged.path(), offline, config, invocation());
+        staged.commit();
+        for (std::filesystem::path* file : {&files.json, &files.basis, &files.vtu}) {
+            *file = folder / file->filename();
+        }
         write_basis_file(basis_cache_path(offline.basis.content_hash), offline.basis);
         if (!options->common.quiet) {
             print_summary(offline, config, files);

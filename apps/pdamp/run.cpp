@@ -12,6 +12,9 @@
 
 #include "commands.hpp"
 #include "pdamp/config/load.hpp"
+#include "pdamp/core/staged_folder.hpp"
+#include "pdamp/modal/offline_stage.hpp"
+#include "pdamp/sim/case_checks.hpp"
 #include "pdamp/study/case_run.hpp"
 
 namespace pdamp::app {
@@ -92,14 +95,24 @@ void add_run_command(CLI::App& app, int& exit_code) {
     command->add_option("CONFIG", options->config, "Case file (TOML)")->required();
     command->add_option("--model", options->model, "Plate model (default: plate.model)")
         ->check(CLI::IsMember({"modal", "full", "rigid"}));
-    add_common_options(*command, options->common);
+    add_common_options(*command, options->common,
+                       set_option | out_option | quiet_option | force_option);
     command->callback([options, &exit_code] {
         const CaseConfig config = load_case(options->config, options->common.overrides);
+        const std::filesystem::path folder = options->common.results_dir(options->config);
+        check_results_folder(folder, "--out");
+        check_cache_dir();
         RunOptions run_options;
         if (!options->model.empty()) {
             run_options.model = options->model == "modal"  ? PlateModelKind::modal
                                 : options->model == "full" ? PlateModelKind::full
                                                            : PlateModelKind::rigid;
+        }
+        // Everything that can be refused is refused now, before the basis (sim/case_checks.hpp).
+        const CaseEstimate estimate =
+            estimate_case(config, run_options.model.value_or(config.plate.model));
+        if (!options->common.force) {
+            check_budget(estimate, WorkBudget{}, "pdamp run");
         }
         std::function<void(const std::string&)> note;
         if (!options->common.quiet) {
@@ -108,8 +121,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
         }
         run_options.stop_requested = stop_on_interrupt();
 
-        const CaseRun run =
-            run_case(config, options->common.results_dir(options->config), run_options, note);
+        const CaseRun run = run_case(config, folder, run_options, note, invocation());
         const RunResult& result = run.result;
         const RunFiles& files = run.files;
         if (!options->common.quiet) {

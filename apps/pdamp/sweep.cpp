@@ -11,10 +11,13 @@
 #include <unistd.h>
 
 #include <fmt/core.h>
+#include <fmt/format.h>
 
 #include "commands.hpp"
 #include "option_checks.hpp"
 #include "pdamp/core/atomic_file.hpp"
+#include "pdamp/modal/offline_stage.hpp"
+#include "pdamp/sim/case_checks.hpp"
 #include "pdamp/study/point_comparison.hpp"
 #include "pdamp/study/sweep_config.hpp"
 #include "pdamp/study/sweep_results.hpp"
@@ -172,7 +175,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
         ->excludes(only)
         ->excludes(list)
         ->excludes(collect);
-    add_common_options(*command, options->common);
+    add_common_options(*command, options->common,
+                       set_option | out_option | quiet_option | force_option);
     command->callback([options, only, &exit_code] {
         const SweepConfig sweep = load_sweep(options->config);
         const std::vector<SweepCase> cases = expand_sweep(sweep, options->common.overrides);
@@ -212,6 +216,20 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
                        collected.tables.csv.string(), collected.tables.summary.string());
             print_points(sweep, collected.plan);
             return;
+        }
+
+        // Every case is checked as `pdamp run` checks one, before any of them starts.
+        check_cache_dir();
+        for (const SweepCase& c : cases) {
+            try {
+                const CaseEstimate estimate = estimate_case(c.config, c.config.plate.model);
+                if (!options->common.force) {
+                    check_budget(estimate, WorkBudget{}, "the case");
+                }
+            } catch (const InputError& error) {
+                throw InputError(fmt::format("case {} ({}): {}", c.index,
+                                             fmt::join(c.overrides, " "), error.what()));
+            }
         }
 
         SweepRunOptions run;

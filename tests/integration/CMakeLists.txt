@@ -5,6 +5,10 @@ foreach(config IN LISTS example_configs)
     get_filename_component(stem ${config} NAME_WE)
     add_test(NAME check_${stem} COMMAND pdamp check ${config})
     set_tests_properties(check_${stem} PROPERTIES LABELS fast)
+    # ... and must run, coarse (a short impact phase on a coarse mesh).
+    add_test(NAME run_coarse_${stem}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_coarse.sh $<TARGET_FILE:pdamp> ${config})
+    set_tests_properties(run_coarse_${stem} PROPERTIES LABELS configs)
 endforeach()
 
 # So are the sweeps in configs/sweeps/: each must expand to its cases, every one of them checked.
@@ -44,3 +48,16 @@ if(CLANG_FORMAT)
     add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run -Werror ${formatted_sources})
     set_tests_properties(clang_format PROPERTIES LABELS fast)
 endif()
+
+# Bad input of every kind: exit code 2 before any expensive work, naming what is wrong.
+add_test(NAME bad_input
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:pdamp>
+                 ${PROJECT_SOURCE_DIR}/configs)
+set_tests_properties(bad_input PROPERTIES LABELS fast)
+
+# Provenance: case.toml reruns the run bit for bit; summary.json and modes.json say how they
+# were made; a results folder never mixes two runs.
+add_test(NAME provenance
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/provenance.sh $<TARGET_FILE:pdamp>
+                 ${PROJECT_SOURCE_DIR}/configs)
+set_tests_properties(provenance PROPERTIES LABELS fast)

@@ -3,8 +3,8 @@
 # sweep.csv does not depend on --jobs (but for wall_time_s), nor does a precision-driven
 # sweep's choice of seeds, --resume runs only the unfinished cases and those whose config
 # changed, --collect refuses these, --case and --collect rebuild the same sweep.csv and
-# sweep_summary.csv, a failing case is a row and exit 1, and a bad sweep file is exit 2 naming
-# its line and key.
+# sweep_summary.csv, a case that cannot run is refused before any runs, and a bad sweep file is
+# exit 2 naming its line and key.
 # Usage: sweep_cli.sh PDAMP CONFIG_DIR
 set -u
 pdamp=$1
@@ -115,10 +115,13 @@ base = "$configs/default.toml"
 [vary]
 "particles.mass_ratio" = [0.9, 0.05]
 TOML
-"$pdamp" sweep "$work/failing.toml" "${coarse[@]}" --out "$work/failing"
-[ $? -eq 1 ] || fail "a sweep with a failing case should exit 1"
-grep -q '^0.9,,,,,,,,failed,0,.*do not fit' "$work/failing/sweep.csv" || fail "no row for the failed case"
-grep -q ',completed,1,$' "$work/failing/sweep.csv" || fail "the case after the failed one did not run"
+# A case that cannot run is refused before any case starts, naming the case and its key (the
+# runner's own handling of a case failing midway: tests/unit/study, SweepRun).
+out=$("$pdamp" sweep "$work/failing.toml" "${coarse[@]}" --out "$work/failing" 2>&1)
+[ $? -eq 2 ] || fail "a sweep with a case that cannot run should exit 2"
+grep -q "case 0 (.*particles.mass_ratio=0.9): .*key 'particles.mass_ratio'" <<<"$out" ||
+    fail "the refusal does not name the case and its key: $out"
+[ -e "$work/failing/sweep.csv" ] && fail "a refused sweep ran cases"
 
 cat > "$work/bad.toml" <<TOML
 base = "$configs/default.toml"

@@ -14,6 +14,17 @@ option(PDAMP_WERROR "Treat compiler warnings as errors" OFF)
 option(PDAMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PDAMP_BUILD_TESTS "Build the unit and integration tests" ON)
 option(PDAMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PDAMP_FUZZ "Build the readers' fuzz targets with libFuzzer (clang; tests/fuzz)" OFF)
+set(PDAMP_FUZZ_SECONDS 30 CACHE STRING "How long each fuzz target's test fuzzes, s")
+if(PDAMP_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "PDAMP_FUZZ needs clang's libFuzzer: configure with the fuzz preset")
+    endif()
+    # Coverage feedback and the sanitizers in every library the targets call.
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
 
 # A compiler cache where the machine has one (developers' worktrees share it); never required.
 find_program(PDAMP_CCACHE ccache)

@@ -172,6 +172,7 @@ struct SparseCholesky::Impl {
         const auto start = Clock::now();
         cholmod_sparse s = view(a);
         numeric = false;
+        const BlasThreadLimit one_thread(1);  // the same bits whatever the core count
         const int ok = cholmod_factorize(&s, factor, &common);
         if (common.status == CHOLMOD_NOT_POSDEF) {
             throw RunError(
@@ -207,6 +208,7 @@ struct SparseCholesky::Impl {
         rhs.z = nullptr;
         rhs.xtype = CHOLMOD_REAL;
         rhs.dtype = CHOLMOD_DOUBLE;
+        const BlasThreadLimit one_thread(1);  // the same bits whatever the core count
         if (cholmod_solve2(CHOLMOD_A, factor, &rhs, nullptr, &x, nullptr, &y, &e, &common) == 0) {
             throw RunError("sparse Cholesky: CHOLMOD's solve failed (status " +
                            std::to_string(common.status) + ")");
@@ -271,12 +273,17 @@ namespace {
 using GetThreads = int (*)();
 using SetThreads = void (*)(int);
 
+// Looked up once: every factorisation and solve takes a limit.
 GetThreads openblas_get_threads() {
-    return reinterpret_cast<GetThreads>(::dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+    static const auto get =
+        reinterpret_cast<GetThreads>(::dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+    return get;
 }
 
 SetThreads openblas_set_threads() {
-    return reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    static const auto set =
+        reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    return set;
 }
 
 }  // namespace

@@ -103,9 +103,6 @@ FullPlate::FullPlate(PlateSystem system, const RayleighDamping& damping,
         m_fine = std::make_unique<Stepper>();
         build_stepper(*m_fine, options.impact_substeps, options.ordering);
     }
-    // From here on the factors only do one-vector triangular solves, faster on one BLAS
-    // thread (sparse_cholesky.hpp, BlasThreadLimit): the limit holds while the plate lives.
-    m_one_blas_thread = std::make_unique<BlasThreadLimit>(1);
 
     m_u = VecX::Zero(n);
     m_v = VecX::Zero(n);

@@ -83,10 +83,12 @@ class SparseCholesky {
 [[nodiscard]] std::string loaded_blas();
 
 /// Limits the BLAS to `threads` threads while it lives, and restores the previous count after
-/// (OpenBLAS only, found at run time; a no-op for another BLAS). For phases of one-vector
-/// triangular solves: their BLAS-2 calls on small supernodes lose more to thread
-/// synchronisation than they gain (measured: 40 ms a solve on one thread, 70 ms on two, for a
-/// 67k-DOF plate), while the factorisation gains from the threads.
+/// (OpenBLAS only, found at run time; a no-op for another BLAS). SparseCholesky factorises and
+/// solves on one thread: OpenBLAS splits its blocked kernels by its thread count, so the
+/// factor's last bits, and with them a basis's, would depend on how many cores the process
+/// sees (mpirun binds each rank to its own), and a result must not. The one-vector solves of
+/// the full plate and of ARPACK's iteration are BLAS-2 calls on small supernodes, which lose
+/// to thread synchronisation anyway.
 class BlasThreadLimit {
   public:
     explicit BlasThreadLimit(int threads);

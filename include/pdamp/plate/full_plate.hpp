@@ -23,8 +23,7 @@
 // current one held for the rest of the step: velocity linear and displacement quadratic in
 // time within the step (the trapezoidal rule's own interpolant). At the last sub-step the mean
 // load is the true one and the state is the Newmark step's, exactly. energy() describes the
-// end of the last whole FEM step. While a FullPlate lives, OpenBLAS runs on one thread (its
-// one-vector solves are faster so: sparse_cholesky.hpp).
+// end of the last whole FEM step.
 //
 // The impact. A ball's Hertz contact lasts some 60 us, two or three FEM steps of 25 us: the
 // load the plate holds over a step then varies within it from nothing to its peak, and the work
@@ -166,7 +165,6 @@ class FullPlate final : public PlateModel {
     const Stepper* m_step = &m_coarse;  ///< the FEM step in progress (or the next)
     bool m_impact_imminent = false;
     Index m_dem_steps = 0;  ///< advance() calls, so that impact steps end on the usual grid
-    std::unique_ptr<BlasThreadLimit> m_one_blas_thread;
 
     VecX m_u, m_v, m_ku, m_mv;  ///< the state at the last whole FEM step, and K u, M v
     // The FEM step in progress.

@@ -1,5 +1,6 @@
 #include <dlfcn.h>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -132,6 +133,75 @@ TEST(BlasThreadLimit, LimitsAndRestoresOpenBlasThreads) {
         EXPECT_LT((a * chol.solve(b) - b).norm(), 1e-12);
     }
     EXPECT_EQ(get(), before);
+}
+
+}  // namespace
+}  // namespace pdamp
+
+namespace pdamp {
+namespace {
+
+/// A 7-point Laplacian on an n^3 grid: supernodes large enough for OpenBLAS to thread its
+/// BLAS-3 kernels.
+SpMat laplacian_3d(int n) {
+    std::vector<Triplet> entries;
+    const auto at = [n](int i, int j, int k) { return (i * n + j) * n + k; };
+    for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+            for (int k = 0; k < n; ++k) {
+                entries.emplace_back(at(i, j, k), at(i, j, k), 6.1);
+                if (i + 1 < n) {
+                    entries.emplace_back(at(i + 1, j, k), at(i, j, k), -1.0);
+                    entries.emplace_back(at(i, j, k), at(i + 1, j, k), -1.0);
+                }
+                if (j + 1 < n) {
+                    entries.emplace_back(at(i, j + 1, k), at(i, j, k), -1.0);
+                    entries.emplace_back(at(i, j, k), at(i, j + 1, k), -1.0);
+                }
+                if (k + 1 < n) {
+                    entries.emplace_back(at(i, j, k + 1), at(i, j, k), -1.0);
+                    entries.emplace_back(at(i, j, k), at(i, j, k + 1), -1.0);
+                }
+            }
+        }
+    }
+    SpMat a(n * n * n, n * n * n);
+    a.setFromTriplets(entries.begin(), entries.end());
+    return a;
+}
+
+// A basis must not depend on how many cores the process sees (mpirun binds each rank to its
+// cores, and OpenBLAS partitions its blocked kernels by its thread count): the factorisation
+// and the many-column solves give the same bits whatever OpenBLAS's thread count.
+TEST(SparseCholesky, SameBitsWhateverTheBlasThreadCount) {
+    using GetThreads = int (*)();
+    using SetThreads = void (*)(int);
+    const auto get =
+        reinterpret_cast<GetThreads>(::dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+    const auto set =
+        reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    if (get == nullptr || set == nullptr) {
+        GTEST_SKIP() << "the BLAS is not OpenBLAS";
+    }
+    const int before = get();
+    set(4);
+    if (get() < 2) {
+        set(before);
+        GTEST_SKIP() << "OpenBLAS runs one thread here";
+    }
+    const SpMat a = laplacian_3d(22);
+    const MatX b = MatX::Random(a.rows(), 24);
+    const auto solve_with = [&](int threads) {
+        set(threads);
+        SparseCholesky chol;
+        chol.compute(a);
+        return chol.solve_many(b);
+    };
+    const MatX threaded = solve_with(get());
+    const MatX single = solve_with(1);
+    set(before);
+    EXPECT_EQ((threaded - single).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_LT((a * single - b).norm() / b.norm(), 1e-12);
 }
 
 }  // namespace

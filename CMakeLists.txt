@@ -25,6 +25,7 @@ if(PDAMP_FUZZ)
                         -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
 endif()
+option(PDAMP_WITH_MPI "Run pdamp sweep on MPI ranks when an MPI is found" ON)
 
 # A compiler cache where the machine has one (developers' worktrees share it); never required.
 find_program(PDAMP_CCACHE ccache)
@@ -45,6 +46,10 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# Optional: without it pdamp sweep runs on one machine's threads and refuses mpirun's ranks.
+if(PDAMP_WITH_MPI)
+    find_package(MPI COMPONENTS CXX)
+endif()
 
 # Modules, bottom to top; each may depend only on those listed before it (docs/design.md, "Layout").
 # study, the top one, expands and runs sweeps of cases (pdamp sweep) and may use all the others.

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Installs what pdamp needs on a fresh Debian 12 machine: the toolchain, the libraries it links
 # (Eigen, arpack-ng, SuiteSparse/CHOLMOD on Debian's OpenBLAS, toml++, CLI11, nlohmann-json, fmt,
-# GoogleTest, Google Benchmark), clang with libFuzzer for the fuzz preset, Gmsh for the mesh
-# tests, matplotlib for the plots and SciPy for the statistics of the sensitivity analysis and
-# the findings.
+# GoogleTest, Google Benchmark), Open MPI for sweeps on MPI ranks, clang with libFuzzer for the
+# fuzz preset, Gmsh for the mesh tests, matplotlib for the plots and SciPy for the statistics of
+# the sensitivity analysis and the findings.
 # Works as root or through sudo; does nothing when everything is already installed.
 set -euo pipefail
 
@@ -12,6 +12,7 @@ packages=(
     libeigen3-dev libarpack2-dev libsuitesparse-dev libopenblas-dev
     libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev
     libgtest-dev libgmock-dev libbenchmark-dev
+    openmpi-bin libopenmpi-dev
     gmsh python3 python3-matplotlib python3-scipy
 )
 

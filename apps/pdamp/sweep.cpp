@@ -16,10 +16,13 @@
 #include "commands.hpp"
 #include "option_checks.hpp"
 #include "pdamp/core/atomic_file.hpp"
+#include "pdamp/core/error.hpp"
 #include "pdamp/modal/offline_stage.hpp"
 #include "pdamp/sim/case_checks.hpp"
+#include "pdamp/study/mpi_session.hpp"
 #include "pdamp/study/point_comparison.hpp"
 #include "pdamp/study/sweep_config.hpp"
+#include "pdamp/study/sweep_mpi.hpp"
 #include "pdamp/study/sweep_results.hpp"
 #include "pdamp/study/sweep_runner.hpp"
 #include "pdamp/study/sweep_table.hpp"
@@ -134,6 +137,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
         bool list = false;
         bool collect = false;
         std::vector<int> compare;
+        double rank_timeout_s = 60.0;
         CommonOptions common;
     };
     auto options = std::make_shared<Options>();
@@ -175,13 +179,31 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
         ->excludes(only)
         ->excludes(list)
         ->excludes(collect);
+    command
+        ->add_option("--rank-timeout", options->rank_timeout_s,
+                     "Under MPI: a rank silent this long, s, is taken for dead and its running "
+                     "cases are marked interrupted (default 60)")
+        ->check(positive_real("seconds"));
     add_common_options(*command, options->common,
                        set_option | out_option | quiet_option | force_option);
     command->callback([options, only, &exit_code] {
+        // Under mpirun or srun: one rank coordinates, every rank runs cases (study/sweep_mpi.hpp).
+        MpiSession mpi;
+        const bool distributed = mpi.ranks() > 1;
+        if (distributed && only->count() > 0) {
+            throw InputError(
+                "pdamp sweep --case runs one case in one process (a job array's "
+                "task); under mpirun every rank would run it: drop --case, or run "
+                "it without mpirun");
+        }
         const SweepConfig sweep = load_sweep(options->config);
         const std::vector<SweepCase> cases = expand_sweep(sweep, options->common.overrides);
         const std::filesystem::path out = options->common.results_dir(options->config);
         exit_code = 0;
+        if (distributed && mpi.rank() != 0 &&
+            (options->list || options->collect || !options->compare.empty())) {
+            return;  // rank 0 prints, collects or compares
+        }
         if (options->list) {
             print_cases(sweep, cases, out);
             return;
@@ -238,13 +260,21 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
         if (only->count() > 0) {
             run.only_case = options->only_case;
         }
-        if (!options->common.quiet) {
+        const bool speaks = !options->common.quiet && mpi.rank() == 0;
+        if (speaks) {
             run.progress = progress_printer();
             run.note = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
         }
         run.stop_requested = stop_on_interrupt();
-        const SweepOutcome outcome = run_sweep(sweep, cases, out, run);
-        if (!options->common.quiet) {
+        const SweepOutcome outcome =
+            distributed ? run_sweep_on_ranks(sweep, cases, out, run, mpi,
+                                             {.rank_timeout_s = options->rank_timeout_s})
+                        : run_sweep(sweep, cases, out, run);
+        if (distributed && mpi.rank() != 0) {
+            exit_code = outcome.failed > 0 ? 1 : 0;  // only rank 0 reports
+            return;
+        }
+        if (speaks) {
             fmt::print(
                 "{} cases: {} run ({} completed, {} failed{}), {} already completed{} in "
                 "{}\n",

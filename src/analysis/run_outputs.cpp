@@ -9,6 +9,7 @@
 #include "pdamp/core/atomic_file.hpp"
 #include "pdamp/core/error.hpp"
 #include "pdamp/core/hash.hpp"
+#include "pdamp/core/process.hpp"
 #include "pdamp/io/modes_output.hpp"
 #include "pdamp/io/timeseries_csv.hpp"
 #include "pdamp/sim/settled_bed.hpp"
@@ -143,6 +144,8 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
                    {"dissipated_friction_j", e.dissipated_friction_j},
                    {"dissipated_rayleigh_j", e.dissipated_rayleigh_j},
                    {"balance_relative_error", e.balance_relative_error}};
+    const ProcessRole& role = process_role();
+    j["run_by"] = {{"rank", role.rank}, {"ranks", role.ranks}, {"host", role.host}};
     j["wall_time_s"] = result.wall_time_s;
     j["phase_times_s"] = result.phase_times_s;
     j["plate_time_s"] = result.plate_time_s;

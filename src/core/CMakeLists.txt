@@ -1,6 +1,6 @@
 pdamp_add_module(core
-    SOURCES atomic_file.cpp error.cpp file_lock.cpp hash.cpp input_file.cpp staged_folder.cpp
-            units.cpp version.cpp ${CMAKE_CURRENT_BINARY_DIR}/version_string.cpp
+    SOURCES atomic_file.cpp error.cpp file_lock.cpp hash.cpp input_file.cpp process.cpp
+            staged_folder.cpp units.cpp version.cpp ${CMAKE_CURRENT_BINARY_DIR}/version_string.cpp
     PUBLIC_DEPS Eigen3::Eigen)
 
 # pdamp_version(): written at every build from `git describe` (cmake/WriteVersion.cmake).

@@ -1,12 +1,12 @@
 #include "pdamp/core/file_lock.hpp"
 
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <unistd.h>
 
 #include "pdamp/core/error.hpp"
+#include "pdamp/core/process.hpp"
 
 namespace pdamp {
 namespace {
@@ -37,22 +37,6 @@ std::string read_holder(int fd) {
 }
 
 }  // namespace
-
-std::string process_identity() {
-    char host[256] = {};
-    if (::gethostname(host, sizeof(host) - 1) != 0) {
-        std::strcpy(host, "unknown-host");
-    }
-    std::string identity = std::string(host) + ":" + std::to_string(::getpid());
-    // Open MPI, MPICH and SLURM's launchers each say which rank a process is.
-    for (const char* variable : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "SLURM_PROCID"}) {
-        if (const char* rank = std::getenv(variable)) {
-            identity += std::string(":rank ") + rank;
-            break;
-        }
-    }
-    return identity;
-}
 
 FileLock::FileLock(const std::filesystem::path& entry,
                    const std::function<void(const std::string&)>& on_wait) {

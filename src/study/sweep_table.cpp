@@ -7,7 +7,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "pdamp/config/case_hash.hpp"
 #include "pdamp/core/atomic_file.hpp"
+#include "pdamp/core/hash.hpp"
 
 namespace pdamp {
 namespace {
@@ -142,6 +144,18 @@ std::optional<SweepRow> read_sweep_row(const SweepCase& sweep_case, const fs::pa
 
 SweepRow failed_sweep_row(const SweepCase& sweep_case, const std::string& error) {
     return row_from_record(sweep_case, failure_record(error));
+}
+
+SweepRow interrupted_sweep_row(const SweepCase& sweep_case, const fs::path& folder,
+                               const std::string& reason) {
+    nlohmann::json record = failure_record(reason, hash_hex(case_config_hash(sweep_case.config)));
+    record["status"] = "interrupted";
+    try {
+        write_file_atomically(folder / "failure.json", record.dump(2) + "\n");
+    } catch (const RunError&) {
+        // The row says it all the same.
+    }
+    return row_from_record(sweep_case, record);
 }
 
 std::vector<std::string> sweep_csv_header(const SweepConfig& sweep) {

@@ -23,10 +23,19 @@ using pdamp::golden::Comparison;
 
 /// summary.json's keys that two runs of one case need not share, and the resolved config (its
 /// outputs are what is compared; a key added with its default changes nothing).
-const std::set<std::string> run_specific_keys = {
-    "wall_time_s",   "phase_times_s",   "plate_time_s",  "plate_time_share", "particle_steps_per_s",
-    "started_at",    "command_line",    "pdamp_version", "config",           "config_hash",
-    "ensemble_hash", "settled_bed_hash"};
+const std::set<std::string> run_specific_keys = {"wall_time_s",
+                                                 "phase_times_s",
+                                                 "plate_time_s",
+                                                 "plate_time_share",
+                                                 "particle_steps_per_s",
+                                                 "started_at",
+                                                 "command_line",
+                                                 "pdamp_version",
+                                                 "config",
+                                                 "config_hash",
+                                                 "ensemble_hash",
+                                                 "settled_bed_hash",
+                                                 "run_by"};
 
 bool report(const std::string& file, const Comparison& comparison) {
     for (const std::string& difference : comparison.differences) {

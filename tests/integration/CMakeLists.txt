@@ -37,6 +37,15 @@ add_test(NAME cache_sharing
                  ${PROJECT_SOURCE_DIR}/configs)
 set_tests_properties(cache_sharing PROPERTIES LABELS fast)
 
+# pdamp sweep on MPI ranks: the files of --jobs 1, a killed rank, --resume (study/sweep_mpi.hpp).
+if(MPI_CXX_FOUND)
+    add_test(NAME mpi_sweep
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.sh $<TARGET_FILE:pdamp>
+                     ${PROJECT_SOURCE_DIR}/configs)
+    set_tests_properties(mpi_sweep PROPERTIES LABELS "slow;mpi" SKIP_RETURN_CODE 77
+                                              TIMEOUT 1500 RUN_SERIAL TRUE)
+endif()
+
 # The code is formatted with the root .clang-format (STYLE: warnings and format in CI).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

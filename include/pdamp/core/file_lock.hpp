@@ -38,8 +38,4 @@ class FileLock {
     int m_fd = -1;
 };
 
-/// "host:pid" and, under an MPI launcher, ":rank N": who this process is, for lock files and
-/// messages.
-[[nodiscard]] std::string process_identity();
-
 }  // namespace pdamp

@@ -58,6 +58,13 @@ struct SweepRow {
 /// The row of a case that failed with `error` and left nothing readable in its folder.
 [[nodiscard]] SweepRow failed_sweep_row(const SweepCase& sweep_case, const std::string& error);
 
+/// The row of a case that was running on an executor that died (an MPI rank that stopped
+/// answering): interrupted, with `reason`; --resume runs it again. Also written to the case's
+/// folder as failure.json (status interrupted), so that --collect sees the same.
+[[nodiscard]] SweepRow interrupted_sweep_row(const SweepCase& sweep_case,
+                                             const std::filesystem::path& folder,
+                                             const std::string& reason);
+
 /// The case's row from its folder; nullopt when the case has not run (no summary.json and no
 /// failure.json). An unreadable summary gives a row with status "failed" and the reason.
 [[nodiscard]] std::optional<SweepRow> read_sweep_row(const SweepCase& sweep_case,

@@ -46,6 +46,12 @@ if(MPI_CXX_FOUND)
                                               TIMEOUT 1500 RUN_SERIAL TRUE)
 endif()
 
+# The SLURM scripts of scripts/slurm/, checked and run without a scheduler.
+add_test(NAME slurm_scripts
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_scripts.sh $<TARGET_FILE:pdamp>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_scripts PROPERTIES LABELS fast)
+
 # The code is formatted with the root .clang-format (STYLE: warnings and format in CI).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

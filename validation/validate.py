@@ -40,6 +40,7 @@ import math
 import os
 import pathlib
 import resource
+import shlex
 import subprocess
 import sys
 import time
@@ -128,6 +129,11 @@ class Context:
         self.modal_runs = {}
         self.ensembles = []  # the ensemble comparisons of the cases with particles
         self.done = set()  # the runs made by this invocation
+        # The seed ensembles run as one `pdamp sweep` (under --launcher, e.g. mpirun or srun):
+        # (case, model, seed, fem_dt) -> its case folder, once run_ensembles has run.
+        self.launcher = shlex.split(args.launcher or "")
+        self.jobs = args.jobs
+        self.ensemble_folders = None
         (self.out / "figures").mkdir(parents=True, exist_ok=True)
         (self.out / "runs").mkdir(parents=True, exist_ok=True)
 
@@ -194,19 +200,71 @@ class Context:
         return list(range(first, first + count))
 
     def seed_run(self, case, model, seed, fem_dt=None):
-        """One realisation of CASE with particles.seed = SEED over the ensemble duration: the
-        case's own run (runs/CASE-MODEL) for its config's seed when that covers the same
-        duration, runs/CASE-MODEL-seedN otherwise; with FEM_DT (s), the full model at that FEM
-        step, runs/CASE-full-Nus-seedN."""
-        duration = self.mode["ensemble_duration"][case]
-        extra = ["particles.seed=%d" % seed]
-        name = "%s-%s-seed%d" % (case, model, seed)
-        if fem_dt is not None:
-            extra.append("time.full_dt=%.17g" % fem_dt)
-            name = "%s-%s-%gus-seed%d" % (case, model, 1e6 * fem_dt, seed)
-        elif seed == self.seeds(case, 1)[0] and duration == self.mode["duration"][case]:
-            return self.run(case, model, "%s-%s" % (case, model), duration)
-        return self.run(case, model, name, duration, extra=extra)
+        """One realisation of CASE with particles.seed = SEED over the ensemble duration, with
+        FEM_DT (s) the full model at that FEM step: the case's own run (runs/CASE-MODEL) for its
+        config's seed when that covers the same duration, a member of the ensembles' sweep
+        (run_ensembles) otherwise."""
+        if self.is_own_run(case, model, seed, fem_dt):
+            return self.run(case, model, "%s-%s" % (case, model), self.mode["duration"][case])
+        self.run_ensembles()
+        return self.ensemble_folders[(case, model, seed, fem_dt)]
+
+    def is_own_run(self, case, model, seed, fem_dt):
+        """Whether seed_run takes the case's own run (runs/CASE-MODEL) for this realisation."""
+        return (fem_dt is None and seed == self.seeds(case, 1)[0] and
+                self.mode["ensemble_duration"][case] == self.mode["duration"][case])
+
+    def ensemble_members(self):
+        """Every realisation the seed ensembles take, as (case, model, seed, fem_dt): the
+        reduced model's seeds, the full model's at the ensembles' FEM step and at its own."""
+        members = []
+        for case in self.mode["ensemble_duration"]:
+            members += [(case, "modal", s, None) for s in self.seeds(case, self.modal_seeds)]
+            for fem_dt in (self.mode["ensemble_fem_dt"], None):
+                members += [(case, "full", s, fem_dt) for s in self.seeds(case, self.full_seeds)]
+        return [m for m in members if not self.is_own_run(*m)]
+
+    def run_ensembles(self):
+        """Runs every ensemble member that is not a case's own run as one zipped sweep,
+        runs/ensembles.toml into runs/ensembles, so that a launcher can spread them over MPI
+        ranks (`--launcher "mpirun -n 4"`) with the results of one machine's. With --reuse the
+        sweep resumes: only members without a completed summary.json for their config run."""
+        if self.ensemble_folders is not None:
+            return
+        members = self.ensemble_members()
+        column = {"base": [], "particles.seed": [], "plate.model": [], "time.full_dt": [],
+                  "time.duration": []}
+        for case, model, seed, fem_dt in members:
+            with open(self.config(case), "rb") as handle:
+                own_dt = tomllib.load(handle)["time"]["full_dt"]
+            column["base"].append(str(self.config(case)))
+            column["particles.seed"].append(seed)
+            column["plate.model"].append(model)
+            column["time.full_dt"].append(own_dt if fem_dt is None else fem_dt)
+            column["time.duration"].append(self.mode["ensemble_duration"][case])
+        toml = ['description = "validate.py: the seed ensembles of the cases with particles"',
+                'combine = "zip"', "", "[vary]"]
+        toml += ['"%s" = [%s]' % (key, ", ".join(json.dumps(v) for v in values))
+                 for key, values in column.items()]
+        sweep = self.out / "runs" / "ensembles.toml"
+        sweep.write_text("\n".join(toml) + "\n")
+        folder = self.out / "runs" / "ensembles"
+        command = self.launcher + [str(self.pdamp), "sweep", str(sweep), "--out", str(folder),
+                                   "--jobs", str(self.jobs), "--quiet"]
+        command += ["--resume"] if self.reuse else []
+        for override in self.mode["overrides"]:
+            command += ["--set", override]
+        started = time.time()
+        result = subprocess.run(command, env=self.env, capture_output=True, text=True)
+        if result.returncode != 0:
+            raise RuntimeError("%s failed (exit %d):\n%s" %
+                               (" ".join(command), result.returncode, result.stderr))
+        print("ran the %d ensemble members as a sweep %s %7.1f s wall" % (
+            len(members), " ".join(self.launcher), time.time() - started), flush=True)
+        with open(folder / "sweep.csv") as handle:
+            rows = list(csv.DictReader(handle))
+        self.ensemble_folders = {m: folder / pathlib.Path(r["case"]).name
+                                 for m, r in zip(members, rows)}
 
     def compare(self, judged, reference, window, more_judged=(), more_reference=(), out=None,
                 paired=False):
@@ -668,6 +726,11 @@ def main():
     parser.add_argument("--modal-seeds", type=int, default=None,
                         help="the same with the reduced model, at least --seeds (default: %d, "
                         "--short %d)" % (LONG["modal_seeds"], SHORT["modal_seeds"]))
+    parser.add_argument("--launcher", default="",
+                        help="runs the seed ensembles' sweep under this command, e.g. "
+                        "\"mpirun -n 4\" or \"srun\" (default: on this machine)")
+    parser.add_argument("--jobs", type=int, default=1,
+                        help="worker threads of the ensembles' sweep, per rank (default 1)")
     parser.add_argument("--reuse", action="store_true",
                         help="reuse the runs already in OUT/runs (to redraw the report)")
     args = parser.parse_args()

@@ -40,6 +40,15 @@ if(PDAMP_BUILD_BENCHMARKS)
         COMMENT "Speed figures: ${PROJECT_BINARY_DIR}/benchmarks/benchmarks.md")
 endif()
 
+# A 24-case sweep on 1, 2 and 3 MPI ranks and an estimate for 64 (validation/mpi_scaling.py):
+# mpi_scaling.md and its figure in the build tree (docs/cluster.md, "Speed").
+add_custom_target(mpi_scaling
+    COMMAND ${PDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_scaling.py --pdamp $<TARGET_FILE:pdamp>
+            --configs ${PROJECT_SOURCE_DIR}/configs --out ${CMAKE_CURRENT_BINARY_DIR}/mpi_scaling
+    DEPENDS pdamp
+    USES_TERMINAL
+    COMMENT "Sweep on MPI ranks: ${CMAKE_CURRENT_BINARY_DIR}/mpi_scaling/mpi_scaling.md")
+
 # Its short version in the test suite: coarse mesh, 20 ms, looser thresholds of its own.
 if(PDAMP_BUILD_TESTS)
     add_test(NAME validation_short

@@ -103,6 +103,9 @@ EigenResult solve_lowest_modes(const ShiftInvertOperator& op, const SpMat& k, co
     result.cholesky = op.factor_stats();
     result.factorise_s = op.factor_stats().factorise_s + op.factor_stats().analyse_s;
 
+    // ARPACK's BLAS on one thread, dseupd's products included: the same bits whatever the
+    // core count (sparse_cholesky.hpp, BlasThreadLimit).
+    const BlasThreadLimit one_thread(1);
     auto start = Clock::now();
     const auto dofs = static_cast<a_int>(n);
     // A deterministic start vector, so that a basis is reproducible bit for bit.
@@ -124,7 +127,6 @@ EigenResult solve_lowest_modes(const ShiftInvertOperator& op, const SpMat& k, co
     const auto at = [&](a_int pointer) { return workd.data() + pointer - 1; };
     Clock::duration in_operator{};
     {
-        const BlasThreadLimit one_thread(1);  // one-vector solves: see BlasThreadLimit
         while (true) {
             arpack::saupd(ido, arpack::bmat::generalized, dofs, arpack::which::largest_magnitude,
                           nev, options.arpack_tolerance, resid.data(), ncv, v.data(), dofs, iparam,

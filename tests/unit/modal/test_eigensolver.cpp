@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "lattice.hpp"
+#include "openblas_threads.hpp"
 #include "pdamp/core/error.hpp"
 #include "pdamp/modal/eigensolver.hpp"
 
@@ -172,6 +173,29 @@ TEST(ShiftInvertOperator, StaticSolveFarBelowTheSpectrumIsRefused) {
     const SpMat k = bar.stiffness(), m = bar.mass();
     const ShiftInvertOperator op(k, m, -1e6 * bar.eigenvalue(1));
     EXPECT_THROW((void)op.solve_unshifted(VecX::Ones(100)), RunError);
+}
+
+// The modes are the same bits whatever OpenBLAS's thread count (dseupd's products included):
+// a basis must not depend on the cores a process sees (mpirun binds each rank to its own).
+TEST(Eigensolver, SameModesWhateverTheBlasThreadCount) {
+    const test::OpenBlasThreads blas;
+    if (!blas.available() || blas.most() < 2) {
+        GTEST_SKIP() << "the BLAS is not OpenBLAS, or runs one thread here";
+    }
+    const int before = blas.get();
+    const Membrane membrane{{60, 3.0, 2.0}};
+    const SpMat k = membrane.stiffness(), m = membrane.mass();
+    EigenOptions options;
+    options.count = 40;
+    const auto modes_with = [&](int threads) {
+        blas.set(threads);
+        return solve_lowest_modes(k, m, options);
+    };
+    const EigenResult threaded = modes_with(blas.most());
+    const EigenResult single = modes_with(1);
+    blas.set(before);
+    EXPECT_EQ((threaded.modes - single.modes).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ((threaded.eigenvalues - single.eigenvalues).cwiseAbs().maxCoeff(), 0.0);
 }
 
 }  // namespace

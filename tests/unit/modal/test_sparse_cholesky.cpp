@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "lattice.hpp"
+#include "openblas_threads.hpp"
 #include "pdamp/core/error.hpp"
 #include "pdamp/modal/sparse_cholesky.hpp"
 
@@ -174,32 +175,22 @@ SpMat laplacian_3d(int n) {
 // cores, and OpenBLAS partitions its blocked kernels by its thread count): the factorisation
 // and the many-column solves give the same bits whatever OpenBLAS's thread count.
 TEST(SparseCholesky, SameBitsWhateverTheBlasThreadCount) {
-    using GetThreads = int (*)();
-    using SetThreads = void (*)(int);
-    const auto get =
-        reinterpret_cast<GetThreads>(::dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
-    const auto set =
-        reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-    if (get == nullptr || set == nullptr) {
-        GTEST_SKIP() << "the BLAS is not OpenBLAS";
+    const test::OpenBlasThreads blas;
+    if (!blas.available() || blas.most() < 2) {
+        GTEST_SKIP() << "the BLAS is not OpenBLAS, or runs one thread here";
     }
-    const int before = get();
-    set(4);
-    if (get() < 2) {
-        set(before);
-        GTEST_SKIP() << "OpenBLAS runs one thread here";
-    }
+    const int before = blas.get();
     const SpMat a = laplacian_3d(22);
     const MatX b = MatX::Random(a.rows(), 24);
     const auto solve_with = [&](int threads) {
-        set(threads);
+        blas.set(threads);
         SparseCholesky chol;
         chol.compute(a);
         return chol.solve_many(b);
     };
-    const MatX threaded = solve_with(get());
+    const MatX threaded = solve_with(blas.most());
     const MatX single = solve_with(1);
-    set(before);
+    blas.set(before);
     EXPECT_EQ((threaded - single).cwiseAbs().maxCoeff(), 0.0);
     EXPECT_LT((a * single - b).norm() / b.norm(), 1e-12);
 }

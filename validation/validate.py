@@ -263,7 +263,7 @@ class Context:
             len(members), " ".join(self.launcher), time.time() - started), flush=True)
         with open(folder / "sweep.csv") as handle:
             rows = list(csv.DictReader(handle))
-        self.ensemble_folders = {m: folder / pathlib.Path(r["case"]).name
+        self.ensemble_folders = {m: folder / ("case-%04d" % int(r["case"]))
                                  for m, r in zip(members, rows)}
 
     def compare(self, judged, reference, window, more_judged=(), more_reference=(), out=None,

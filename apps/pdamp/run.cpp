@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 #include <fmt/core.h>
 
@@ -98,19 +99,19 @@ void add_run_command(CLI::App& app, int& exit_code) {
     add_common_options(*command, options->common,
                        set_option | out_option | quiet_option | force_option);
     command->callback([options, &exit_code] {
-        const CaseConfig config = load_case(options->config, options->common.overrides);
+        // --model is plate.model, so that the resolved config (summary.json, config_hash)
+        // says which model ran, as a sweep varying plate.model does.
+        std::vector<std::string> overrides = options->common.overrides;
+        if (!options->model.empty()) {
+            overrides.push_back("plate.model=" + options->model);
+        }
+        const CaseConfig config = load_case(options->config, overrides);
         const std::filesystem::path folder = options->common.results_dir(options->config);
         check_results_folder(folder, "--out");
         check_cache_dir();
         RunOptions run_options;
-        if (!options->model.empty()) {
-            run_options.model = options->model == "modal"  ? PlateModelKind::modal
-                                : options->model == "full" ? PlateModelKind::full
-                                                           : PlateModelKind::rigid;
-        }
         // Everything that can be refused is refused now, before the basis (sim/case_checks.hpp).
-        const CaseEstimate estimate =
-            estimate_case(config, run_options.model.value_or(config.plate.model));
+        const CaseEstimate estimate = estimate_case(config, config.plate.model);
         if (!options->common.force) {
             check_budget(estimate, WorkBudget{}, "pdamp run");
         }

@@ -24,6 +24,7 @@
 #include "pdamp/core/units.hpp"
 #include "pdamp/dem/binary_collision.hpp"
 #include "pdamp/dem/hertz.hpp"
+#include "pdamp/dem/rolling_stop.hpp"
 #include "pdamp/sim/case_checks.hpp"
 
 namespace pdamp::app {
@@ -42,6 +43,8 @@ struct ContactOptions {
     std::string omega = "0";
     std::optional<Real> restitution;
     std::optional<Real> friction;
+    std::optional<Real> rolling_friction;
+    std::string rolling_model;
     std::string dt;
 };
 
@@ -123,12 +126,94 @@ nlohmann::json number_or_null(Real x) {
     return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
 }
 
+RollingModel rolling_model_named(const std::string& name) {
+    if (name == "cdt") {
+        return RollingModel::cdt;
+    }
+    if (name == "epsd2") {
+        return RollingModel::epsd2;
+    }
+    return RollingModel::none;
+}
+
+std::string_view name_of(RollingModel model) {
+    return model == RollingModel::cdt ? "cdt" : model == RollingModel::epsd2 ? "epsd2" : "none";
+}
+
+/// --target floor: a sphere rolling to a stop on a horizontal wall of the other material
+/// (dem/rolling_stop.hpp). The rolling model is --rolling-model, else the table's, else CDT.
+int run_rolling_stop(const ContactOptions& options, const MaterialTable& table) {
+    const std::string other_name = options.other.empty() ? options.material : options.other;
+    RollingStop rolling;
+    rolling.sphere = table.material(options.material);
+    rolling.floor = table.material(other_name);
+    rolling.pair = table.pair(options.material, other_name);
+    rolling.radius = 0.5 * quantity("--diameter", options.diameter, Dimension::length);
+    rolling.speed = quantity("--speed", options.speed, Dimension::velocity);
+    if (options.rolling_friction) {
+        rolling.pair.rolling_friction = *options.rolling_friction;
+    }
+    if (options.friction) {
+        rolling.pair.friction_static = *options.friction;
+        rolling.pair.friction_kinetic = *options.friction;
+    }
+    if (!options.rolling_model.empty()) {
+        rolling.pair.rolling_model = rolling_model_named(options.rolling_model);
+    } else if (rolling.pair.rolling_model == RollingModel::none) {
+        rolling.pair.rolling_model = RollingModel::cdt;
+    }
+    if (!options.dt.empty()) {
+        rolling.dt = quantity("--dt", options.dt, Dimension::time);
+    }
+    const RollingStopResult r = simulate_rolling_stop(rolling);
+    nlohmann::json out;
+    out["stop_distance_m"] = r.stop_distance_m;
+    out["stop_time_s"] = r.stop_time_s;
+    out["cdt_stop_distance_m"] = r.cdt_stop_distance_m;
+    out["cdt_stop_time_s"] = r.cdt_stop_time_s;
+    out["dt_s"] = r.dt_s;
+    out["steps"] = r.steps;
+    out["energy"] = {{"kinetic_before_j", r.kinetic_energy_before_j},
+                     {"kinetic_after_j", r.kinetic_energy_after_j},
+                     {"rolling_j", r.rolling_loss_j},
+                     {"balance_residual_j", r.energy_residual_j}};
+    out["inputs"] = {{"target", "floor"},
+                     {"material", {options.material, other_name}},
+                     {"radius", rolling.radius},
+                     {"speed", rolling.speed},
+                     {"rolling_model", name_of(rolling.pair.rolling_model)},
+                     {"rolling_friction", rolling.pair.rolling_friction},
+                     {"friction", rolling.pair.friction_static},
+                     {"friction_kinetic", rolling.pair.friction_kinetic},
+                     {"restitution", rolling.pair.restitution},
+                     {"materials_file", options.materials_file}};
+    const std::filesystem::path dir = options.common.out_dir.empty()
+                                          ? std::filesystem::path("results/contact")
+                                          : std::filesystem::path(options.common.out_dir);
+    write_file_atomically(dir / "contact.json", out.dump(2) + "\n");
+    if (!options.common.quiet) {
+        fmt::print("{} sphere ({:.4g} mm) rolling on {} at {:.4g} m/s, {} mu_r = {:.4g}\n",
+                   options.material, 2e3 * rolling.radius, other_name, rolling.speed,
+                   name_of(rolling.pair.rolling_model), rolling.pair.rolling_friction);
+        fmt::print("  stops after         {:.5g} m in {:.5g} s (CDT theory {:.5g} m, {:.5g} s)\n",
+                   r.stop_distance_m, r.stop_time_s, r.cdt_stop_distance_m, r.cdt_stop_time_s);
+        fmt::print("wrote {}\n", (dir / "contact.json").string());
+    }
+    return 0;
+}
+
 int run_contact(const ContactOptions& options) {
     MaterialTable table = load_materials(options.materials_file);
     for (const std::string& assignment : options.common.overrides) {
         apply_override(table, assignment);
     }
     table.validate();
+    if (options.target == "floor") {
+        return run_rolling_stop(options, table);
+    }
+    if (options.rolling_friction || !options.rolling_model.empty()) {
+        throw InputError("--rolling-friction and --rolling-model are for --target floor");
+    }
 
     const bool wall = options.target == "wall";
     const std::string other_name = options.other.empty() ? options.material : options.other;
@@ -292,7 +377,7 @@ void add_contact_command(CLI::App& app, int& exit_code) {
         ->capture_default_str();
     command->add_option("--material", options->material, "The sphere's material")->required();
     command->add_option("--target", options->target, "What it strikes")
-        ->check(CLI::IsMember({"sphere", "wall"}))
+        ->check(CLI::IsMember({"sphere", "wall", "floor"}))
         ->capture_default_str();
     command->add_option("--other", options->other,
                         "The other body's material, or 'rigid' for an infinitely stiff wall "
@@ -316,6 +401,14 @@ void add_contact_command(CLI::App& app, int& exit_code) {
     command->add_option("--friction", options->friction,
                         "Friction coefficient, static and kinetic (default: the pair's)");
     command->add_option("--dt", options->dt, "Time step (default: automatic)");
+    command
+        ->add_option("--rolling-friction", options->rolling_friction,
+                     "--target floor: coefficient of rolling friction mu_r (default: the pair's)")
+        ->check(CLI::Range(0.0, 1.0));
+    command
+        ->add_option("--rolling-model", options->rolling_model,
+                     "--target floor: none, cdt or epsd2 (default: the table's, else cdt)")
+        ->check(CLI::IsMember({"cdt", "epsd2"}));
     command->callback([options, &exit_code] { exit_code = run_contact(*options); });
 }
 

@@ -29,7 +29,14 @@ std::string materials_text(const MaterialTable& table) {
                 const ContactPair pair = table.pair(a->first, b->first);
                 text += "pair." + MaterialTable::pair_key(a->first, b->first) + "=" +
                         exact(pair.restitution) + "," + exact(pair.friction_static) + "," +
-                        exact(pair.friction_kinetic) + "\n";
+                        exact(pair.friction_kinetic) +
+                        // Rolling friction only where a model uses it (the hash follows what
+                        // changes results).
+                        (pair.rolling_model == RollingModel::none
+                             ? std::string()
+                             : "," + std::to_string(static_cast<int>(pair.rolling_model)) + "," +
+                                   exact(pair.rolling_friction)) +
+                        "\n";
             } catch (const InputError&) {
                 // A pair never set: no case can use it.
             }

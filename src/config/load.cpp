@@ -165,7 +165,14 @@ void read_material_tables(TableReader& root, const std::string& file, MaterialTa
         {"restitution", &MaterialTable::set_restitution},
         {"friction_static", &MaterialTable::set_friction_static},
         {"friction_kinetic", &MaterialTable::set_friction_kinetic},
+        {"rolling_friction", &MaterialTable::set_rolling_friction},
     };
+    if (root.has("rolling_model")) {
+        table.set_rolling_model(
+            root.choice<RollingModel>("rolling_model", {{"none", RollingModel::none},
+                                                        {"cdt", RollingModel::cdt},
+                                                        {"epsd2", RollingModel::epsd2}}));
+    }
     for (const auto& [table_name, setter] : pair_tables) {
         const toml::table* pairs = root.table(table_name);
         if (!pairs) {
@@ -181,7 +188,10 @@ void read_material_tables(TableReader& root, const std::string& file, MaterialTa
                 reader.fail(name,
                             "expected a pair of material names joined by '-', e.g. steel-copper");
             }
-            const Real upper = table_name == "restitution" ? 1.0 : 10.0;
+            // mu_r is a lever over R*: beyond 1 the torque would exceed the contact's reach.
+            const Real upper = table_name == "restitution"        ? 1.0
+                               : table_name == "rolling_friction" ? 1.0
+                                                                  : 10.0;
             const Real value =
                 reader.quantity(name, Dimension::dimensionless,
                                 Bounds{0.0, table_name == "restitution", upper, false});

@@ -35,6 +35,13 @@ void MaterialTable::set_friction_kinetic(std::string_view a, std::string_view b,
     entry.where = std::move(where);
 }
 
+void MaterialTable::set_rolling_friction(std::string_view a, std::string_view b, Real value,
+                                         SourceLocation where) {
+    PairEntry& entry = m_pairs[pair_key(a, b)];
+    entry.rolling_friction = value;
+    entry.where = std::move(where);
+}
+
 bool MaterialTable::contains(std::string_view name) const {
     return m_materials.contains(name);
 }
@@ -69,7 +76,8 @@ ContactPair MaterialTable::pair(std::string_view a, std::string_view b) const {
         throw missing("friction_kinetic");
     }
     const PairEntry& entry = found->second;
-    return {*entry.restitution, *entry.friction_static, *entry.friction_kinetic};
+    return {*entry.restitution, *entry.friction_static, *entry.friction_kinetic,
+            entry.rolling_friction.value_or(0.0), m_rolling_model};
 }
 
 void MaterialTable::validate() const {

@@ -2,6 +2,7 @@ pdamp_add_module(dem
     SOURCES contact_law.cpp hertz.cpp time_step.cpp binary_collision.cpp
             particles.cpp neighbour_list.cpp pair_contacts.cpp wall_candidates.cpp container.cpp
             fill.cpp world.cpp detail/pair_pass.cpp detail/wall_pass.cpp settle.cpp
+            rolling_stop.cpp
     PUBLIC_DEPS pdamp::core pdamp::config
     PRIVATE_DEPS fmt::fmt)
 # The DEM contact passes and integrator: sqrt without errno lets the compiler share repeated

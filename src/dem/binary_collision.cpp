@@ -157,12 +157,17 @@ BinaryCollisionResult simulate_binary_collision(const BinaryCollision& collision
                                  a.spin + 0.5 * dt * a.inverse_inertia * torque_a,
                                  b.velocity - 0.5 * dt * b.inverse_mass * force,
                                  b.spin + 0.5 * dt * b.inverse_inertia * torque_b, normal);
+            const Vec3 spin =
+                (a.spin + 0.5 * dt * a.inverse_inertia * torque_a) -
+                (wall ? Vec3::Zero() : Vec3(b.spin + 0.5 * dt * b.inverse_inertia * torque_b));
             const ContactForce contact = contact_force(
-                parameters, {overlap, normal, relative, predicted - relative}, history, dt);
+                parameters, {overlap, normal, relative, predicted - relative, spin}, history, dt);
             history = contact.history;
             force = contact.force;
-            torque_a = (-a.radius * normal).cross(contact.tangential_force);
-            torque_b = (b.radius * normal).cross(-contact.tangential_force);
+            torque_a =
+                (-a.radius * normal).cross(contact.tangential_force) + contact.rolling_torque;
+            torque_b =
+                (b.radius * normal).cross(-contact.tangential_force) - contact.rolling_torque;
             result.energy += contact.energy;
             result.separation_loss = contact.elastic_energy;
             result.max_overlap = std::max(result.max_overlap, overlap);

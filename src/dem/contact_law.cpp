@@ -81,6 +81,20 @@ ContactParameters make_contact_parameters(const ContactBody& a, const ContactBod
     p.tangential_damping = alpha * std::sqrt(m_star * p.tangential_stiffness);
     p.friction_static = pair.friction_static;
     p.friction_kinetic = pair.friction_kinetic;
+    p.rolling_model = static_cast<int>(pair.rolling_model);
+    if (!(pair.rolling_friction >= 0.0)) {
+        throw InputError(fmt::format("rolling friction {} must be >= 0", pair.rolling_friction));
+    }
+    p.rolling_lever = pair.rolling_friction * r_star;
+    // EPSD2's k_r = k_t R*^2 with Mindlin's k_t = k_T d^{1/2} (LIGGGHTS' epsd2, after
+    // Iwashita & Oda 1998); Ai et al. 2011's EPSD takes 2.25 k_n mu_r^2 R*^2 instead.
+    p.rolling_stiffness = p.tangential_stiffness * r_star * r_star;
+    const auto inertia = [](const ContactBody& body) {
+        return 0.4 * body.mass * body.radius * body.radius;
+    };
+    p.rolling_inertia = std::isinf(b.mass)   ? inertia(a)
+                        : std::isinf(a.mass) ? inertia(b)
+                                             : 1.0 / (1.0 / inertia(a) + 1.0 / inertia(b));
     p.effective_radius = r_star;
     p.contact_time_at_unit_speed = hertz_contact_time(m_star, r_star, e_star, 1.0);
     return p;
@@ -104,25 +118,29 @@ Vec3 rotate_into_tangent_plane(const Vec3& spring, const Vec3& normal) {
 ContactForce contact_force(const ContactParameters& p, const ContactKinematics& contact,
                            const ContactHistory& history, Real dt) {
     PDAMP_ASSERT(contact.overlap > 0.0);
+    const kernel::ContactState<Real, bool> in{
+        .overlap = contact.overlap,
+        .normal = lanes(contact.normal),
+        .velocity = lanes(contact.relative_velocity),
+        .correction = lanes(contact.velocity_correction),
+        .spring = lanes(history.spring),
+        .last_overlap = history.overlap,
+        .was_sliding = history.sliding,
+        .spin = lanes(contact.relative_spin),
+        .rolling_spring = lanes(history.rolling),
+    };
     const kernel::ContactResult<Real, bool> c =
-        kernel::tsuji_contact<Real, bool>(p,
-                                          {
-                                              .overlap = contact.overlap,
-                                              .normal = lanes(contact.normal),
-                                              .velocity = lanes(contact.relative_velocity),
-                                              .correction = lanes(contact.velocity_correction),
-                                              .spring = lanes(history.spring),
-                                              .last_overlap = history.overlap,
-                                              .was_sliding = history.sliding,
-                                          },
-                                          dt);
+        p.rolling_model != 0 ? kernel::tsuji_contact<Real, bool, true>(p, in, dt)
+                             : kernel::tsuji_contact<Real, bool, false>(p, in, dt);
     ContactForce result;
     result.force = vec(c.force);
     result.normal_force = c.normal_force;
     result.tangential_force = vec(c.tangential.force);
-    result.history = {vec(c.tangential.spring), contact.overlap, c.tangential.sliding};
+    result.rolling_torque = vec(c.rolling.torque);
+    result.history = {vec(c.tangential.spring), contact.overlap, c.tangential.sliding,
+                      vec(c.rolling.spring)};
     result.energy = {c.normal_damping_loss, c.tangential.damping_loss, c.tangential.friction_loss,
-                     c.tangential.stiffening};
+                     c.tangential.stiffening, c.rolling.loss};
     result.elastic_energy = elastic_energy(p, contact.overlap, result.history.spring);
     return result;
 }
@@ -133,29 +151,32 @@ namespace {
 // compiler runs the loop in SIMD registers. The history arrays come as restrict parameters:
 // GCC does not trust restrict pointers copied from a struct, and without them vectorises the
 // loop only behind run-time overlap checks, a limited number of which it will emit.
-#if defined(__GNUC__) && defined(__x86_64__) && defined(__ELF__)
-// One clone per vector width, the widest the processor has chosen at load time; without FMA
-// contraction (-ffp-contract=off) every clone gives the same bits.
-__attribute__((target_clones("avx512f", "avx2", "default")))
-#endif
-void contact_lanes(const ContactParameters& p, ContactBatch& __restrict b,
-                   Real* __restrict spring_x, Real* __restrict spring_y,
-                   Real* __restrict spring_z, Real* __restrict last_overlap,
-                   Real* __restrict sliding, Real dt) {
+/// The batch's lanes through the law, with or without rolling resistance.
+template <bool Rolling>
+PDAMP_KERNEL void contact_lanes_body(const ContactParameters& p, ContactBatch& __restrict b,
+                                     Real* __restrict spring_x, Real* __restrict spring_y,
+                                     Real* __restrict spring_z, Real* __restrict last_overlap,
+                                     Real* __restrict sliding, Real* __restrict rolling_x,
+                                     Real* __restrict rolling_y, Real* __restrict rolling_z,
+                                     Real dt) {
     const std::size_t count = b.size;
     for (std::size_t k = 0; k < count; ++k) {
-        const kernel::ContactResult<Real, bool> c = kernel::tsuji_contact<Real, bool>(
-            p,
-            {
-                .overlap = b.overlap[k],
-                .normal = {b.normal_x[k], b.normal_y[k], b.normal_z[k]},
-                .velocity = {b.velocity_x[k], b.velocity_y[k], b.velocity_z[k]},
-                .correction = {b.correction_x[k], b.correction_y[k], b.correction_z[k]},
-                .spring = {spring_x[k], spring_y[k], spring_z[k]},
-                .last_overlap = last_overlap[k],
-                .was_sliding = sliding[k] != 0.0,
-            },
-            dt);
+        const kernel::ContactState<Real, bool> in{
+            .overlap = b.overlap[k],
+            .normal = {b.normal_x[k], b.normal_y[k], b.normal_z[k]},
+            .velocity = {b.velocity_x[k], b.velocity_y[k], b.velocity_z[k]},
+            .correction = {b.correction_x[k], b.correction_y[k], b.correction_z[k]},
+            .spring = {spring_x[k], spring_y[k], spring_z[k]},
+            .last_overlap = last_overlap[k],
+            .was_sliding = sliding[k] != 0.0,
+            .spin = Rolling ? kernel::Lanes3<Real>{b.spin_x[k], b.spin_y[k], b.spin_z[k]}
+                            : kernel::Lanes3<Real>{0.0, 0.0, 0.0},
+            .rolling_spring = Rolling
+                                  ? kernel::Lanes3<Real>{rolling_x[k], rolling_y[k], rolling_z[k]}
+                                  : kernel::Lanes3<Real>{0.0, 0.0, 0.0},
+        };
+        const kernel::ContactResult<Real, bool> c =
+            kernel::tsuji_contact<Real, bool, Rolling>(p, in, dt);
         // A lane that does not touch gets the default history.
         const bool touches = b.touching[k] != 0.0;
         spring_x[k] = touches ? c.tangential.spring.x : 0.0;
@@ -173,15 +194,59 @@ void contact_lanes(const ContactParameters& p, ContactBatch& __restrict b,
         b.tangential_damping[k] = c.tangential.damping_loss;
         b.friction[k] = c.tangential.friction_loss;
         b.stiffening[k] = c.tangential.stiffening;
+        b.rolling[k] = c.rolling.loss;
+        if constexpr (Rolling) {
+            rolling_x[k] = touches ? c.rolling.spring.x : 0.0;
+            rolling_y[k] = touches ? c.rolling.spring.y : 0.0;
+            rolling_z[k] = touches ? c.rolling.spring.z : 0.0;
+            b.rolling_x[k] = c.rolling.torque.x;
+            b.rolling_y[k] = c.rolling.torque.y;
+            b.rolling_z[k] = c.rolling.torque.z;
+        }
     }
+}
+
+// The kernels lane by lane over the batch, straight-line code with every choice a select: the
+// compiler runs the loop in SIMD registers. The history arrays are restrict locals: GCC does
+// not trust restrict pointers copied from a struct, and without them vectorises the loop only
+// behind run-time overlap checks, a limited number of which it will emit.
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__ELF__)
+// One clone per vector width, the widest the processor has chosen at load time; without FMA
+// contraction (-ffp-contract=off) every clone gives the same bits.
+#define PDAMP_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define PDAMP_LANE_CLONES
+#endif
+PDAMP_LANE_CLONES void contact_lanes(const ContactParameters& p, ContactBatch& __restrict b,
+                                     Real* __restrict spring_x, Real* __restrict spring_y,
+                                     Real* __restrict spring_z, Real* __restrict last_overlap,
+                                     Real* __restrict sliding, Real dt) {
+    contact_lanes_body<false>(p, b, spring_x, spring_y, spring_z, last_overlap, sliding, nullptr,
+                              nullptr, nullptr, dt);
+}
+PDAMP_LANE_CLONES void rolling_contact_lanes(const ContactParameters& p, ContactBatch& __restrict b,
+                                             Real* __restrict spring_x, Real* __restrict spring_y,
+                                             Real* __restrict spring_z,
+                                             Real* __restrict last_overlap,
+                                             Real* __restrict sliding, Real* __restrict rolling_x,
+                                             Real* __restrict rolling_y, Real* __restrict rolling_z,
+                                             Real dt) {
+    contact_lanes_body<true>(p, b, spring_x, spring_y, spring_z, last_overlap, sliding, rolling_x,
+                             rolling_y, rolling_z, dt);
 }
 
 }  // namespace
 
 void contact_forces(const ContactParameters& p, ContactBatch& batch,
                     const ContactHistoryWindow& history, Real dt) {
-    contact_lanes(p, batch, history.spring_x, history.spring_y, history.spring_z, history.overlap,
-                  history.sliding, dt);
+    if (p.rolling_model != 0) {
+        rolling_contact_lanes(p, batch, history.spring_x, history.spring_y, history.spring_z,
+                              history.overlap, history.sliding, history.rolling_x,
+                              history.rolling_y, history.rolling_z, dt);
+    } else {
+        contact_lanes(p, batch, history.spring_x, history.spring_y, history.spring_z,
+                      history.overlap, history.sliding, dt);
+    }
 }
 
 }  // namespace pdamp

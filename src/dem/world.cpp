@@ -286,6 +286,7 @@ void DemWorld::book(const detail::PassTotals& totals) {
     m_flows.tangential_damping += totals.energy.tangential_damping;
     m_flows.friction += totals.energy.friction;
     m_flows.tangential_stiffening += totals.energy.tangential_stiffening;
+    m_flows.rolling += totals.energy.rolling;
     m_flows.wall_work += totals.wall_work;
     m_flows.separation += totals.separation;
 }
@@ -318,10 +319,11 @@ void DemWorld::impactor_force(Real dt) {
         imp.velocity + (0.5 * dt / imp.mass) * previous_force +
         (imp.angular_velocity + (0.5 * dt / imp.inertia) * previous_torque).cross(arm) -
         m_plate_velocity;
+    const Vec3 spin = imp.angular_velocity + (0.5 * dt / imp.inertia) * previous_torque;
     const ContactForce c =
-        contact_force(m_plate_params, {overlap, normal, vrel, urel - vrel}, state, dt);
+        contact_force(m_plate_params, {overlap, normal, vrel, urel - vrel, spin}, state, dt);
     imp.force += c.force;
-    imp.torque += arm.cross(c.tangential_force);
+    imp.torque += arm.cross(c.tangential_force) + c.rolling_torque;
     m_plate_force = -c.force;
     m_plate_history = c.history;
     m_plate_active = true;
@@ -329,6 +331,7 @@ void DemWorld::impactor_force(Real dt) {
     m_flows.tangential_damping += c.energy.tangential_damping;
     m_flows.friction += c.energy.friction;
     m_flows.tangential_stiffening += c.energy.tangential_stiffening;
+    m_flows.rolling += c.energy.rolling;
     m_flows.plate_work += c.force.dot(m_plate_velocity) * dt;
     // The ball against the plate surface: R* is the ball's radius.
     detail::PassTotals ball;

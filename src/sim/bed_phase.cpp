@@ -38,6 +38,7 @@ SettledBed settle_bed(const CaseConfig& config, const ContainerGeometry& contain
     for (std::vector<ContactRecord>* records : {&bed.contacts.pairs, &bed.contacts.walls}) {
         for (ContactRecord& r : *records) {
             r.history.spring = to_body * r.history.spring;
+            r.history.rolling = to_body * r.history.rolling;
         }
     }
     return bed;
@@ -89,6 +90,7 @@ void add_bed(DemWorld& world, const SettledBed& bed, const RigidMotion& pose,
     for (std::vector<ContactRecord>* records : {&contacts.pairs, &contacts.walls}) {
         for (ContactRecord& r : *records) {
             r.history.spring = pose.rotation * r.history.spring;
+            r.history.rolling = pose.rotation * r.history.rolling;
         }
     }
     world.restore_contacts(contacts);

@@ -17,7 +17,7 @@
 namespace pdamp {
 namespace {
 
-constexpr char magic[8] = {'P', 'D', 'A', 'M', 'P', 'B', 'D', '2'};
+constexpr char magic[8] = {'P', 'D', 'A', 'M', 'P', 'B', 'D', '3'};
 
 template <class T>
 void put(std::string& out, const T& value) {
@@ -46,13 +46,16 @@ void put_contacts(std::string& out, const std::vector<ContactRecord>& records) {
         }
         put(out, r.history.overlap);
         put(out, static_cast<std::uint64_t>(r.history.sliding ? 1 : 0));
+        for (int i = 0; i < 3; ++i) {
+            put(out, r.history.rolling(i));
+        }
     }
 }
 
 bool take_contacts(const std::string& in, std::size_t& at, std::vector<ContactRecord>& records) {
     std::uint64_t count = 0;
-    // A record takes 48 bytes: a count the file cannot hold is damage, not a size to allocate.
-    if (!take(in, at, count) || count > (in.size() - at) / 48) {
+    // A record takes 72 bytes: a count the file cannot hold is damage, not a size to allocate.
+    if (!take(in, at, count) || count > (in.size() - at) / 72) {
         return false;
     }
     records.resize(count);
@@ -61,7 +64,8 @@ bool take_contacts(const std::string& in, std::size_t& at, std::vector<ContactRe
         if (!take(in, at, r.first) || !take(in, at, r.second) ||
             !take(in, at, r.history.spring(0)) || !take(in, at, r.history.spring(1)) ||
             !take(in, at, r.history.spring(2)) || !take(in, at, r.history.overlap) ||
-            !take(in, at, sliding)) {
+            !take(in, at, sliding) || !take(in, at, r.history.rolling(0)) ||
+            !take(in, at, r.history.rolling(1)) || !take(in, at, r.history.rolling(2))) {
             return false;
         }
         r.history.sliding = sliding != 0;
@@ -92,7 +96,12 @@ std::string settled_bed_key(const CaseConfig& config, int particle_count, Real s
         const ContactPair pair = config.materials.pair(p.material, other);
         key << "pair." << MaterialTable::pair_key(p.material, other) << "="
             << hex_real(pair.restitution) << "," << hex_real(pair.friction_static) << ","
-            << hex_real(pair.friction_kinetic) << "\n";
+            << hex_real(pair.friction_kinetic);
+        if (pair.rolling_model != RollingModel::none) {
+            key << ",rolling=" << static_cast<int>(pair.rolling_model) << ","
+                << hex_real(pair.rolling_friction);
+        }
+        key << "\n";
     }
     key << "gravity=" << hex_real(standard_gravity) << "\nsettle.dt=" << hex_real(settle_dt)
         << "\nsettle.max_time=" << hex_real(config.time.settle_time) << "\n";

@@ -24,10 +24,19 @@ struct Material {
 
 /// What a contact between two materials dissipates: the normal coefficient of restitution and
 /// the Coulomb friction coefficients (static one for sticking, kinetic one while sliding).
+/// How a contact resists rolling (dem/contact_law.hpp, "Rolling resistance"): not at all, by
+/// a constant directional torque (CDT), or by an elastic-plastic rolling spring (EPSD2, as
+/// LIGGGHTS defines it).
+enum class RollingModel { none, cdt, epsd2 };
+
 struct ContactPair {
     Real restitution = 1.0;
     Real friction_static = 0.0;
     Real friction_kinetic = 0.0;
+    /// The coefficient of rolling friction mu_r (the resisting torque's lever over R*), and
+    /// the model it acts through (the table's, MaterialTable::rolling_model()).
+    Real rolling_friction = 0.0;
+    RollingModel rolling_model = RollingModel::none;
 };
 
 class MaterialTable {
@@ -42,6 +51,13 @@ class MaterialTable {
                              SourceLocation where = {});
     void set_friction_kinetic(std::string_view a, std::string_view b, Real value,
                               SourceLocation where = {});
+
+    /// mu_r of a pair; a pair without one has none (0).
+    void set_rolling_friction(std::string_view a, std::string_view b, Real value,
+                              SourceLocation where = {});
+    /// The rolling model of every pair (default none).
+    void set_rolling_model(RollingModel model) { m_rolling_model = model; }
+    [[nodiscard]] RollingModel rolling_model() const { return m_rolling_model; }
 
     [[nodiscard]] bool contains(std::string_view name) const;
 
@@ -64,7 +80,7 @@ class MaterialTable {
 
     /// What a pair has been given (each property may be unset) and where.
     struct PairEntry {
-        std::optional<Real> restitution, friction_static, friction_kinetic;
+        std::optional<Real> restitution, friction_static, friction_kinetic, rolling_friction;
         SourceLocation where;
     };
     /// Every pair given a property, by pair_key.
@@ -76,6 +92,7 @@ class MaterialTable {
     std::map<std::string, Material, std::less<>> m_materials;
     std::map<std::string, PairEntry, std::less<>> m_pairs;
     std::map<std::string, SourceLocation, std::less<>> m_material_locations;
+    RollingModel m_rolling_model = RollingModel::none;
 };
 
 }  // namespace pdamp

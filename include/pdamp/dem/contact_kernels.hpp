@@ -36,6 +36,11 @@ struct ContactParameters {
     Real tangential_damping = 0.0;    ///< alpha sqrt(m* k_T), N s/m^{5/4}
     Real friction_static = 0.0;       ///< mu_s
     Real friction_kinetic = 0.0;      ///< mu_k <= mu_s
+    /// Rolling resistance (contact_law.hpp, "Rolling resistance"): 0 none, 1 CDT, 2 EPSD2.
+    int rolling_model = 0;
+    Real rolling_lever = 0.0;      ///< mu_r R*, m: the torque's limit is this times N
+    Real rolling_stiffness = 0.0;  ///< EPSD2: k_T R*^2, k_r = this d^{1/2}, N m/rad/m^{1/2}
+    Real rolling_inertia = 0.0;    ///< I* = 1/(1/I_a + 1/I_b), kg m^2 (CDT's stop)
     // Not the law's, its validity's (DemWorld's contact watch):
     Real effective_radius = 0.0;  ///< R*, m
     /// Hertz's elastic contact time at an approach speed of 1 m/s, s: at v it is this
@@ -204,6 +209,45 @@ PDAMP_KERNEL TangentialResult<T, M> mindlin_tangential(Real tangential_stiffness
     };
 }
 
+// --- rolling --------------------------------------------------------------------------------
+
+template <class T>
+struct RollingResult {
+    Lanes3<T> torque;  ///< M_r on a (b takes -M_r)
+    Lanes3<T> spring;  ///< EPSD2's spring torque after the step (CDT: zero)
+    T loss;            ///< ContactEnergy::rolling, -M_r.w dt
+};
+
+/// The rolling resistance torque over one step from the relative rotation rate w (of a
+/// relative to b, in the tangent plane: twisting is not rolling) and the normal load N
+/// (contact_law.hpp, "Rolling resistance"):
+/// - CDT (model 1): M_r = -mu_r R* N w/|w|, but never more than stops w within the step,
+///   I* |w| / dt (the plain CDT torque reverses a slow rotation every step and feeds it);
+/// - EPSD2 (model 2): the spring M* = M_old - k_r w dt, k_r = k_T d^{1/2} R*^2, shortened
+///   along itself to mu_r R* N when beyond it (full mobilisation).
+/// `spring` is EPSD2's stored torque, already rotated into the tangent plane.
+template <class T>
+PDAMP_KERNEL RollingResult<T> rolling_resistance(const ContactParameters& p,
+                                                 const OverlapRoots<T>& roots, const T& normal_load,
+                                                 const Lanes3<T>& w, const Lanes3<T>& spring,
+                                                 Real dt) {
+    const T limit = p.rolling_lever * normal_load;
+    const T speed = std::sqrt(dot(w, w));
+    const auto turning = speed > T(0.0);
+    const T stop = p.rolling_inertia * speed / dt;
+    const T cdt_size = select(limit < stop, limit, stop);
+    const Lanes3<T> cdt = (-cdt_size / select(turning, speed, T(1.0))) * w;
+    const Lanes3<T> trial = spring - (p.rolling_stiffness * roots.half * dt) * w;
+    const T trial_size = std::sqrt(dot(trial, trial));
+    const auto mobilised = trial_size > limit;
+    const Lanes3<T> epsd =
+        select(mobilised, (limit / select(mobilised, trial_size, T(1.0))) * trial, trial);
+    const bool is_cdt = p.rolling_model == 1;
+    const Lanes3<T> zero{T(0.0), T(0.0), T(0.0)};
+    const Lanes3<T> torque = is_cdt ? select(turning, cdt, zero) : epsd;
+    return {.torque = torque, .spring = is_cdt ? zero : epsd, .loss = -dot(torque, w) * dt};
+}
+
 // --- the whole contact ----------------------------------------------------------------------
 
 /// One contact's geometry, motion and history at the time the force is wanted
@@ -217,6 +261,8 @@ struct ContactState {
     Lanes3<T> spring;      ///< s as kept from the last step (not yet rotated)
     T last_overlap;        ///< d of the last step
     M was_sliding;
+    Lanes3<T> spin;            ///< w_a - w_b, predicted full-step (rolling only)
+    Lanes3<T> rolling_spring;  ///< EPSD2's torque as kept (not yet rotated; rolling only)
 };
 
 template <class T, class M>
@@ -224,12 +270,14 @@ struct ContactResult {
     Lanes3<T> force;  ///< on a: f_N n + f_T
     T normal_force;   ///< f_N
     TangentialResult<T, M> tangential;
-    T normal_damping_loss;  ///< ContactEnergy::normal_damping
+    T normal_damping_loss;     ///< ContactEnergy::normal_damping
+    RollingResult<T> rolling;  ///< zero unless Rolling
 };
 
 /// The Tsuji force over one step: the spring rotated into the tangent plane, the normal spring
-/// and dashpot, the tangential part.
-template <class T, class M>
+/// and dashpot, the tangential part; with Rolling, the rolling resistance torque of the
+/// rotation rate in the tangent plane.
+template <class T, class M, bool Rolling = false>
 PDAMP_KERNEL ContactResult<T, M> tsuji_contact(const ContactParameters& p,
                                                const ContactState<T, M>& in, Real dt) {
     const Lanes3<T>& n = in.normal;
@@ -252,11 +300,17 @@ PDAMP_KERNEL ContactResult<T, M> tsuji_contact(const ContactParameters& p,
     const TangentialResult<T, M> tangential =
         mindlin_tangential(p.tangential_stiffness, p.tangential_damping, p.friction_static,
                            p.friction_kinetic, state, dt);
+    RollingResult<T> rolling{{T(0.0), T(0.0), T(0.0)}, {T(0.0), T(0.0), T(0.0)}, T(0.0)};
+    if constexpr (Rolling) {
+        rolling = rolling_resistance(p, roots, state.normal_load, in.spin - dot(n, in.spin) * n,
+                                     rotate_into_tangent_plane(in.rolling_spring, n), dt);
+    }
     return {
         .force = normal_force * n + tangential.force,
         .normal_force = normal_force,
         .tangential = tangential,
         .normal_damping_loss = damping * approach_rate * dt,
+        .rolling = rolling,
     };
 }
 

@@ -143,13 +143,16 @@ struct ContactKinematics {
     /// u - v: (dt/2) x the relative acceleration of the contact points under the previous
     /// forces, m/s; 0 leaves the dashpots half a step late (first order).
     Vec3 velocity_correction = Vec3::Zero();
+    /// w_a - w_b, predicted full-step (as u), rad/s: what rolling resistance resists.
+    Vec3 relative_spin = Vec3::Zero();
 };
 
 /// What a contact keeps from one step to the next; a new contact starts from the default.
 struct ContactHistory {
-    Vec3 spring = Vec3::Zero();  ///< tangential displacement s, m, in the tangent plane
-    Real overlap = 0.0;          ///< d at the last step, m (for tangential_stiffening)
-    bool sliding = false;        ///< sliding at the last step (Coulomb limit mu_k, else mu_s)
+    Vec3 spring = Vec3::Zero();   ///< tangential displacement s, m, in the tangent plane
+    Real overlap = 0.0;           ///< d at the last step, m (for tangential_stiffening)
+    bool sliding = false;         ///< sliding at the last step (Coulomb limit mu_k, else mu_s)
+    Vec3 rolling = Vec3::Zero();  ///< EPSD2's rolling spring torque on a, N m (tangent plane)
 };
 
 /// The ContactHistory of many contacts, one array per component (structure of arrays), for
@@ -159,11 +162,13 @@ struct ContactHistory {
 struct ContactHistories {
     std::vector<Real> spring_x, spring_y, spring_z, overlap;
     std::vector<Real> sliding;  ///< 1 or 0, as contact_forces() reads and writes it
+    std::vector<Real> rolling_x, rolling_y, rolling_z;
 
     [[nodiscard]] std::size_t size() const { return overlap.size(); }
     [[nodiscard]] bool active(std::size_t k) const { return overlap[k] > 0.0; }
     void clear() {
-        for (std::vector<Real>* a : {&spring_x, &spring_y, &spring_z, &overlap, &sliding}) {
+        for (std::vector<Real>* a : {&spring_x, &spring_y, &spring_z, &overlap, &sliding,
+                                     &rolling_x, &rolling_y, &rolling_z}) {
             a->clear();
         }
     }
@@ -173,9 +178,13 @@ struct ContactHistories {
         spring_z.push_back(h.spring.z());
         overlap.push_back(h.overlap);
         sliding.push_back(h.sliding ? 1.0 : 0.0);
+        rolling_x.push_back(h.rolling.x());
+        rolling_y.push_back(h.rolling.y());
+        rolling_z.push_back(h.rolling.z());
     }
     [[nodiscard]] ContactHistory get(std::size_t k) const {
-        return {Vec3(spring_x[k], spring_y[k], spring_z[k]), overlap[k], sliding[k] != 0.0};
+        return {Vec3(spring_x[k], spring_y[k], spring_z[k]), overlap[k], sliding[k] != 0.0,
+                Vec3(rolling_x[k], rolling_y[k], rolling_z[k])};
     }
     /// What contact k's springs hold after its last step, elastic_energy(); 0 if it was not
     /// touching. (Defined below elastic_energy().)
@@ -187,6 +196,9 @@ struct ContactHistories {
         spring_z[k] = 0.0;
         overlap[k] = 0.0;
         sliding[k] = 0.0;
+        rolling_x[k] = 0.0;
+        rolling_y[k] = 0.0;
+        rolling_z[k] = 0.0;
     }
     void swap(ContactHistories& other) noexcept {
         spring_x.swap(other.spring_x);
@@ -194,6 +206,9 @@ struct ContactHistories {
         spring_z.swap(other.spring_z);
         overlap.swap(other.overlap);
         sliding.swap(other.sliding);
+        rolling_x.swap(other.rolling_x);
+        rolling_y.swap(other.rolling_y);
+        rolling_z.swap(other.rolling_z);
     }
 };
 
@@ -203,16 +218,18 @@ struct ContactEnergy {
     Real tangential_damping = 0.0;
     Real friction = 0.0;
     Real tangential_stiffening = 0.0;
+    Real rolling = 0.0;  ///< the work the rolling resistance torque took, -M_r.w dt
 
     /// Energy removed from the motion and not stored: what an energy ledger books as lost.
     [[nodiscard]] Real loss() const {
-        return normal_damping + tangential_damping + friction - tangential_stiffening;
+        return normal_damping + tangential_damping + friction - tangential_stiffening + rolling;
     }
     ContactEnergy& operator+=(const ContactEnergy& other) {
         normal_damping += other.normal_damping;
         tangential_damping += other.tangential_damping;
         friction += other.friction;
         tangential_stiffening += other.tangential_stiffening;
+        rolling += other.rolling;
         return *this;
     }
 };
@@ -222,6 +239,7 @@ struct ContactForce {
     Vec3 force = Vec3::Zero();             ///< on a: normal_force n + tangential_force
     Real normal_force = 0.0;               ///< f_N, > 0 repulsive (may be < 0 at the end)
     Vec3 tangential_force = Vec3::Zero();  ///< f_T on a
+    Vec3 rolling_torque = Vec3::Zero();    ///< M_r on a (b takes -M_r), N m
     ContactHistory history;                ///< to keep for the next step
     ContactEnergy energy;                  ///< increments over this step
     Real elastic_energy = 0.0;             ///< U after the step, J
@@ -265,14 +283,18 @@ struct ContactHistoryWindow {
     Real* spring_z;
     Real* overlap;
     Real* sliding;
+    Real* rolling_x;
+    Real* rolling_y;
+    Real* rolling_z;
 };
 
 /// The window of `histories` that starts at contact `first`.
 [[nodiscard]] inline ContactHistoryWindow history_window(ContactHistories& histories,
                                                          std::size_t first) {
-    return {histories.spring_x.data() + first, histories.spring_y.data() + first,
-            histories.spring_z.data() + first, histories.overlap.data() + first,
-            histories.sliding.data() + first};
+    return {histories.spring_x.data() + first,  histories.spring_y.data() + first,
+            histories.spring_z.data() + first,  histories.overlap.data() + first,
+            histories.sliding.data() + first,   histories.rolling_x.data() + first,
+            histories.rolling_y.data() + first, histories.rolling_z.data() + first};
 }
 
 /// Many contacts of one parameter set, x, y and z apart (structure of arrays), for
@@ -291,6 +313,9 @@ struct ContactBatch {
     Real velocity_x[capacity], velocity_y[capacity], velocity_z[capacity];
     Real correction_x[capacity], correction_y[capacity], correction_z[capacity];
     Real touching[capacity];
+    // With rolling resistance: w_a - w_b (predicted), and the torque M_r on a and its loss.
+    Real spin_x[capacity], spin_y[capacity], spin_z[capacity];
+    Real rolling_x[capacity], rolling_y[capacity], rolling_z[capacity], rolling[capacity];
 
     // ContactForce (without the normal force, force . n up to rounding, and the elastic
     // energy).
@@ -315,6 +340,9 @@ struct ContactBatch {
         correction_x[k] = contact.velocity_correction.x();
         correction_y[k] = contact.velocity_correction.y();
         correction_z[k] = contact.velocity_correction.z();
+        spin_x[k] = contact.relative_spin.x();
+        spin_y[k] = contact.relative_spin.y();
+        spin_z[k] = contact.relative_spin.z();
         touching[k] = 1.0;
     }
 
@@ -322,8 +350,12 @@ struct ContactBatch {
     [[nodiscard]] Vec3 tangential_force(std::size_t k) const {
         return {tangential_x[k], tangential_y[k], tangential_z[k]};
     }
+    /// M_r on a; zero without rolling resistance (contact_forces() leaves it unwritten then).
+    [[nodiscard]] Vec3 rolling_torque(std::size_t k) const {
+        return {rolling_x[k], rolling_y[k], rolling_z[k]};
+    }
     [[nodiscard]] ContactEnergy energy(std::size_t k) const {
-        return {normal_damping[k], tangential_damping[k], friction[k], stiffening[k]};
+        return {normal_damping[k], tangential_damping[k], friction[k], stiffening[k], rolling[k]};
     }
 };
 

@@ -22,6 +22,7 @@ struct EnergyLedger {
     Real tangential_damping = 0.0;     ///< dissipated by the tangential dashpots
     Real friction = 0.0;               ///< dissipated by Coulomb sliding
     Real tangential_stiffening = 0.0;  ///< gained by the Mindlin springs' stiffening (not work)
+    Real rolling = 0.0;                ///< taken by rolling resistance (work of its torques)
     /// Elastic energy a contact still held at its last step when it broke (contact_law.hpp).
     Real separation = 0.0;
 
@@ -32,7 +33,8 @@ struct EnergyLedger {
 
     [[nodiscard]] Real kinetic() const { return kinetic_translational + kinetic_rotational; }
     [[nodiscard]] Real dissipated() const {
-        return normal_damping + tangential_damping + friction - tangential_stiffening + separation;
+        return normal_damping + tangential_damping + friction - tangential_stiffening + rolling +
+               separation;
     }
     [[nodiscard]] Real mechanical() const { return kinetic() + potential + elastic; }
     /// What should be zero.

@@ -10,13 +10,14 @@
 // overlaps and sliding flags, so that the impact phase starts with the friction the bed took
 // up while settling.
 //
-// File (little-endian): "PDAMPBD2", u64 content hash (FNV-1a 64 of the key text), u64 count,
+// File (little-endian): "PDAMPBD3", u64 content hash (FNV-1a 64 of the key text), u64 count,
 // then 9 f64 per particle (position in the container frame, velocity, angular velocity), the
 // 6 f64 of the mean wrench, settle time, at-rest flag; then the pair contacts and the wall
 // contacts, each a u64 count and per contact two i32 (particles i < j, or particle and wall
-// feature), the spring (3 f64, container axes), the last overlap (f64) and the sliding flag
-// (u64); and a trailing FNV-1a 64 of every byte before it. Cached beside the bases
-// (modal/offline_stage.hpp: basis_cache_dir()) as `bed-<16 hex digits>.bin`.
+// feature), the spring (3 f64, container axes), the last overlap (f64), the sliding flag (u64)
+// and the rolling spring torque (3 f64, container axes); and a trailing FNV-1a 64 of every byte
+// before it. Cached beside the bases (modal/offline_stage.hpp: basis_cache_dir()) as `bed-<16 hex
+// digits>.bin`.
 
 #include <cstdint>
 #include <filesystem>
@@ -31,7 +32,7 @@
 
 namespace pdamp {
 
-inline constexpr int settled_bed_format_version = 2;
+inline constexpr int settled_bed_format_version = 3;
 
 struct SettledBed {
     std::vector<Vec3> position;  ///< centres in the container frame, m

@@ -75,6 +75,7 @@ inline void gather(const PairWindow& w, const PairContacts& list, const ContactP
     const Vec3* rw = particles.spin_arm;
     const Vec3* rpw = particles.predicted_spin_arm;
     Real fastest_start = 0.0;
+    const bool rolling = p.rolling_model != 0;
     for (std::size_t b = 0; b < w.size; ++b) {
         const std::int32_t i = fi[b];
         const std::int32_t j = fj[b];
@@ -104,6 +105,14 @@ inline void gather(const PairWindow& w, const PairContacts& list, const ContactP
         batch.correction_x[b] = ((ui[0] - uj[0]) - d.x) - vx;
         batch.correction_y[b] = ((ui[1] - uj[1]) - d.y) - vy;
         batch.correction_z[b] = ((ui[2] - uj[2]) - d.z) - vz;
+        if (rolling) {
+            // w_i - w_j, predicted, from the arms r u_w.
+            const Real inverse_i = 1.0 / list.radius_first()[w.first + b];
+            const Real inverse_j = 1.0 / list.radius_second()[w.first + b];
+            batch.spin_x[b] = qi[0] * inverse_i - qj[0] * inverse_j;
+            batch.spin_y[b] = qi[1] * inverse_i - qj[1] * inverse_j;
+            batch.spin_z[b] = qi[2] * inverse_i - qj[2] * inverse_j;
+        }
         if (begins) {
             const Real approach =
                 -((nx * (ui[0] - uj[0]) + ny * (ui[1] - uj[1])) + nz * (ui[2] - uj[2]));
@@ -118,8 +127,10 @@ inline void gather(const PairWindow& w, const PairContacts& list, const ContactP
 }
 
 /// Lanes: the torques arm_i x f_T = -r_i n x f_T and arm_j x f_T = r_j n x f_T (i gains the
-/// first, j loses the second), in SIMD lanes.
-inline void torques(const PairWindow& w, const PairContacts& list, ContactScratch& s) {
+/// first, j loses the second), with the rolling torque M_r (i gains it, j loses it), in SIMD
+/// lanes.
+inline void torques(const PairWindow& w, const PairContacts& list, bool rolling,
+                    ContactScratch& s) {
     const ContactBatch& batch = s.batch;
     const Real* radius_first = list.radius_first() + w.first;
     const Real* radius_second = list.radius_second() + w.first;
@@ -134,6 +145,16 @@ inline void torques(const PairWindow& w, const PairContacts& list, ContactScratc
         s.torque_b[0][b] = rj * nt.x;
         s.torque_b[1][b] = rj * nt.y;
         s.torque_b[2][b] = rj * nt.z;
+    }
+    if (rolling) {
+        for (std::size_t b = 0; b < w.size; ++b) {
+            s.torque_a[0][b] += batch.rolling_x[b];
+            s.torque_a[1][b] += batch.rolling_y[b];
+            s.torque_a[2][b] += batch.rolling_z[b];
+            s.torque_b[0][b] += batch.rolling_x[b];
+            s.torque_b[1][b] += batch.rolling_y[b];
+            s.torque_b[2][b] += batch.rolling_z[b];
+        }
     }
 }
 
@@ -153,6 +174,7 @@ inline void scatter(const PairWindow& w, const PairContacts& list, const Contact
     Real tangential_damping = totals.energy.tangential_damping;
     Real friction = totals.energy.friction;
     Real stiffening = totals.energy.tangential_stiffening;
+    Real rolling = totals.energy.rolling;
     Index touching = 0;
     Real deepest = 0.0;
     std::int32_t held = -1;
@@ -202,12 +224,13 @@ inline void scatter(const PairWindow& w, const PairContacts& list, const Contact
         tangential_damping += batch.tangential_damping[b];
         friction += batch.friction[b];
         stiffening += batch.stiffening[b];
+        rolling += batch.rolling[b];
         deepest = std::max(deepest, batch.overlap[b]);
         ++touching;
     }
     release();
     totals.max_overlap_ratio = std::max(totals.max_overlap_ratio, deepest / p.effective_radius);
-    totals.energy = {normal_damping, tangential_damping, friction, stiffening};
+    totals.energy = {normal_damping, tangential_damping, friction, stiffening, rolling};
     totals.contacts += touching;
 }
 
@@ -224,7 +247,7 @@ PDAMP_FLATTEN PDAMP_VECTOR_CLONES PassTotals pair_pass(
         gather(w, list, p, particles, batch, totals);
         contact_forces(p, batch, history_window(list.history(), w.first), dt);
         batch.size = 0;
-        torques(w, list, scratch);
+        torques(w, list, p.rolling_model != 0, scratch);
         scatter(w, list, p, scratch, loads, totals);
         first += w.size;
     }

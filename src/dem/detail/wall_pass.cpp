@@ -163,6 +163,13 @@ class WallWindows {
         batch.correction_x[b] = ((pvk[0] + cq.x) - wvx) - vx;
         batch.correction_y[b] = ((pvk[1] + cq.y) - wvy) - vy;
         batch.correction_z[b] = ((pvk[2] + cq.z) - wvz) - vz;
+        if (t.parameters->rolling_model != 0) {
+            // w_k, predicted, from the arm r u_w, less the container's rotation rate.
+            const Real inverse = 1.0 / t.radius;
+            batch.spin_x[b] = pwk[0] * inverse - m.ox;
+            batch.spin_y[b] = pwk[1] * inverse - m.oy;
+            batch.spin_z[b] = pwk[2] * inverse - m.oz;
+        }
         if (!m_history.active(t.candidate)) {
             // A contact that begins: its approach speed -n.u for the watch (flush()).
             const Real approach =
@@ -213,6 +220,13 @@ class WallWindows {
             s.moment[2][b] = m.z;
             s.overlap_ratio[b] = batch.overlap[b] / m_radius;
         }
+        if (m_parameters->rolling_model != 0) {
+            for (std::size_t b = 0; b < m_lanes; ++b) {
+                s.torque_a[0][b] += batch.rolling_x[b];
+                s.torque_a[1][b] += batch.rolling_y[b];
+                s.torque_a[2][b] += batch.rolling_z[b];
+            }
+        }
     }
 
     /// Scatter: the touching lanes' forces and torques onto their particles, their reaction
@@ -234,6 +248,7 @@ class WallWindows {
         Real tangential_damping = totals.energy.tangential_damping;
         Real friction = totals.energy.friction;
         Real stiffening = totals.energy.tangential_stiffening;
+        Real rolling = totals.energy.rolling;
         Real wall_work = totals.wall_work;
         Real largest = totals.max_overlap_ratio;
         Index touching = 0;
@@ -262,12 +277,13 @@ class WallWindows {
             tangential_damping += batch.tangential_damping[b];
             friction += batch.friction[b];
             stiffening += batch.stiffening[b];
+            rolling += batch.rolling[b];
             largest = std::max(largest, s.overlap_ratio[b]);
             ++touching;
         }
         totals.wrench.force = Vec3(wrench_fx, wrench_fy, wrench_fz);
         totals.wrench.moment = Vec3(wrench_mx, wrench_my, wrench_mz);
-        totals.energy = {normal_damping, tangential_damping, friction, stiffening};
+        totals.energy = {normal_damping, tangential_damping, friction, stiffening, rolling};
         totals.wall_work = wall_work;
         totals.max_overlap_ratio = largest;
         totals.contacts += touching;

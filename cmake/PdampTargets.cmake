@@ -39,5 +39,10 @@ function(pdamp_add_test name)
     if(NOT ARG_LABELS)
         set(ARG_LABELS fast)
     endif()
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${ARG_LABELS}")
+    # The tests' scratch folders and caches live under the build tree: two checkouts' test
+    # runs at once must not read each other's caches, written by other code.
+    set(scratch ${CMAKE_BINARY_DIR}/test-tmp)
+    file(MAKE_DIRECTORY ${scratch})
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+                         PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "TMPDIR=${scratch}")
 endfunction()

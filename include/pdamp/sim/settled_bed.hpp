@@ -32,6 +32,9 @@
 
 namespace pdamp {
 
+/// Part of the bed's cache key: bump it whenever the file layout or the physics of filling
+/// and settling changes (the contact law, its friction or rolling terms), so that no cache
+/// written by other physics is ever read back as this code's bed.
 inline constexpr int settled_bed_format_version = 3;
 
 struct SettledBed {

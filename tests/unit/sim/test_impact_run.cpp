@@ -129,7 +129,9 @@ TEST(ImpactRun, SettledBedCheckpointGivesTheSameRun) {
     const std::uint64_t hash = settled_bed_hash(config, first.particle_count, first.dt_s);
     const std::optional<SettledBed> bed = read_settled_bed(settled_bed_cache_path(hash), hash);
     ASSERT_TRUE(bed.has_value());
-    EXPECT_GT(bed->contacts.pairs.size(), bed->position.size());
+    // Two layers: the upper particles rest in the lower layer's pockets on two to four
+    // contacts each, the lower ones on the floor.
+    EXPECT_GT(bed->contacts.pairs.size(), bed->position.size() / 2);
     EXPECT_GT(bed->contacts.walls.size(), bed->position.size() / 2);
     Real longest = 0.0;
     for (const ContactRecord& r : bed->contacts.pairs) {

@@ -1,5 +1,6 @@
 #include "pdamp/config/load.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -427,6 +428,34 @@ TimeConfig read_time(TableReader& reader) {
     return time;
 }
 
+/// [shake]: read whatever the command, so a case file may keep its shaker for `pdamp shake`.
+ShakeConfig read_shake(TableReader& reader, std::uint64_t particle_seed) {
+    ShakeConfig shake;
+    shake.direction = reader.choice<ShakeDirection>(
+        "direction", {{"x", ShakeDirection::x}, {"y", ShakeDirection::y}, {"z", ShakeDirection::z}},
+        ShakeDirection::z);
+    // Absent: f1 of the case's basis, known only once it is computed (sim/shake_run.hpp).
+    if (auto f = reader.optional_quantity_array("frequency", Dimension::frequency, positive(), 0)) {
+        shake.frequency_hz = std::move(*f);
+    }
+    shake.acceleration = reader.quantity_list("acceleration", Dimension::dimensionless, positive(),
+                                              {0.5, 1.0, 1.5, 2.0, 3.0, 5.0, 8.0, 12.0});
+    shake.cycles = reader.integer("cycles", 1, 100'000, 30);
+    shake.discard_cycles = reader.integer("discard_cycles", 0, 100'000, 10);
+    // Three beds by default, from the case's own seed on.
+    constexpr int largest_seed = 2'147'483'647;
+    const int first = static_cast<int>(std::min<std::uint64_t>(particle_seed, largest_seed - 2));
+    const std::vector<int> seeds =
+        reader.integer_list("seeds", 0, largest_seed, {first, first + 1, first + 2});
+    for (const int seed : seeds) {
+        if (std::count(seeds.begin(), seeds.end(), seed) > 1) {
+            reader.fail("seeds", "seed " + std::to_string(seed) + " is repeated");
+        }
+        shake.seeds.push_back(static_cast<std::uint64_t>(seed));
+    }
+    return shake;
+}
+
 /// The pairs a case puts in contact must all have their properties.
 void check_pairs(const CaseConfig& config) {
     std::vector<std::pair<std::string, std::string>> pairs;
@@ -533,6 +562,10 @@ CaseConfig read_case(toml::table root, const fs::path& source,
     config.output.vtk_interval =
         output.quantity("vtk_interval", Dimension::time, non_negative(), 0.0);
     output.finish();
+
+    TableReader shake = reader_for("shake");
+    config.shake = read_shake(shake, config.particles.seed);
+    shake.finish();
 
     top.finish();
     check_pairs(config);

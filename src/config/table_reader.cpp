@@ -34,6 +34,11 @@ std::string describe_node(const toml::node& node) {
     }
 }
 
+/// "an array of 2" for a fixed length, "a non-empty array of" for a list (length 0).
+std::string array_of(std::size_t length) {
+    return length > 0 ? "an array of " + std::to_string(length) : "a non-empty array of";
+}
+
 }  // namespace
 
 bool Bounds::contains(Real value) const {
@@ -267,9 +272,8 @@ std::optional<std::vector<Real>> TableReader::optional_quantity_array(std::strin
         return std::nullopt;
     }
     const toml::array* array = node->as_array();
-    if (!array || array->size() != length) {
-        fail(key, "expected an array of " + std::to_string(length) + " values; got " +
-                      describe_node(*node) +
+    if (!array || (length > 0 ? array->size() != length : array->empty())) {
+        fail(key, "expected " + array_of(length) + " values; got " + describe_node(*node) +
                       (array ? " of " + std::to_string(array->size()) : std::string()));
     }
     std::vector<Real> values;
@@ -289,9 +293,8 @@ std::optional<std::vector<int>> TableReader::optional_integer_array(std::string_
         return std::nullopt;
     }
     const toml::array* array = node->as_array();
-    if (!array || array->size() != length) {
-        fail(key, "expected an array of " + std::to_string(length) + " integers; got " +
-                      describe_node(*node));
+    if (!array || (length > 0 ? array->size() != length : array->empty())) {
+        fail(key, "expected " + array_of(length) + " integers; got " + describe_node(*node));
     }
     std::vector<int> values;
     toml::array resolved;
@@ -306,6 +309,32 @@ std::optional<std::vector<int>> TableReader::optional_integer_array(std::string_
     }
     m_resolved.insert_or_assign(key, std::move(resolved));
     return values;
+}
+
+std::vector<Real> TableReader::quantity_list(std::string_view key, Dimension dimension,
+                                             Bounds bounds, const std::vector<Real>& fallback) {
+    if (auto values = optional_quantity_array(key, dimension, bounds, 0)) {
+        return std::move(*values);
+    }
+    toml::array resolved;
+    for (const Real value : fallback) {
+        resolved.push_back(value);
+    }
+    m_resolved.insert_or_assign(key, std::move(resolved));
+    return fallback;
+}
+
+std::vector<int> TableReader::integer_list(std::string_view key, int lower, int upper,
+                                           const std::vector<int>& fallback) {
+    if (auto values = optional_integer_array(key, lower, upper, 0)) {
+        return std::move(*values);
+    }
+    toml::array resolved;
+    for (const int value : fallback) {
+        resolved.push_back(static_cast<int64_t>(value));
+    }
+    m_resolved.insert_or_assign(key, std::move(resolved));
+    return fallback;
 }
 
 void TableReader::finish() const {

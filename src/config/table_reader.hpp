@@ -65,12 +65,20 @@ class TableReader {
     std::optional<int> optional_integer(std::string_view key, int lower, int upper);
     std::string string(std::string_view key, std::optional<std::string> fallback = {});
     bool boolean(std::string_view key, std::optional<bool> fallback = {});
-    /// A fixed-length array of quantities (e.g. two damping ratios).
+    /// A fixed-length array of quantities (e.g. two damping ratios); `length` 0: a list of any
+    /// non-zero length (e.g. the shaker's frequencies).
     std::optional<std::vector<Real>> optional_quantity_array(std::string_view key,
                                                              Dimension dimension, Bounds bounds,
                                                              std::size_t length);
+    /// Likewise for integers.
     std::optional<std::vector<int>> optional_integer_array(std::string_view key, int lower,
                                                            int upper, std::size_t length);
+
+    /// A list of any non-zero length; absent: `fallback` (recorded as the resolved value).
+    std::vector<Real> quantity_list(std::string_view key, Dimension dimension, Bounds bounds,
+                                    const std::vector<Real>& fallback);
+    std::vector<int> integer_list(std::string_view key, int lower, int upper,
+                                  const std::vector<int>& fallback);
 
     /// A sub-table (a section such as [plate]), marked as read; null when absent, an error when
     /// the key holds something else.

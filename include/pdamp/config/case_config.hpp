@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "pdamp/config/materials.hpp"
 #include "pdamp/core/error.hpp"
@@ -143,6 +144,21 @@ struct TimeConfig {
     Real modal_dt = 2e-6;
 };
 
+/// The axis the virtual shaker drives the container along (world axes = container axes).
+enum class ShakeDirection { x, y, z };
+
+/// The virtual shaker of `pdamp shake` (sim/shaker.hpp): the container and its settled bed
+/// alone, driven at z(t) = A sin(w t) along `direction` for every frequency x acceleration
+/// (Gamma = A w^2 / g) and every seed, each held for discard_cycles + cycles cycles.
+struct ShakeConfig {
+    ShakeDirection direction = ShakeDirection::z;
+    std::vector<Real> frequency_hz;    ///< Hz; empty: f1, the first mode with the empty container
+    std::vector<Real> acceleration;    ///< Gamma, dimensionless
+    int cycles = 30;                   ///< cycles measured at each point
+    int discard_cycles = 10;           ///< cycles before them, discarded as transient
+    std::vector<std::uint64_t> seeds;  ///< particles.seed of each bed (settled as in `run`)
+};
+
 struct OutputConfig {
     Real vtk_interval = 0.0;  ///< s; 0: no VTK output
 };
@@ -160,6 +176,7 @@ struct CaseConfig {
     ImpactorConfig impactor;
     TimeConfig time;
     OutputConfig output;
+    ShakeConfig shake;
     MaterialTable materials;
 
     /// The resolved config as TOML text (every key, defaults filled in, SI values): what

@@ -8,3 +8,8 @@ pdamp_add_test(test_impact_run
     SOURCES test_impact_run.cpp
     DEPS pdamp::analysis pdamp::io pdamp::sim
     LABELS slow)
+
+# The virtual shaker on small beds (a few seconds).
+pdamp_add_test(test_shaker
+    SOURCES test_shaker.cpp
+    DEPS pdamp::sim)

@@ -6,6 +6,7 @@ add_executable(pdamp
     modes.cpp
     option_checks.cpp
     run.cpp
+    shake.cpp
     sweep.cpp)
 target_link_libraries(pdamp PRIVATE pdamp::core pdamp::config pdamp::dem pdamp::modal pdamp::sim pdamp::io pdamp::analysis
                                     pdamp::study CLI11::CLI11 fmt::fmt)

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "pdamp/core/version.hpp"
+#include "pdamp/sim/impact_run.hpp"
 
 namespace pdamp::app {
 
@@ -36,6 +38,7 @@ void add_common_options(CLI::App& command, CommonOptions& options, unsigned whic
 void add_check_command(CLI::App& app, int& exit_code);
 void add_modes_command(CLI::App& app, int& exit_code);
 void add_run_command(CLI::App& app, int& exit_code);
+void add_shake_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);
 void add_contact_command(CLI::App& app, int& exit_code);
@@ -47,6 +50,9 @@ void record_invocation(int argc, char** argv);
 /// A flag that SIGINT and SIGTERM set from now on, so a run stops after its current step and
 /// keeps what it has.
 [[nodiscard]] const std::atomic<bool>* stop_on_interrupt();
+
+/// A progress bar per phase on a terminal, a line every 10 % of a phase otherwise.
+[[nodiscard]] std::function<void(const RunProgress&)> run_progress_printer();
 
 /// For a subcommand whose stage is not built yet: says so on stderr and returns exit code 1.
 int not_built_yet(const std::string& command, const std::string& what);

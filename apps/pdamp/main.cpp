@@ -4,7 +4,11 @@
 // internal error (a bug: core/error.hpp's PDAMP_VERIFY).
 
 #include <csignal>
+#include <cstdio>
 #include <exception>
+#include <map>
+#include <memory>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
@@ -69,6 +73,29 @@ const std::atomic<bool>* stop_on_interrupt() {
     return &stop_requested;
 }
 
+std::function<void(const RunProgress&)> run_progress_printer() {
+    const bool terminal = ::isatty(::fileno(stderr)) != 0;
+    auto last_decile = std::make_shared<std::map<std::string, int>>();
+    return [terminal, last_decile](const RunProgress& progress) {
+        if (terminal) {
+            const int filled = static_cast<int>(progress.fraction * 40.0);
+            fmt::print(stderr, "\r{:<8} [{:<40}] {:5.1f} %", progress.phase,
+                       std::string(static_cast<std::size_t>(filled), '#'),
+                       100.0 * progress.fraction);
+            if (progress.fraction >= 1.0) {
+                fmt::print(stderr, "\n");
+            }
+            return;
+        }
+        const int decile = static_cast<int>(progress.fraction * 10.0);
+        auto [entry, inserted] = last_decile->try_emplace(progress.phase, -1);
+        if (decile > entry->second) {
+            entry->second = decile;
+            fmt::print(stderr, "{}: {} %\n", progress.phase, 10 * decile);
+        }
+    };
+}
+
 int not_built_yet(const std::string& command, const std::string& what) {
     fmt::print(stderr, "pdamp {}: {} is not built yet; nothing was run\n", command, what);
     return 1;
@@ -86,6 +113,7 @@ int main(int argc, char** argv) {
     pdamp::app::add_check_command(app, exit_code);
     pdamp::app::add_modes_command(app, exit_code);
     pdamp::app::add_run_command(app, exit_code);
+    pdamp::app::add_shake_command(app, exit_code);
     pdamp::app::add_compare_command(app, exit_code);
     pdamp::app::add_sweep_command(app, exit_code);
     pdamp::app::add_contact_command(app, exit_code);

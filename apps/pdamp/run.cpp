@@ -21,30 +21,6 @@
 namespace pdamp::app {
 namespace {
 
-/// A bar on a terminal, a line every 10 % otherwise.
-std::function<void(const RunProgress&)> progress_printer() {
-    const bool terminal = ::isatty(::fileno(stderr)) != 0;
-    auto last_decile = std::make_shared<std::map<std::string, int>>();
-    return [terminal, last_decile](const RunProgress& progress) {
-        if (terminal) {
-            const int filled = static_cast<int>(progress.fraction * 40.0);
-            fmt::print(stderr, "\r{:<8} [{:<40}] {:5.1f} %", progress.phase,
-                       std::string(static_cast<std::size_t>(filled), '#'),
-                       100.0 * progress.fraction);
-            if (progress.fraction >= 1.0) {
-                fmt::print(stderr, "\n");
-            }
-            return;
-        }
-        const int decile = static_cast<int>(progress.fraction * 10.0);
-        auto [entry, inserted] = last_decile->try_emplace(progress.phase, -1);
-        if (decile > entry->second) {
-            entry->second = decile;
-            fmt::print(stderr, "{}: {} %\n", progress.phase, 10 * decile);
-        }
-    };
-}
-
 void print_summary(const RunResult& result, const RunFiles& files) {
     fmt::print(
         "model {}: {} particles (lambda = {:.2f} %), m1 = {:.4f} kg, f1 = {:.2f} Hz, {} "
@@ -117,7 +93,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
         }
         std::function<void(const std::string&)> note;
         if (!options->common.quiet) {
-            run_options.progress = progress_printer();
+            run_options.progress = run_progress_printer();
             note = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
         }
         run_options.stop_requested = stop_on_interrupt();

@@ -440,8 +440,9 @@ ShakeConfig read_shake(TableReader& reader, std::uint64_t particle_seed) {
     }
     shake.acceleration = reader.quantity_list("acceleration", Dimension::dimensionless, positive(),
                                               {0.5, 1.0, 1.5, 2.0, 3.0, 5.0, 8.0, 12.0});
+    // A thrown monolayer of the study's damper takes some 15 cycles to forget how it started.
     shake.cycles = reader.integer("cycles", 1, 100'000, 30);
-    shake.discard_cycles = reader.integer("discard_cycles", 0, 100'000, 10);
+    shake.discard_cycles = reader.integer("discard_cycles", 0, 100'000, 20);
     // Three beds by default, from the case's own seed on.
     constexpr int largest_seed = 2'147'483'647;
     const int first = static_cast<int>(std::min<std::uint64_t>(particle_seed, largest_seed - 2));

@@ -61,10 +61,15 @@ Real ShakeMeasurement::loss_tangent() const {
     return apparent_mass_kg.real() != 0.0 ? apparent_mass_kg.imag() / apparent_mass_kg.real() : 0.0;
 }
 
-Real ShakeMeasurement::energy_relative_difference() const {
+Real ShakeMeasurement::drive_ledger_relative_difference() const {
     return dissipated_ledger_j != 0.0
                ? (dissipated_drive_j - dissipated_ledger_j) / dissipated_ledger_j
                : 0.0;
+}
+
+Real ShakeMeasurement::energy_balance_relative_error() const {
+    const Real closed = dissipated_drive_j - mechanical_change_j / cycles;
+    return dissipated_ledger_j != 0.0 ? (closed - dissipated_ledger_j) / dissipated_ledger_j : 0.0;
 }
 
 ShakeMeasurement shake(DemWorld& world, const ShakeDrive& drive, const ShakeSchedule& schedule,

@@ -155,7 +155,7 @@ struct ShakeConfig {
     std::vector<Real> frequency_hz;    ///< Hz; empty: f1, the first mode with the empty container
     std::vector<Real> acceleration;    ///< Gamma, dimensionless
     int cycles = 30;                   ///< cycles measured at each point
-    int discard_cycles = 10;           ///< cycles before them, discarded as transient
+    int discard_cycles = 20;           ///< cycles before them, discarded as transient
     std::vector<std::uint64_t> seeds;  ///< particles.seed of each bed (settled as in `run`)
 };
 

@@ -25,7 +25,12 @@
 // - energy dissipated per cycle, two ways: the drive force's work sum_k F(t_k) v(t_k) dt / N
 //   (= pi w^2 A^2 M'', exactly, for these samples), and the DEM ledger's dissipated() over the
 //   measured cycles / N (dem/energy.hpp). They differ by the change of the bed's mechanical
-//   energy between the window's ends over N and the ledger's residual;
+//   energy between the window's ends over N (and the ledger's residual). A thrown bed's energy
+//   fluctuates from cycle to cycle by several times what a cycle dissipates, so the raw
+//   difference falls only as 1 / N (at Gamma 5 a 144-sphere monolayer holds up to 10 cycles'
+//   dissipation); the drive's work less that change closes the balance to the integration
+//   error whatever N, and checks the measurement chain (the force sampled, its time, the
+//   wall's velocity) against the contact law's own accounting;
 // - loss factor eta = E_d / (2 pi E_s) with E_s = M_p (A w)^2 / 2, the largest kinetic energy
 //   of the bed moving with the container: eta = M'' / M_p, the normalisation under which the
 //   inertial regime collapses onto the inelastic bouncing ball's eta ~ 1 / Gamma (Masmoudi et
@@ -89,9 +94,12 @@ struct ShakeMeasurement {
     /// w t mod 2 pi, N.
     std::vector<Real> waveform_n;
 
-    [[nodiscard]] Real loss_factor() const;                 ///< M'' / M_p
-    [[nodiscard]] Real loss_tangent() const;                ///< M'' / M'
-    [[nodiscard]] Real energy_relative_difference() const;  ///< (drive - ledger) / ledger
+    [[nodiscard]] Real loss_factor() const;   ///< M'' / M_p
+    [[nodiscard]] Real loss_tangent() const;  ///< M'' / M'
+    /// (drive - ledger) / ledger per cycle.
+    [[nodiscard]] Real drive_ledger_relative_difference() const;
+    /// ((drive work - mechanical change) / N - ledger) / ledger: the balance, closed.
+    [[nodiscard]] Real energy_balance_relative_error() const;
 };
 
 /// Drives the world's container from its current pose (at rest) and measures. RunError for

@@ -269,6 +269,39 @@ TEST(LoadCase, KeyLocationsPointAtTheLine) {
     EXPECT_EQ(config.location_of("output.vtk_interval").line, 0);
 }
 
+TEST(ShakeTable, DefaultsAndLists) {
+    const CaseConfig defaults =
+        parse_case(minimal_case, virtual_case_file(), {"particles.count=0", "particles.seed=4"});
+    EXPECT_EQ(defaults.shake.direction, ShakeDirection::z);
+    EXPECT_TRUE(defaults.shake.frequency_hz.empty());  // f1 of the basis
+    EXPECT_EQ(defaults.shake.acceleration.size(), 8u);
+    EXPECT_EQ(defaults.shake.seeds, (std::vector<std::uint64_t>{4, 5, 6}));
+    EXPECT_THAT(defaults.resolved_toml, HasSubstr("seeds = [4, 5, 6]"));
+    const CaseConfig set = parse_case(
+        std::string(minimal_case) +
+            "[shake]\ndirection = \"x\"\nfrequency = [\"50 Hz\", 0.1e3]\nacceleration = [2]\n"
+            "cycles = 5\ndiscard_cycles = 0\nseeds = [9]\n",
+        virtual_case_file());
+    EXPECT_EQ(set.shake.direction, ShakeDirection::x);
+    EXPECT_EQ(set.shake.frequency_hz, (std::vector<Real>{50.0, 100.0}));
+    EXPECT_EQ(set.shake.acceleration, (std::vector<Real>{2.0}));
+    EXPECT_EQ(set.shake.cycles, 5);
+    EXPECT_EQ(set.shake.discard_cycles, 0);
+    EXPECT_EQ(set.shake.seeds, (std::vector<std::uint64_t>{9}));
+}
+
+TEST(ShakeTable, BadListsNameTheKey) {
+    EXPECT_THAT(input_error(minimal_case, {"shake.acceleration=[]"}),
+                HasSubstr("key 'shake.acceleration': expected a non-empty array of values"));
+    EXPECT_THAT(input_error(minimal_case, {"shake.frequency=[-1.0]"}),
+                HasSubstr("key 'shake.frequency'"));
+    EXPECT_THAT(input_error(minimal_case, {"shake.seeds=[1, 2, 1]"}),
+                HasSubstr("seed 1 is repeated"));
+    EXPECT_THAT(input_error(minimal_case, {"shake.direction=w"}),
+                HasSubstr("expected one of \"x\", \"y\", \"z\""));
+    EXPECT_THAT(input_error(minimal_case, {"shake.cycles=0"}), HasSubstr("shake.cycles"));
+}
+
 TEST(LoadCase, MissingFileIsAnInputError) {
     EXPECT_THROW((void)load_case("/nonexistent/case.toml"), InputError);
 }

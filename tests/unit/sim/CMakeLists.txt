@@ -11,5 +11,5 @@ pdamp_add_test(test_impact_run
 
 # The virtual shaker on small beds (a few seconds).
 pdamp_add_test(test_shaker
-    SOURCES test_shaker.cpp
-    DEPS pdamp::sim)
+    SOURCES test_shaker.cpp test_shake_run.cpp
+    DEPS pdamp::analysis pdamp::sim)

@@ -144,8 +144,10 @@ TEST(Shaker, DriveWorkPerCycleIsTheLedgersDissipation) {
         shake(world, {.frequency_hz = 60.0, .gamma = 3.0},
               {.cycles = 60, .discard_cycles = 5, .max_dt_s = time_step(t, 1.0)});
     EXPECT_GT(m.dissipated_ledger_j, 0.0);
-    EXPECT_LT(std::abs(m.energy_relative_difference()), 0.01)
+    EXPECT_LT(std::abs(m.drive_ledger_relative_difference()), 0.01)
         << m.dissipated_drive_j << " J against " << m.dissipated_ledger_j << " J";
+    // With that change taken out, the balance closes to the integration error.
+    EXPECT_LT(std::abs(m.energy_balance_relative_error()), 1e-3);
     EXPECT_NEAR(m.dissipated_drive_j,
                 pi * std::pow(m.drive.omega() * m.amplitude_m, 2) * m.apparent_mass_kg.imag(),
                 1e-9 * m.dissipated_drive_j);

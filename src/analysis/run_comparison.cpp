@@ -68,6 +68,8 @@ std::map<std::string, std::string> ensemble_identity(const nlohmann::json& summa
     std::map<std::string, std::string> keys;
     flatten(summary.value("config", nlohmann::json::object()), "", keys);
     keys.erase("particles.seed");
+    // The shaker's beds default to seeds from particles.seed on (config/case_config.hpp).
+    keys.erase("shake.seeds");
     keys.erase("description");
     keys["model"] = summary.value("model", "");
     return keys;

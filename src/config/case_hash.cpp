@@ -60,6 +60,10 @@ std::string case_identity_text(const CaseConfig& config, bool with_seed) {
         if (toml::table* particles = resolved["particles"].as_table()) {
             particles->erase("seed");
         }
+        // The shaker's beds default to seeds from particles.seed on (config/case_config.hpp).
+        if (toml::table* shake = resolved["shake"].as_table()) {
+            shake->erase("seeds");
+        }
     }
     return config::detail::to_toml_text(resolved) + "\n# materials\n" +
            materials_text(config.materials);

@@ -140,9 +140,9 @@ TEST(ImpactRun, SettledBedCheckpointGivesTheSameRun) {
     EXPECT_GT(longest, 0.0);
     // What happens after settling (the drop, the damping) does not change the bed. (The plate
     // does, through m1 and so the particle count of a mass ratio.)
-    const RunResult later =
-        run_impact(coarse_case("fig8b", {"time.duration=0.003", "particles.seed=7",
-                                         "impactor.drop_height=0.5", "damping.zeta=[0.02, 0.02]"}));
+    const RunResult later = run_impact(coarse_case(
+        "fig8b", {"time.duration=0.003", "particles.seed=7", "particles.mass_ratio=\"30 %\"",
+                  "impactor.drop_height=0.5", "damping.zeta=[0.02, 0.02]"}));
     EXPECT_TRUE(later.bed_from_cache);
 }
 

@@ -44,8 +44,7 @@ if(MPI_CXX_FOUND)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.sh $<TARGET_FILE:pdamp>
                      ${PROJECT_SOURCE_DIR}/configs)
     set_tests_properties(mpi_sweep PROPERTIES LABELS "slow;mpi" SKIP_RETURN_CODE 77
-                                              TIMEOUT 1500 RUN_SERIAL TRUE
-                                              DISABLED TRUE)
+                                              TIMEOUT 1500 RUN_SERIAL TRUE)
 endif()
 
 # The SLURM scripts of scripts/slurm/, checked and run without a scheduler.

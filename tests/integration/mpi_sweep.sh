@@ -24,6 +24,10 @@ mpi=(mpirun --allow-run-as-root --oversubscribe)
 loud=(--set mesh.nx=10 --set mesh.ny=10 --set mesh.nz=1 --set modes.count=12
       --set time.duration=0.02 --set time.settle_time=0.05)
 coarse=("${loud[@]}" --quiet)
+# The sweeps that lose a rank run cases 25 times longer, so that the rank is killed inside a
+# case however fast the machine is; their reference is a local sweep of the same cases.
+long_loud=("${loud[@]}" --set time.duration=0.5)
+long=("${long_loud[@]}" --quiet)
 # Two damping values share each settled bed: 4 beds for 8 cases.
 cat > "$work/sw.toml" <<TOML
 combine = "grid"
@@ -62,6 +66,8 @@ PY
 
 PDAMP_CACHE_DIR="$work/cache-local" "$pdamp" sweep "$work/sw.toml" "${coarse[@]}" --jobs 1 \
     --out "$work/local" || { echo "FAIL: the local sweep exited $?"; exit 1; }
+PDAMP_CACHE_DIR="$work/cache-local" "$pdamp" sweep "$work/sw.toml" "${long[@]}" --jobs 1 \
+    --out "$work/local-long" || { echo "FAIL: the long local sweep exited $?"; exit 1; }
 
 # 1. Three ranks against one machine.
 PDAMP_CACHE_DIR="$work/cache-mpi" timeout 600 "${mpi[@]}" -n 3 "$pdamp" sweep "$work/sw.toml" \
@@ -101,17 +107,17 @@ kill_rank_when_running() {  # kill_rank_when_running RANK DIR JOB: SIGKILL the r
     return 1
 }
 PDAMP_CACHE_DIR="$work/cache-kill" timeout 600 "${mpi[@]}" -n 3 "$pdamp" sweep "$work/sw.toml" \
-    "${coarse[@]}" --jobs 1 --out "$work/killed" >/dev/null 2>&1 &
+    "${long[@]}" --jobs 1 --out "$work/killed" >/dev/null 2>&1 &
 job=$!
 kill_rank_when_running 1 "$work/killed" $job || fail "rank 1 never ran"
 wait $job && fail "a sweep whose rank was killed exited 0"
-PDAMP_CACHE_DIR="$work/cache-kill" "$pdamp" sweep "$work/sw.toml" "${coarse[@]}" --jobs 1 \
+PDAMP_CACHE_DIR="$work/cache-kill" "$pdamp" sweep "$work/sw.toml" "${long[@]}" --jobs 1 \
     --out "$work/killed" --resume || fail "--resume after the kill exited $?"
-same_files "$work/local" "$work/killed" || fail "killed and resumed differs from --jobs 1"
+same_files "$work/local-long" "$work/killed" || fail "killed and resumed differs from --jobs 1"
 
 # 3. Under --enable-recovery the others finish and only the dead rank's case is rerun.
 PDAMP_CACHE_DIR="$work/cache-recover" timeout 600 "${mpi[@]}" --enable-recovery -n 3 "$pdamp" \
-    sweep "$work/sw.toml" "${loud[@]}" --jobs 1 --rank-timeout 3 --out "$work/recovered" \
+    sweep "$work/sw.toml" "${long_loud[@]}" --jobs 1 --rank-timeout 3 --out "$work/recovered" \
     >"$work/recovered.log" 2>&1 &
 job=$!
 kill_rank_when_running 2 "$work/recovered" $job || fail "rank 2 never ran"
@@ -125,11 +131,11 @@ completed=$(grep -c ',completed,' "$work/recovered/sweep.csv")
 [ "$interrupted" -ge 1 ] || fail "no interrupted row after rank 2 died"
 [ $((interrupted + completed)) -eq 8 ] || fail "$interrupted interrupted + $completed completed rows, not 8"
 output=$(PDAMP_CACHE_DIR="$work/cache-recover" "$pdamp" sweep "$work/sw.toml" \
-    "${loud[@]}" --jobs 1 --out "$work/recovered" --resume 2>/dev/null) ||
+    "${long_loud[@]}" --jobs 1 --out "$work/recovered" --resume 2>/dev/null) ||
     fail "--resume after recovery exited $?"
 grep -q "$interrupted run ($interrupted completed, 0 failed), $completed already completed" <<<"$output" ||
     fail "--resume after recovery: $output"
-same_files "$work/local" "$work/recovered" || fail "recovered and resumed differs from --jobs 1"
+same_files "$work/local-long" "$work/recovered" || fail "recovered and resumed differs from --jobs 1"
 
 [ "$failures" -eq 0 ] && echo "mpi sweep: ok"
 exit "$failures"

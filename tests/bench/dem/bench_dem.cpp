@@ -16,8 +16,10 @@
 // during the timed steps), near_rebuilds (contact-list builds), all after the run's steps.
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include <benchmark/benchmark.h>
 
@@ -32,7 +34,7 @@ namespace {
 constexpr Real radius = 0.002;
 constexpr Real height = 0.0085;
 
-std::unique_ptr<DemWorld> settled_bed(Index count) {
+std::unique_ptr<DemWorld> settled_bed(Index count, RollingModel rolling) {
     // The smallest square floor (1 mm steps) whose two layers hold the count at 90 %.
     Real side = 0.01;
     while (static_cast<Real>(fill_capacity(ContainerGeometry::box(side, side, height), radius)) *
@@ -41,7 +43,8 @@ std::unique_ptr<DemWorld> settled_bed(Index count) {
         side += 0.001;
     }
     const ContainerGeometry box = ContainerGeometry::box(side, side, height);
-    const MaterialTable materials = load_materials(PDAMP_SOURCE_DIR "/configs/materials.toml");
+    MaterialTable materials = load_materials(PDAMP_SOURCE_DIR "/configs/materials.toml");
+    materials.set_rolling_model(rolling);
     // Settle quickly in a world with strong damping and mu_k = mu_s (the bed jams instead of
     // bouncing and rolling for a long time; its resting overlaps depend on the stiffness alone),
     // then place the particles at rest in a world of the library's materials and let the
@@ -76,22 +79,23 @@ Real sliding_fraction(const DemWorld& world) {
     return touching > 0 ? static_cast<Real>(sliding) / static_cast<Real>(touching) : 0.0;
 }
 
-const DemWorld& bed(Index count) {
-    static std::map<Index, std::unique_ptr<DemWorld>> beds;
-    auto& slot = beds[count];
+const DemWorld& bed(Index count, RollingModel rolling) {
+    static std::map<std::pair<Index, RollingModel>, std::unique_ptr<DemWorld>> beds;
+    auto& slot = beds[{count, rolling}];
     if (!slot) {
-        slot = settled_bed(count);
+        slot = settled_bed(count, rolling);
     }
     return *slot;
 }
 
 void BM_SettledBed(benchmark::State& state) {
     const Index count = state.range(0);
+    const auto rolling = static_cast<RollingModel>(state.range(1));
     // Each run steps its own copy of the settled bed a fixed number of steps (below): the bed
     // still creeps (kinetic_ratio about 1e-6) and its state, the contacts that slide and the
     // lists' rebuilds, changes over a few 1e5 steps, so every run and every build measured
     // takes the same steps from the same state.
-    DemWorld world = bed(count);
+    DemWorld world = bed(count, rolling);
     const Index builds_before = world.neighbours().builds();
     const Index near_builds_before = world.contact_list().builds();
     Index steps = 0;
@@ -117,9 +121,17 @@ void BM_SettledBed(benchmark::State& state) {
 }
 
 // A fixed number of steps for each size, about half a second on this machine.
-BENCHMARK(BM_SettledBed)->Arg(150)->Iterations(100000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SettledBed)->Arg(2000)->Iterations(8000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SettledBed)->Arg(20000)->Iterations(800)->Unit(benchmark::kMicrosecond);
+// The second argument is the rolling model (config/materials.hpp: 0 none, 1 cdt, 2 epsd2) with
+// the library's mu_r: what rolling resistance adds to a step of a resting bed.
+constexpr auto none = static_cast<std::int64_t>(RollingModel::none);
+BENCHMARK(BM_SettledBed)->Args({150, none})->Iterations(100000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SettledBed)->Args({2000, none})->Iterations(8000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SettledBed)
+    ->Args({2000, static_cast<std::int64_t>(RollingModel::cdt)})
+    ->Args({2000, static_cast<std::int64_t>(RollingModel::epsd2)})
+    ->Iterations(8000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SettledBed)->Args({20000, none})->Iterations(800)->Unit(benchmark::kMicrosecond);
 
 // The study's own case (configs/default.toml): a sparse layer of 4 mm spheres in the 60 x 60 x
 // 8.5 mm box, the container shaken vertically as the struck plate shakes it (77 Hz, 0.05 mm:

@@ -1,5 +1,6 @@
 #include "pdamp/plate/make_plate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -7,6 +8,7 @@
 #include "pdamp/modal/offline_stage.hpp"
 #include "pdamp/plate/full_plate.hpp"
 #include "pdamp/plate/rigid_plate.hpp"
+#include "pdamp/plate/surrogate_plate.hpp"
 
 namespace pdamp {
 namespace {
@@ -108,6 +110,10 @@ std::unique_ptr<PlateModel> make_plate(PlateModelKind kind, const CaseConfig& co
         case PlateModelKind::full:
             plate = make_full_plate(config, damping, geometry, dt);
             break;
+        case PlateModelKind::surrogate:
+            throw RunError(
+                "make_plate: the surrogate plate needs its effective field "
+                "(make_surrogate_plate)");
         case PlateModelKind::rigid: {
             RigidMotion pose;
             pose.position = geometry.container_origin;
@@ -116,6 +122,23 @@ std::unique_ptr<PlateModel> make_plate(PlateModelKind kind, const CaseConfig& co
         }
     }
     plate->set_static_state({preload, Vec3::Zero()});
+    return plate;
+}
+
+std::unique_ptr<PlateModel> make_surrogate_plate(const ModalBasis& basis,
+                                                 const RayleighDamping& damping,
+                                                 const CouplingGeometry& geometry,
+                                                 const EffectiveFieldTable& table) {
+    // The plate steps with the DEM (here the ball's step): the bed's force is solved against
+    // each exact modal step (plate/surrogate_plate.hpp).
+    const Real f1 = basis.frequencies_hz(0);
+    const Real riding = f1 / std::sqrt(1.0 + table.bed_mass_kg / basis.m1_kg);
+    DescribingFunction describing(
+        std::clamp(riding, table.frequencies_hz.front(), table.frequencies_hz.back()),
+        table.frequencies_hz.front(), table.frequencies_hz.back());
+    auto plate = std::make_unique<SurrogatePlate>(ModalPlate(basis, damping, geometry, 1, 1), table,
+                                                  describing);
+    plate->set_static_state({});
     return plate;
 }
 

@@ -453,6 +453,27 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
     set_kinematics(m_start.data(), m_start.data() + velocity_row);
 }
 
+Vec3 ModalPlate::predicted_patch_velocity(const PlateLoads& loads, Real dt) {
+    if (m_substeps != 1) {
+        throw RunError("modal plate: a predicted step needs a plate that steps with the DEM");
+    }
+    if (!(dt > 0.0)) {
+        throw RunError("modal plate: time step " + std::to_string(dt) + " is not positive");
+    }
+    if (dt != m_dt) {
+        prepare_propagator(dt);
+        m_dt = dt;
+    }
+    const VecX force = generalised_forces(loads);
+    Vec3 velocity = Vec3::Zero();
+    for (Index i = 0; i < mode_count(); ++i) {
+        const Real x = m_q(i) - force(i) * m_inv_omega2(i);
+        const Real v_next = m_e21(i) * x + m_e22(i) * m_qdot(i);
+        velocity += v_next * m_coupling.block<3, 1>(0, i);
+    }
+    return velocity;
+}
+
 void ModalPlate::propagate(const CouplingVector& load) {
     propagate_modes(mode_count(), propagator(), m_coupling.data(), load.data(), m_q.data(),
                     m_qdot.data(), m_dissipated_per_mode.data(), m_work_per_mode.data());

@@ -17,7 +17,9 @@
 
 namespace pdamp {
 
-enum class PlateModelKind { modal, full, rigid };
+/// surrogate: the modal plate with the damper's effective field instead of its particles
+/// (plate/surrogate_plate.hpp).
+enum class PlateModelKind { modal, full, rigid, surrogate };
 enum class MeshSource { structured, gmsh };
 enum class ContainerShape { box, cylinder };
 /// What the reduced basis holds beyond its eigenmodes (modal/basis_enrichment.hpp).

@@ -12,6 +12,7 @@
 
 #include "pdamp/config/case_config.hpp"
 #include "pdamp/modal/modal_basis.hpp"
+#include "pdamp/plate/effective_field.hpp"
 #include "pdamp/plate/modal_plate.hpp"
 #include "pdamp/plate/plate_model.hpp"
 
@@ -49,5 +50,14 @@ struct FullPlateSubsteps {
                                                      const RayleighDamping& damping,
                                                      const CouplingGeometry& geometry, Real dt,
                                                      const Wrench& preload);
+
+/// The surrogate plate (plate/surrogate_plate.hpp): the modal plate stepping with the DEM and
+/// the damper's effective field `table`, in static equilibrium under the bed's weight. The
+/// describing function starts at the riding bed's frequency f1 / sqrt(1 + M_p / m1), within
+/// the table's frequencies.
+[[nodiscard]] std::unique_ptr<PlateModel> make_surrogate_plate(const ModalBasis& basis,
+                                                               const RayleighDamping& damping,
+                                                               const CouplingGeometry& geometry,
+                                                               const EffectiveFieldTable& table);
 
 }  // namespace pdamp

@@ -118,6 +118,12 @@ class ModalPlate final : public PlateModel {
     /// The generalised forces f of a load (what advance() holds over a step).
     [[nodiscard]] VecX generalised_forces(const PlateLoads& loads) const;
 
+    /// The container patch's translation velocity t' at the end of a step of `dt` under
+    /// `loads` held, without taking the step: what advance(loads, dt) would give, for a caller
+    /// that solves its own load implicitly against the plate (plate/surrogate_plate.hpp).
+    /// RunError for a sub-cycled plate.
+    [[nodiscard]] Vec3 predicted_patch_velocity(const PlateLoads& loads, Real dt);
+
   private:
     using CouplingVector = CouplingReadout;
     /// The coupling points' motion: the nine displacements in rows 0-8, the nine velocities in

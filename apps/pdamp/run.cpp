@@ -71,7 +71,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
                            "summary.json and timeseries.csv");
     command->add_option("CONFIG", options->config, "Case file (TOML)")->required();
     command->add_option("--model", options->model, "Plate model (default: plate.model)")
-        ->check(CLI::IsMember({"modal", "full", "rigid"}));
+        ->check(CLI::IsMember({"modal", "full", "rigid", "surrogate"}));
     add_common_options(*command, options->common,
                        set_option | out_option | quiet_option | force_option);
     command->callback([options, &exit_code] {

@@ -89,6 +89,20 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
                            {"solve_s", full.solve_s},
                            {"matrix_vector_s", full.matrix_vector_s}};
     }
+    if (result.surrogate) {
+        const SurrogateInfo& field = *result.surrogate;
+        j["surrogate"] = {{"table_path", field.table_path},
+                          {"table_from_cache", field.table_from_cache},
+                          {"table_build_s", field.table_build_s},
+                          {"frequencies_hz", field.frequencies_hz},
+                          {"gammas", field.gammas},
+                          {"largest_gamma", field.largest_gamma},
+                          {"share_beyond_table", field.share_beyond_table},
+                          {"lowest_frequency_hz", field.lowest_frequency_hz},
+                          {"highest_frequency_hz", field.highest_frequency_hz},
+                          {"share_frequency_clamped", field.share_frequency_clamped},
+                          {"bed_dissipated_j", field.bed_dissipated_j}};
+    }
     j["steps"] = result.steps;
     j["impact_speed_m_s"] = result.impact_speed_m_s;
     j["rebound_speed_m_s"] = result.rebound_speed_m_s ? nlohmann::json(*result.rebound_speed_m_s)

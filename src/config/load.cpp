@@ -217,7 +217,8 @@ PlateConfig read_plate(TableReader& reader, const MaterialTable& materials) {
     plate.model = reader.choice<PlateModelKind>("model",
                                                 {{"modal", PlateModelKind::modal},
                                                  {"full", PlateModelKind::full},
-                                                 {"rigid", PlateModelKind::rigid}},
+                                                 {"rigid", PlateModelKind::rigid},
+                                                 {"surrogate", PlateModelKind::surrogate}},
                                                 PlateModelKind::modal);
     return plate;
 }

@@ -18,9 +18,11 @@
 #include "pdamp/modal/modal_basis.hpp"
 #include "pdamp/modal/offline_stage.hpp"
 #include "pdamp/plate/make_plate.hpp"
+#include "pdamp/plate/surrogate_plate.hpp"
 #include "pdamp/sim/bed_phase.hpp"
 #include "pdamp/sim/case_checks.hpp"
 #include "pdamp/sim/case_estimates.hpp"
+#include "pdamp/sim/effective_field_cache.hpp"
 #include "pdamp/sim/impact_tracker.hpp"
 #include "pdamp/sim/time_share.hpp"
 #include "pdamp/sim/time_step_choice.hpp"
@@ -177,6 +179,26 @@ bool impact_imminent(const DemWorld& world, const PlateModel& plate, Real horizo
     return closing_speed > 0.0 && gap <= closing_speed * horizon_s;
 }
 
+/// Where the surrogate read its effective field beyond the table (M* held at the table's edge,
+/// plate/effective_field.hpp): not an extrapolation, but not a measurement either.
+void surrogate_warnings(const SurrogateInfo& field, std::vector<std::string>& warnings) {
+    if (field.share_beyond_table > 0.0) {
+        warnings.push_back(fmt::format(
+            "surrogate: the container's Gamma reached {:.3g}, above the effective-field table's "
+            "largest {:.3g}, for {:.3g} % of the steps; M* was held at that edge there (widen "
+            "shake.acceleration)",
+            field.largest_gamma, field.gammas.back(), 100.0 * field.share_beyond_table));
+    }
+    if (field.share_frequency_clamped > 0.0) {
+        warnings.push_back(fmt::format(
+            "surrogate: {:.3g} % of the container's half periods gave a frequency outside the "
+            "table's {:.4g}-{:.4g} Hz (measured {:.4g}-{:.4g} Hz); M* was read at the nearer "
+            "edge (widen shake.frequency)",
+            100.0 * field.share_frequency_clamped, field.frequencies_hz.front(),
+            field.frequencies_hz.back(), field.lowest_frequency_hz, field.highest_frequency_hz));
+    }
+}
+
 /// One case through its phases (sim/impact_run.hpp): each member function is one phase, called
 /// in order by run_impact, and what a phase leaves for the next is a member.
 class ImpactRun {
@@ -200,6 +222,8 @@ class ImpactRun {
     }
     void record();
     Index planned_steps() const;
+    [[nodiscard]] bool surrogate() const { return m_kind == PlateModelKind::surrogate; }
+    void make_surrogate_plate_model();
     void step(Index s, const PlateLoads& held);
 
     const CaseConfig& m_config;
@@ -232,9 +256,10 @@ class ImpactRun {
 /// and the time step.
 void ImpactRun::set_up() {
     m_kind = m_options.model.value_or(m_config.plate.model);
-    m_result.model = m_kind == PlateModelKind::modal  ? "modal"
-                     : m_kind == PlateModelKind::full ? "full"
-                                                      : "rigid";
+    m_result.model = m_kind == PlateModelKind::modal       ? "modal"
+                     : m_kind == PlateModelKind::full      ? "full"
+                     : m_kind == PlateModelKind::surrogate ? "surrogate"
+                                                           : "rigid";
     const auto start = Clock::now();
     report("basis", 0.0);
     m_basis.emplace(load_or_compute_basis(m_config));
@@ -253,6 +278,8 @@ void ImpactRun::set_up() {
     m_damping = rayleigh_damping(m_config, basis);
     m_result.rayleigh_alpha = m_damping.alpha;
     m_result.rayleigh_beta = m_damping.beta;
+    // The surrogate keeps run's step, so that the ball's contact is resolved as in the coupled
+    // run it stands for; it strides while the ball is away (integrate).
     m_dt = choose_time_step(m_config).dt_s;
     m_result.dt_s = m_dt;
     m_geometry = coupling_geometry(m_config, basis);
@@ -271,6 +298,12 @@ void ImpactRun::fill_and_settle() {
         m_config.materials, container,
         m_config.container ? m_config.container->wall_material : m_config.plate.material);
     m_world->set_container_motion(m_rest);
+    if (surrogate()) {
+        // No particles: their effective field on the container, the weight included.
+        m_result.preload.force = Vec3(0.0, 0.0, -m_load.total_mass_kg * standard_gravity);
+        m_result.phase_times_s["settle"] = 0.0;
+        return;
+    }
     if (m_load.count > 0) {
         const BedOrigin origin =
             settled_bed_for(m_config, container, m_load.count, m_dt, m_options.reuse_settled_bed,
@@ -286,7 +319,37 @@ void ImpactRun::fill_and_settle() {
     m_result.preload = m_preload;
 }
 
+/// The effective field's table from the cache or the shaker (phase "shake"), and the modal
+/// plate with it.
+void ImpactRun::make_surrogate_plate_model() {
+    if (!m_config.container || m_load.count == 0) {
+        throw InputError(m_config.location_of("plate.model"), "plate.model",
+                         "the surrogate model replaces a damper's particles by their effective "
+                         "field; the case has no particles");
+    }
+    const auto start = Clock::now();
+    report("shake", 0.0);
+    ShakeRunOptions shake_options;
+    shake_options.jobs = m_options.shake_jobs;
+    shake_options.reuse_settled_bed = m_options.reuse_settled_bed;
+    shake_options.stop_requested = m_options.stop_requested;
+    const EffectiveFieldSource field =
+        load_or_build_effective_field(m_config, m_basis->basis, shake_options);
+    m_result.phase_times_s["shake"] = seconds_since(start);
+    SurrogateInfo& info = m_result.surrogate.emplace();
+    info.table_path = field.path.string();
+    info.table_from_cache = field.from_cache;
+    info.table_build_s = field.build_time_s;
+    info.frequencies_hz = field.table.frequencies_hz;
+    info.gammas = field.table.gammas;
+    m_plate = make_surrogate_plate(m_basis->basis, m_damping, m_geometry, field.table);
+}
+
 void ImpactRun::make_plate_model() {
+    if (surrogate()) {
+        make_surrogate_plate_model();
+        return;
+    }
     const auto start = Clock::now();
     if (m_kind == PlateModelKind::full) {
         report("plate setup", 0.0);
@@ -345,7 +408,9 @@ void ImpactRun::record() {
         ball ? ball->position.z() - ball->radius - m_config.plate.thickness / 2.0 : 0.0);
     series.impactor_speed_m_s.push_back(ball ? ball->velocity.z() : 0.0);
     series.container_w_m.push_back(world.container_motion().position.z() - m_container_reference);
-    series.particle_kinetic_j.push_back(particle_kinetic_energy(world.particles()));
+    const auto* field = dynamic_cast<const SurrogatePlate*>(m_plate.get());
+    series.particle_kinetic_j.push_back(field ? field->bed_energy().kinetic
+                                              : particle_kinetic_energy(world.particles()));
     const std::span<const Real> q = m_plate->reduced_coordinates();
     const auto columns =
         std::min(q.size(), static_cast<std::size_t>(std::max(0, m_options.modal_columns)));
@@ -391,21 +456,41 @@ void ImpactRun::integrate() {
     ImpactTracker impacts(0.25 / m_result.f1_hz);
     PlateTimeSampler plate_time;
     PlateLoads previous_loads{world.container_wrench(), world.plate_force()};
+    // The surrogate strides over whole output intervals while the ball is away (no particle
+    // to resolve: the plate's step is exact and the ball's flight ballistic), and steps with
+    // the DEM from two intervals before the ball strikes.
+    const Real stride_horizon_s = 2.0 * static_cast<Real>(output_every) * m_dt;
+    Index next_progress = progress_every;
     try {
-        for (Index s = 1; s <= total_steps && m_result.status == RunStatus::completed; ++s) {
+        for (Index s = 0; s < total_steps && m_result.status == RunStatus::completed;) {
+            Index stride = 1;
+            if (surrogate() && !impact_imminent(world, plate, stride_horizon_s)) {
+                stride = std::min(output_every - s % output_every, total_steps - s);
+                if (frame_every > 0) {
+                    stride = std::min(stride, frame_every - s % frame_every);
+                }
+            }
+            const Real step_dt = static_cast<Real>(stride) * m_dt;
             const PlateLoads current{world.container_wrench(), world.plate_force()};
             const PlateLoads held = midpoint_extrapolation(current, previous_loads);
             previous_loads = current;
             if (impact_horizon_s > 0.0) {
                 plate.set_impact_imminent(impact_imminent(world, plate, impact_horizon_s));
             }
-            plate_time.time_step(s, [&] { plate.advance(held, m_dt); });
+            s += stride;
+            if (surrogate()) {
+                plate.advance(held, step_dt);  // its strides would skip the sampled windows
+            } else {
+                plate_time.time_step(s, [&] { plate.advance(held, step_dt); });
+            }
             const PlateKinematics& kinematics = plate.kinematics();
             world.set_container_motion(kinematics.container);
             world.set_plate_surface(kinematics.impact.point(), kinematics.impact.velocity);
-            world.step(m_dt);
+            world.step(step_dt);
             m_result.steps = s;
-            plate_time.end_step(s);
+            if (!surrogate()) {
+                plate_time.end_step(s);
+            }
 
             const Real now = static_cast<Real>(s) * m_dt;
             impacts.observe(now, world.plate_force().squaredNorm() > 0.0,
@@ -417,8 +502,9 @@ void ImpactRun::integrate() {
             if (frame_every > 0 && s % frame_every == 0) {
                 m_options.frame(now, world, plate);
             }
-            if (s % progress_every == 0) {
+            if (s >= next_progress) {
                 report("impact", static_cast<Real>(s) / static_cast<Real>(total_steps));
+                next_progress += progress_every;
             }
             if (m_options.stop_requested && m_options.stop_requested->load()) {
                 m_result.status = RunStatus::interrupted;
@@ -435,8 +521,9 @@ void ImpactRun::integrate() {
     m_result.rebound_speed_m_s = impacts.rebound_speed_m_s();
     const Real impact_seconds = seconds_since(start);
     m_result.phase_times_s["impact"] = impact_seconds;
-    m_result.plate_time_s = plate_time.share() * impact_seconds;
-    if (impact_seconds > 0.0 && m_load.count > 0) {
+    // The surrogate's loop is its plate's, bar one ballistic ball.
+    m_result.plate_time_s = surrogate() ? impact_seconds : plate_time.share() * impact_seconds;
+    if (impact_seconds > 0.0 && m_load.count > 0 && !surrogate()) {
         m_result.particle_steps_per_s =
             static_cast<Real>(m_load.count) * static_cast<Real>(m_result.steps) / impact_seconds;
     }
@@ -478,6 +565,9 @@ std::vector<std::string> ImpactRun::validity_warnings() const {
             std::abs(*deepest), m_result.series.t_s[static_cast<std::size_t>(deepest - w.begin())],
             std::abs(*deepest) / thickness, thickness, max_deflection_over_thickness));
     }
+    if (m_result.surrogate) {
+        surrogate_warnings(*m_result.surrogate, warnings);
+    }
     if (watch.deepest_plate_overlap_m > thickness) {
         warnings.push_back(fmt::format(
             "the ball sinks {:.4g} m into the plate, more than its thickness {:.4g} m: a "
@@ -503,9 +593,29 @@ RunResult ImpactRun::summarise() {
     energy.dissipated_friction_j = dem.friction;
     energy.dissipated_rayleigh_j =
         plate_energy.dissipated_rayleigh - m_plate_start.dissipated_rayleigh;
+    Real bed_now = 0.0;
+    if (const auto* field = dynamic_cast<const SurrogatePlate*>(m_plate.get())) {
+        // The effective bed's share, by its definition (plate/surrogate_plate.hpp).
+        const EffectiveBedEnergy bed = field->bed_energy();
+        energy.kinetic_j += bed.kinetic;
+        energy.potential_j += bed.potential;
+        energy.dissipated_contact_j += bed.dissipated;
+        bed_now = bed.kinetic + bed.potential + bed.dissipated;
+        SurrogateInfo& info = *m_result.surrogate;
+        info.largest_gamma = field->largest_gamma();
+        info.share_beyond_table = field->share_beyond_table();
+        const DescribingFunction& describing = field->describing_function();
+        info.lowest_frequency_hz = describing.lowest_measured_hz();
+        info.highest_frequency_hz = describing.highest_measured_hz();
+        info.share_frequency_clamped = describing.half_periods() > 0
+                                           ? static_cast<Real>(describing.clamped_half_periods()) /
+                                                 static_cast<Real>(describing.half_periods())
+                                           : 0.0;
+        info.bed_dissipated_j = bed.dissipated;
+    }
     const Real start = m_dem_start.mechanical() + m_plate_start.kinetic + m_plate_start.strain;
     const Real now = dem.mechanical() + plate_energy.kinetic + plate_energy.strain +
-                     dem.dissipated() + energy.dissipated_rayleigh_j;
+                     dem.dissipated() + energy.dissipated_rayleigh_j + bed_now;
     // Relative to the ball's energy; without a ball, to all the energy that changed hands.
     const Real exchanged = energy.kinetic_j + std::abs(energy.potential_j) +
                            std::abs(energy.strain_j) + energy.dissipated_contact_j +

@@ -60,6 +60,21 @@ struct RunEnergy {
     Real balance_relative_error = 0.0;
 };
 
+/// How the surrogate model's effective field was made and used (plate/surrogate_plate.hpp).
+struct SurrogateInfo {
+    std::string table_path;  ///< the cached table (sim/effective_field_cache.hpp)
+    bool table_from_cache = false;
+    Real table_build_s = 0.0;  ///< the shaker's time to build it
+    std::vector<Real> frequencies_hz, gammas;
+    Real largest_gamma = 0.0;       ///< the describing function's
+    Real share_beyond_table = 0.0;  ///< of the steps, with Gamma above the table's largest
+    /// The container's dominant frequency as the describing function measured it (unclamped),
+    /// and the share of its half periods outside the table's frequencies (held at an edge).
+    Real lowest_frequency_hz = 0.0, highest_frequency_hz = 0.0;
+    Real share_frequency_clamped = 0.0;
+    Real bed_dissipated_j = 0.0;  ///< the field's work taken from the plate, less its kinetic
+};
+
 struct RunResult {
     std::string model;
     int particle_count = 0;
@@ -91,6 +106,7 @@ struct RunResult {
 
     RunSeries series;
     RunEnergy energy;
+    std::optional<SurrogateInfo> surrogate;  ///< the surrogate model only
 
     Real wall_time_s = 0.0;
     std::map<std::string, Real> phase_times_s;  ///< basis, settle (with the fill), preload, impact
@@ -131,6 +147,8 @@ struct RunOptions {
     std::optional<PlateModelKind> model;
     /// Read the settled bed from its checkpoint when one matches (settled_bed.hpp).
     bool reuse_settled_bed = true;
+    /// Worker threads of the shaker when the surrogate model builds its table.
+    int shake_jobs = 1;
     /// Modal coordinates kept in the series (the lowest modes).
     int modal_columns = 10;
     std::function<void(const RunProgress&)> progress;

@@ -13,3 +13,10 @@ pdamp_add_test(test_impact_run
 pdamp_add_test(test_shaker
     SOURCES test_shaker.cpp test_shake_run.cpp
     DEPS pdamp::analysis pdamp::sim)
+
+# The surrogate model on a coarse fig8b: its table built by the shaker and cached, a riding bed
+# as an added mass (some tens of seconds: the shaker's table).
+pdamp_add_test(test_surrogate_run
+    SOURCES test_surrogate_run.cpp
+    DEPS pdamp::analysis pdamp::sim pdamp::config
+    LABELS slow)

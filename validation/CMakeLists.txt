@@ -35,7 +35,7 @@ if(PDAMP_BUILD_BENCHMARKS)
     add_custom_target(benchmarks
         COMMAND ${PDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks.py --build ${PROJECT_BINARY_DIR}
                 --source ${PROJECT_SOURCE_DIR} --out ${PROJECT_BINARY_DIR}/benchmarks
-        DEPENDS pdamp bench_dem bench_modal_plate bench_modal
+        DEPENDS pdamp bench_dem bench_modal_plate bench_modal bench_surrogate
         USES_TERMINAL
         COMMENT "Speed figures: ${PROJECT_BINARY_DIR}/benchmarks/benchmarks.md")
 endif()

@@ -2,11 +2,12 @@
 """The speed figures pdamp quotes, measured now on this machine, into benchmarks.md.
 
 Runs the Google Benchmark programs of tests/bench (the DEM step on settled beds and a shaken
-layer, the modal plate's step, the offline stage) and times the two commands users wait on:
-`pdamp run configs/default.toml` (its impact phase and the plate's share of it, from
-summary.json) and `pdamp modes configs/plate_bare.toml`; `--only study` times the study a user
-waits on longest, the fig5 sweep of 7 lambdas x 10 seeds with `--jobs 2` from an empty cache
-(basis and beds computed), once, its wall and CPU seconds. Each figure is the median of
+layer, the modal plate's step, the offline stage, a whole surrogate case once its table
+exists) and times the two commands users wait on: `pdamp run configs/default.toml` (its
+impact phase and the plate's share of it, from summary.json) and `pdamp modes
+configs/plate_bare.toml`; `--only study` times the study a user waits on longest, the fig5
+sweep of 7 lambdas x 10 seeds with `--jobs 2` from an empty cache (basis and beds computed),
+once, its wall and CPU seconds. Each figure is the median of
 --repetitions runs, and the report says what the machine was doing (its load average), since
 a busy machine's figures are not comparable with an idle one's: compare builds in one run of
 this script, not against numbers written down earlier.
@@ -30,6 +31,8 @@ PROGRAMS = {
     "dem": ("tests/bench/dem/bench_dem", "BM_", ["particle_steps/s", "coordination"]),
     "modal_plate": ("tests/bench/plate/bench_modal_plate", "BM_", []),
     "offline": ("tests/bench/modal/bench_modal", "BM_PlateBare", []),
+    "surrogate": ("tests/bench/sim/bench_surrogate", "BM_",
+                  ["impact_ms", "table_ms", "basis_ms", "table_build_s"]),
 }
 
 

@@ -9,6 +9,7 @@
 
 #include "pdamp/core/atomic_file.hpp"
 #include "pdamp/core/error.hpp"
+#include "pdamp/core/file_lock.hpp"
 #include "pdamp/core/hash.hpp"
 #include "pdamp/core/timing.hpp"
 #include "pdamp/modal/offline_stage.hpp"
@@ -184,10 +185,21 @@ EffectiveFieldSource load_or_build_effective_field(const CaseConfig& config,
     const std::uint64_t hash = effective_field_hash(shaken, *shaken.particles.count);
     EffectiveFieldSource source;
     source.path = basis_cache_dir() / ("effective-field-" + hash_hex(hash) + ".txt");
-    if (auto cached = read_effective_field(source.path, hash)) {
-        source.table = std::move(cached->first);
-        source.build_time_s = cached->second;
-        source.from_cache = true;
+    const auto from_cache = [&] {
+        auto cached = read_effective_field(source.path, hash);
+        if (cached) {
+            source.table = std::move(cached->first);
+            source.build_time_s = cached->second;
+            source.from_cache = true;
+        }
+        return cached.has_value();
+    };
+    if (from_cache()) {
+        return source;
+    }
+    // Cases sharing the cache (a sweep's threads and ranks) measure each table once.
+    const FileLock lock(source.path);
+    if (from_cache()) {
         return source;
     }
     const auto start = std::chrono::steady_clock::now();

@@ -179,6 +179,17 @@ bool impact_imminent(const DemWorld& world, const PlateModel& plate, Real horizo
     return closing_speed > 0.0 && gap <= closing_speed * horizon_s;
 }
 
+/// Room for every output row up front: regrowing the series would copy them over and over,
+/// which for the surrogate (no particles) is a good share of the whole case.
+void reserve_rows(RunSeries& series, std::size_t rows) {
+    for (std::vector<Real>* column :
+         {&series.t_s, &series.w_center_m, &series.v_center_m_s, &series.impactor_height_m,
+          &series.impactor_speed_m_s, &series.container_w_m, &series.particle_kinetic_j}) {
+        column->reserve(rows);
+    }
+    series.modal_coordinates.reserve(rows);
+}
+
 /// Where the surrogate read its effective field beyond the table (M* held at the table's edge,
 /// plate/effective_field.hpp): not an extrapolation, but not a measurement either.
 void surrogate_warnings(const SurrogateInfo& field, std::vector<std::string>& warnings) {
@@ -444,6 +455,7 @@ void ImpactRun::integrate() {
                               static_cast<Index>(std::llround(m_options.frame_interval_s / m_dt)))
             : 0;
     const Real impact_horizon_s = plate.impact_look_ahead_steps() * m_dt;
+    reserve_rows(m_result.series, static_cast<std::size_t>(total_steps / output_every + 2));
     record();
     try {
         if (frame_every > 0) {

@@ -17,13 +17,13 @@
 namespace pdamp {
 namespace {
 
-/// The case with a small table (two seeds, 10 + 5 cycles per point): the case's speed does not
-/// depend on how well its table was measured, and the untimed first call builds it in about a
-/// minute instead of five.
+/// The case as validation/surrogate_study.py validates it: the default [shake] schedule with
+/// Gamma up to 20 (fig8b's impact reaches 17). The untimed first call builds that table if it
+/// is missing (some minutes of the shaker on one thread).
 CaseConfig surrogate_case(const std::string& name) {
     return load_case(std::filesystem::path(PDAMP_SOURCE_DIR) / "configs" / (name + ".toml"),
-                     {"plate.model=surrogate", "shake.cycles=10", "shake.discard_cycles=5",
-                      "shake.seeds=[1, 2]"});
+                     {"plate.model=surrogate",
+                      "shake.acceleration=[0.5, 1.0, 1.5, 2.0, 3.0, 5.0, 8.0, 12.0, 20.0]"});
 }
 
 void BM_SurrogateCase(benchmark::State& state) {

@@ -20,6 +20,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 HEIGHT = "container.inner_height"
 LAMBDA = "particles.mass_ratio"
 DROP = "impactor.drop_height"
+UNITS = {"mm": 1e-3, "m": 1.0, "%": 1e-2, "": 1.0}
+
+
+def si(text):
+    """A sweep.csv value ("8.5 mm", "20 %", "0.99 m" or a bare number) in SI."""
+    number, _, unit = text.strip().partition(" ")
+    return float(number) * UNITS[unit]
 
 
 def main():
@@ -29,10 +36,10 @@ def main():
     args = p.parse_args()
     with open(os.path.join(args.folder, "sweep.csv")) as f:
         rows = [r for r in csv.DictReader(f) if r["status"] == "completed"]
-    heights = sorted({float(r[HEIGHT]) for r in rows})
-    lambdas = sorted({float(r[LAMBDA]) for r in rows})
-    drops = sorted({float(r[DROP]) for r in rows})
-    zeta = {(float(r[HEIGHT]), float(r[LAMBDA]), float(r[DROP])):
+    heights = sorted({si(r[HEIGHT]) for r in rows})
+    lambdas = sorted({si(r[LAMBDA]) for r in rows})
+    drops = sorted({si(r[DROP]) for r in rows})
+    zeta = {(si(r[HEIGHT]), si(r[LAMBDA]), si(r[DROP])):
             100 * float(r["equivalent_damping_ratio"] or "nan") for r in rows}
     impact_s, tables = 0.0, {}
     for s in glob.glob(os.path.join(args.folder, "case-*", "summary.json")):

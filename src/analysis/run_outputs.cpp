@@ -69,6 +69,8 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
     j["m1_kg"] = result.m1_kg;
     j["f1_hz"] = result.f1_hz;
     j["mode_count"] = result.mode_count;
+    j["modes_left_out_hz"] = result.modes_left_out_hz;
+    j["left_out_compliance_share"] = result.left_out_compliance_share;
     j["rayleigh_alpha"] = result.rayleigh_alpha;
     j["rayleigh_beta"] = result.rayleigh_beta;
     j["rayleigh_alpha_per_s"] = result.rayleigh_alpha;

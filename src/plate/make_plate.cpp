@@ -20,13 +20,17 @@ int substeps_of(Real plate_dt, Real dt) {
 
 std::unique_ptr<ModalPlate> make_modal_plate(const CaseConfig& config, const ModalBasis& basis,
                                              const RayleighDamping& damping,
-                                             const CouplingGeometry& geometry, Real dt) {
+                                             const CouplingGeometry& geometry, Real dt,
+                                             Real coupling_rate_limit) {
+    // The vectors the coupling cannot follow at this step are left out (coupled_modes.hpp).
+    const ModalBasis coupled = coupled_basis(
+        basis, coupled_modes(basis, impact_contact_stiffness(config), dt, coupling_rate_limit));
     const int substeps =
-        modal_plate_substeps(config, dt, std::sqrt(basis.eigenvalues.maxCoeff()), "basis's");
+        modal_plate_substeps(config, dt, std::sqrt(coupled.eigenvalues.maxCoeff()), "basis's");
     // The DEM sees the container on one pose ramp per plate step, and on the interpolant every
     // DEM step while the ball is on the plate or about to strike it (modal_plate.hpp, "Pose
     // ramps").
-    return std::make_unique<ModalPlate>(basis, damping, geometry, substeps, substeps);
+    return std::make_unique<ModalPlate>(coupled, damping, geometry, substeps, substeps);
 }
 
 std::unique_ptr<FullPlate> make_full_plate(const CaseConfig& config, const RayleighDamping& damping,
@@ -101,11 +105,11 @@ CouplingGeometry coupling_geometry(const CaseConfig& config, const ModalBasis& b
 std::unique_ptr<PlateModel> make_plate(PlateModelKind kind, const CaseConfig& config,
                                        const ModalBasis& basis, const RayleighDamping& damping,
                                        const CouplingGeometry& geometry, Real dt,
-                                       const Wrench& preload) {
+                                       const Wrench& preload, Real coupling_rate_limit) {
     std::unique_ptr<PlateModel> plate;
     switch (kind) {
         case PlateModelKind::modal:
-            plate = make_modal_plate(config, basis, damping, geometry, dt);
+            plate = make_modal_plate(config, basis, damping, geometry, dt, coupling_rate_limit);
             break;
         case PlateModelKind::full:
             plate = make_full_plate(config, damping, geometry, dt);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "pdamp/core/constants.hpp"
 #include "pdamp/core/error.hpp"
 
 namespace pdamp {
@@ -597,6 +598,16 @@ PlateEnergy ModalPlate::energy() const {
     energy.kinetic = 0.5 * m_qdot.squaredNorm();
     energy.strain = 0.5 * m_q.dot(m_omega2.cwiseProduct(m_q));
     return energy;
+}
+
+std::string ModalPlate::energy_holder() const {
+    const VecX energy =
+        0.5 * (m_qdot.array().square() + m_omega2.array() * m_q.array().square()).matrix();
+    Index i = 0;
+    energy.maxCoeff(&i);
+    return "basis vector " + std::to_string(i + 1) + " of " + std::to_string(mode_count()) + " (" +
+           std::to_string(std::lround(std::sqrt(m_omega2(i)) / (2.0 * pi))) + " Hz) holds " +
+           std::to_string(energy(i)) + " J of the plate's " + std::to_string(energy.sum()) + " J";
 }
 
 PlateSensors ModalPlate::sensors() const {

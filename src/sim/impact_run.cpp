@@ -17,6 +17,7 @@
 #include "pdamp/dem/world.hpp"
 #include "pdamp/modal/modal_basis.hpp"
 #include "pdamp/modal/offline_stage.hpp"
+#include "pdamp/plate/coupled_modes.hpp"
 #include "pdamp/plate/make_plate.hpp"
 #include "pdamp/plate/surrogate_plate.hpp"
 #include "pdamp/sim/bed_phase.hpp"
@@ -232,6 +233,8 @@ class ImpactRun {
         }
     }
     void record();
+    [[nodiscard]] RunEnergy energy_now() const;
+    void check_energy(Index step, Real time);
     Index planned_steps() const;
     [[nodiscard]] bool surrogate() const { return m_kind == PlateModelKind::surrogate; }
     void make_surrogate_plate_model();
@@ -261,6 +264,9 @@ class ImpactRun {
     Real m_container_reference = 0.0;  ///< the container's height at the preload
     EnergyLedger m_dem_start;
     PlateEnergy m_plate_start;
+    // integrate: the first check at which the ledger no longer closed (0: none)
+    Index m_unbalanced_step = 0;
+    Real m_unbalanced_balance = 0.0;
 };
 
 /// The basis (which gives m1, and so the particle count, for every model), lambda, the damping
@@ -365,7 +371,17 @@ void ImpactRun::make_plate_model() {
     if (m_kind == PlateModelKind::full) {
         report("plate setup", 0.0);
     }
-    m_plate = make_plate(m_kind, m_config, m_basis->basis, m_damping, m_geometry, m_dt, m_preload);
+    m_plate = make_plate(m_kind, m_config, m_basis->basis, m_damping, m_geometry, m_dt, m_preload,
+                         m_options.coupling_rate_limit);
+    if (m_kind == PlateModelKind::modal) {
+        const ModalBasis& basis = m_basis->basis;
+        const CoupledModes band = coupled_modes(basis, impact_contact_stiffness(m_config), m_dt,
+                                                m_options.coupling_rate_limit);
+        for (const Index i : band.left_out) {
+            m_result.modes_left_out_hz.push_back(basis.frequencies_hz(i));
+        }
+        m_result.left_out_compliance_share = band.static_compliance_share;
+    }
     if (m_kind == PlateModelKind::full) {
         m_result.phase_times_s["plate_setup"] = seconds_since(start);
     }
@@ -509,6 +525,7 @@ void ImpactRun::integrate() {
                             world.impactor() ? world.impactor()->velocity.z() : 0.0);
             if (s % output_every == 0) {
                 check_state(world, plate, s, now);
+                check_energy(s, now);
                 record();
             }
             if (frame_every > 0 && s % frame_every == 0) {
@@ -561,10 +578,25 @@ std::vector<std::string> ImpactRun::validity_warnings() const {
     if (balance > max_energy_balance_error) {
         warnings.push_back(fmt::format(
             "the energy balance closes only to {:.3g} of the input (more than {:g}) at the end "
-            "(step {}, t = {:.6g} s): energy was created or lost unbooked, usually by too "
-            "coarse a time step",
+            "(step {}, t = {:.6g} s; first past {:g} at step {}, t = {:.6g} s, by {:.3g}): "
+            "energy was created or lost unbooked, usually by too coarse a time step",
             balance, max_energy_balance_error, m_result.steps,
-            static_cast<Real>(m_result.steps) * m_dt));
+            static_cast<Real>(m_result.steps) * m_dt, max_energy_balance_error,
+            m_unbalanced_step > 0 ? m_unbalanced_step : m_result.steps,
+            static_cast<Real>(m_unbalanced_step > 0 ? m_unbalanced_step : m_result.steps) * m_dt,
+            m_unbalanced_step > 0 ? m_unbalanced_balance : balance));
+    }
+    if (m_result.left_out_compliance_share > max_left_out_compliance_share) {
+        std::string frequencies;
+        for (const Real f : m_result.modes_left_out_hz) {
+            frequencies += (frequencies.empty() ? "" : ", ") + fmt::format("{:.0f}", f);
+        }
+        warnings.push_back(fmt::format(
+            "the modal plate leaves out {} basis vectors ({} Hz) that move against the ball's "
+            "contact faster than the coupling follows at dt = {:.3g} s (plate/coupled_modes.hpp); "
+            "they held {:.3g} of the impact patch's static compliance",
+            m_result.modes_left_out_hz.size(), frequencies, m_dt,
+            m_result.left_out_compliance_share));
     }
     const Real thickness = m_config.plate.thickness;
     const std::vector<Real>& w = m_result.series.w_center_m;
@@ -589,13 +621,12 @@ std::vector<std::string> ImpactRun::validity_warnings() const {
     return warnings;
 }
 
-/// The energy ledger of the whole system since the start of the impact phase, and what the
-/// plate's solver cost.
-RunResult ImpactRun::summarise() {
-    m_result.full_plate = m_plate->solver_stats();
+/// The energy ledger of the whole system since the start of the impact phase.
+RunEnergy ImpactRun::energy_now() const {
     const EnergyLedger dem = m_world->energy();
     const PlateEnergy plate_energy = m_plate->energy();
-    RunEnergy& energy = m_result.energy;
+    RunEnergy energy;
+    energy.input_j = m_result.energy.input_j;
     energy.kinetic_j = dem.kinetic() + plate_energy.kinetic;
     energy.potential_j = dem.potential - m_dem_start.potential;
     energy.strain_j =
@@ -633,7 +664,40 @@ RunResult ImpactRun::summarise() {
                            std::abs(energy.strain_j) + energy.dissipated_contact_j +
                            energy.dissipated_friction_j + energy.dissipated_rayleigh_j;
     const Real scale = energy.input_j > 0.0 ? energy.input_j : exchanged;
-    energy.balance_relative_error = scale > 0.0 ? std::abs(now - start) / scale : 0.0;
+    energy.created_relative = scale > 0.0 ? (now - start) / scale : 0.0;
+    energy.balance_relative_error = std::abs(energy.created_relative);
+    return energy;
+}
+
+/// At an output step: notes the first step at which the ledger no longer closes, and stops
+/// the run where energy is being created (a coupling or an integration gone unstable), naming
+/// the step, the time and where the energy went.
+void ImpactRun::check_energy(Index step, Real time) {
+    const RunEnergy energy = energy_now();
+    if (m_unbalanced_step == 0 && energy.balance_relative_error > max_energy_balance_error) {
+        m_unbalanced_step = step;
+        m_unbalanced_balance = energy.balance_relative_error;
+    }
+    if (!(energy.created_relative <= max_energy_created)) {
+        const PlateEnergy plate = m_plate->energy();
+        const Real plate_gain =
+            plate.kinetic + plate.strain - m_plate_start.kinetic - m_plate_start.strain;
+        const Real dem_gain = m_world->energy().mechanical() - m_dem_start.mechanical();
+        const std::string holder = m_plate->energy_holder();
+        throw RunError(fmt::format(
+            "step {} (t = {:.6g} s): the energy balance is off by {:.3g} times the input "
+            "(energy created, more than {:g}): the {} plate gained {:.4g} J{}, the ball and "
+            "particles {:.4g} J; the coupling or the time step is unstable",
+            step, time, energy.created_relative, max_energy_created, m_plate->name(), plate_gain,
+            holder.empty() ? std::string() : " (" + holder + ")", dem_gain));
+    }
+}
+
+/// The energy ledger of the whole system since the start of the impact phase, and what the
+/// plate's solver cost.
+RunResult ImpactRun::summarise() {
+    m_result.full_plate = m_plate->solver_stats();
+    m_result.energy = energy_now();
     m_result.fewest_steps_per_contact = m_world->contact_watch().shortest_contact_time_s / m_dt;
     m_result.warnings = validity_warnings();
     m_result.wall_time_s = seconds_since(m_run_start);

@@ -12,6 +12,7 @@
 
 #include "pdamp/config/case_config.hpp"
 #include "pdamp/modal/modal_basis.hpp"
+#include "pdamp/plate/coupled_modes.hpp"
 #include "pdamp/plate/effective_field.hpp"
 #include "pdamp/plate/modal_plate.hpp"
 #include "pdamp/plate/plate_model.hpp"
@@ -43,13 +44,15 @@ struct FullPlateSubsteps {
 /// The `kind` of plate for the case, stepping every `substeps()` DEM steps of `dt` (the case's
 /// time.modal_dt or time.full_dt, rounded to whole DEM steps), in static equilibrium under
 /// `preload` on the container. The full model is assembled from the case's mesh; the rigid one
-/// holds the container at `geometry.container_origin`. InputError for a plate step the model
-/// cannot take (naming the time key).
+/// holds the container at `geometry.container_origin`. The modal model keeps the basis vectors
+/// the coupling follows at `dt` (coupled_modes.hpp, under `coupling_rate_limit`). InputError
+/// for a plate step the model cannot take (naming the time key).
 [[nodiscard]] std::unique_ptr<PlateModel> make_plate(PlateModelKind kind, const CaseConfig& config,
                                                      const ModalBasis& basis,
                                                      const RayleighDamping& damping,
                                                      const CouplingGeometry& geometry, Real dt,
-                                                     const Wrench& preload);
+                                                     const Wrench& preload,
+                                                     Real coupling_rate_limit = max_coupling_rate);
 
 /// The surrogate plate (plate/surrogate_plate.hpp): the modal plate stepping with the DEM and
 /// the damper's effective field `table`, in static equilibrium under the bed's weight. The

@@ -87,6 +87,8 @@ class ModalPlate final : public PlateModel {
     [[nodiscard]] const PlateKinematics& kinematics() const override { return m_kinematics; }
     [[nodiscard]] PlateSensors sensors() const override;
     [[nodiscard]] PlateEnergy energy() const override;
+    /// The basis vector of the most energy, with its frequency.
+    [[nodiscard]] std::string energy_holder() const override;
 
     /// RunError when dt changes within a plate step.
     void advance(const PlateLoads& loads, Real dt) override;

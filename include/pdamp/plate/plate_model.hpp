@@ -33,6 +33,7 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "pdamp/core/types.hpp"
@@ -126,6 +127,10 @@ class PlateModel {
     /// The reduced coordinates, for output and checks: the modal model's q; empty for models
     /// that have none.
     [[nodiscard]] virtual std::span<const Real> reduced_coordinates() const { return {}; }
+
+    /// Where the plate's energy sits, for a run that stops on a blow-up ("basis vector 30
+    /// (137814 Hz) holds 0.62 J"); empty for models that cannot say.
+    [[nodiscard]] virtual std::string energy_holder() const { return {}; }
 
     /// The implicit solver's cost and steps; nullopt for models without one.
     [[nodiscard]] virtual std::optional<PlateSolverStats> solver_stats() const {

@@ -28,6 +28,7 @@
 #include "pdamp/config/case_config.hpp"
 #include "pdamp/core/types.hpp"
 #include "pdamp/dem/rigid_motion.hpp"
+#include "pdamp/plate/coupled_modes.hpp"
 #include "pdamp/plate/plate_model.hpp"
 
 namespace pdamp {
@@ -58,6 +59,8 @@ struct RunEnergy {
     Real dissipated_rayleigh_j = 0.0;  ///< the plate's Rayleigh damping
     /// |energy now + dissipated - energy at the start| / input
     Real balance_relative_error = 0.0;
+    /// The same signed: positive where energy was created
+    Real created_relative = 0.0;
 };
 
 /// How the surrogate model's effective field was made and used (plate/surrogate_plate.hpp).
@@ -83,6 +86,10 @@ struct RunResult {
     Real m1_kg = 0.0;
     Real f1_hz = 0.0;
     int mode_count = 0;
+    /// The basis vectors the modal plate leaves out, too fast for the coupling at dt
+    /// (plate/coupled_modes.hpp), Hz; and their share of the impact patch's static compliance.
+    std::vector<Real> modes_left_out_hz;
+    Real left_out_compliance_share = 0.0;
     Real rayleigh_alpha = 0.0;
     Real rayleigh_beta = 0.0;
     Real dt_s = 0.0;
@@ -132,6 +139,9 @@ inline constexpr Real min_steps_per_contact = 20.0;
 /// Above this relative error the energy ledger no longer closes to the integrator's order
 /// (1e-4 or less at the automatic step).
 inline constexpr Real max_energy_balance_error = 1e-3;
+/// Energy created beyond this share of the input (or of the energy exchanged without a ball)
+/// is no integration error but a blow-up: the run stops there, naming what holds the energy.
+inline constexpr Real max_energy_created = 0.1;
 /// Linear plate theory holds while the deflection is small against the thickness: at
 /// w = 0.3 h a clamped plate's membrane stiffening adds 0.488 (w/h)^2 = 4 % to its bending
 /// stiffness (Timoshenko & Woinowsky-Krieger 1959, section 96, the clamped circular plate).
@@ -149,6 +159,9 @@ struct RunOptions {
     bool reuse_settled_bed = true;
     /// Worker threads of the shaker when the surrogate model builds its table.
     int shake_jobs = 1;
+    /// The modal plate keeps the basis vectors whose coupling rate is at most this
+    /// (plate/coupled_modes.hpp); infinity keeps them all, to study the coupling itself.
+    Real coupling_rate_limit = max_coupling_rate;
     /// Modal coordinates kept in the series (the lowest modes).
     int modal_columns = 10;
     std::function<void(const RunProgress&)> progress;

@@ -3,11 +3,13 @@
 
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "pdamp/core/constants.hpp"
 #include "pdamp/core/error.hpp"
+#include "pdamp/plate/coupled_modes.hpp"
 #include "pdamp/plate/modal_plate.hpp"
 #include "toy_basis.hpp"
 
@@ -379,6 +381,96 @@ TEST(ModalPlate, RefusesABasisThatCannotBeRight) {
     ModalBasis mismatched = toy_basis({90.0, 100.0});
     mismatched.impact = MatX::Zero(3, 1);
     EXPECT_THROW(ModalPlate plate(mismatched, {}, {}), RunError);
+}
+
+}  // namespace
+}  // namespace pdamp
+
+namespace pdamp {
+namespace {
+
+// The layer of plate between the impact patch and a rigidly tied footprint, as the rigid
+// attachment's basis holds it: a vector at 138 kHz of 1 / 140^2 kg at the patch, beside two
+// bending modes of a unit participation.
+ModalBasis basis_with_a_stiff_layer() {
+    ModalBasis basis = toy_basis({90.0, 1500.0, 137814.0});
+    basis.impact(2, 2) = 140.0;
+    basis.sensor(2, 2) = 140.0;
+    return basis;
+}
+
+// An 8.4 g ball held on the impact patch by a linear spring k_c (a contact that never opens),
+// stepped as the run steps the DEM and the plate (plate_model.hpp, "Timing": the plate holds
+// the spring force extrapolated to the step's middle, 1.5 F_n - 0.5 F_{n-1}, as
+// sim/impact_run.cpp does; the ball moves by velocity Verlet against the patch at the step's
+// end), from the spring pressed 10 um with all at rest: the relative change of ball + spring +
+// plate energy after `steps`.
+Real staggered_contact_energy_drift(const ModalBasis& basis, Real contact_stiffness, Real dt,
+                                    int steps) {
+    ModalPlate plate(basis, {}, CouplingGeometry{});
+    const Real ball_mass = 0.0084;
+    Real ball_z = -1e-5, ball_v = 0.0;
+    const auto spring_force = [&] {  // on the ball, up
+        return contact_stiffness * (plate.kinematics().impact.displacement.z() - ball_z);
+    };
+    const auto energy = [&] {
+        const PlateEnergy e = plate.energy();
+        const Real squeeze = plate.kinematics().impact.displacement.z() - ball_z;
+        return 0.5 * ball_mass * ball_v * ball_v + 0.5 * contact_stiffness * squeeze * squeeze +
+               e.kinetic + e.strain;
+    };
+    const Real start = energy();
+    Real force = spring_force(), previous = force;
+    for (int s = 0; s < steps; ++s) {
+        plate.advance(impact_load(-(1.5 * force - 0.5 * previous)), dt);
+        previous = force;
+        ball_v += 0.5 * dt * force / ball_mass;
+        ball_z += dt * ball_v;
+        force = spring_force();
+        ball_v += 0.5 * dt * force / ball_mass;
+    }
+    return std::abs(energy() - start) / start;
+}
+
+// The Hertz contact of the 12.7 mm ball at its largest overlap (about 8e6 N/m) at the
+// automatic DEM step of the empty box (4.36 us): the layer's vector moves against the ball at
+// dt sqrt(w^2 + k_c 140^2) = 4.1 radians a step, which the staggered coupling cannot follow;
+// the bending modes at 0.002 and 0.05.
+TEST(CoupledModes, LeaveOutTheVectorTooFastForTheCoupling) {
+    const ModalBasis basis = basis_with_a_stiff_layer();
+    const Real k_c = 8e6, dt = 4.36e-6;
+    const CoupledModes band = coupled_modes(basis, k_c, dt);
+    ASSERT_EQ(band.kept, (std::vector<Index>{0, 1}));
+    ASSERT_EQ(band.left_out, (std::vector<Index>{2}));
+    EXPECT_NEAR(band.coupling_rate(2), dt * std::sqrt(basis.eigenvalues(2) + k_c * 140.0 * 140.0),
+                1e-12);
+    EXPECT_GT(band.coupling_rate(2), 4.0);
+    EXPECT_LT(band.coupling_rate(1), 0.1);
+    // Its share of the patch's static compliance, phi^2 / w^2 of the three.
+    const VecX compliance =
+        basis.impact.row(2).transpose().array().square() / basis.eigenvalues.array();
+    EXPECT_NEAR(band.static_compliance_share, compliance(2) / compliance.sum(), 1e-12);
+
+    const ModalBasis coupled = coupled_basis(basis, band);
+    ASSERT_EQ(coupled.mode_count(), 2);
+    EXPECT_EQ(coupled.frequencies_hz(1), 1500.0);
+    EXPECT_EQ(coupled.impact(2, 1), 1.0);
+    EXPECT_EQ(coupled.container.cols(), 2);
+    // Nothing too fast: the same basis.
+    EXPECT_EQ(coupled_basis(basis, coupled_modes(basis, k_c, 1e-8)).mode_count(), 3);
+}
+
+// What leaving it out is for: the ball's contact rings on the plate for 2 ms (460 steps)
+// exchanging energy with it. With the layer's vector the staggered coupling creates energy
+// without bound; without it the pair's energy holds to the scheme's order.
+TEST(CoupledModes, StaggeredContactConservesEnergyOnlyWithoutTheTooFastVector) {
+    const ModalBasis basis = basis_with_a_stiff_layer();
+    const Real k_c = 8e6, dt = 4.36e-6;
+    const Real with_layer = staggered_contact_energy_drift(basis, k_c, dt, 460);
+    const Real without = staggered_contact_energy_drift(
+        coupled_basis(basis, coupled_modes(basis, k_c, dt)), k_c, dt, 460);
+    EXPECT_GT(with_layer, 1e3) << "the layer's vector did not blow up";
+    EXPECT_LT(without, 1e-2);
 }
 
 }  // namespace

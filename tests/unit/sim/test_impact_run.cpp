@@ -8,8 +8,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -26,17 +28,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// A coarse plate (a few seconds of offline work) with its basis cached in a test folder.
-CaseConfig coarse_case(const std::string& name, std::vector<std::string> overrides) {
+/// A case of configs/ on its own mesh, with its basis cached in a test folder.
+CaseConfig study_case(const std::string& name, const std::vector<std::string>& overrides) {
     static const bool cache_set = [] {
         const fs::path cache = fs::temp_directory_path() / "pdamp_test_sim_cache";
         ::setenv("PDAMP_CACHE_DIR", cache.c_str(), 1);
         return true;
     }();
     (void)cache_set;
+    return load_case(fs::path(PDAMP_SOURCE_DIR) / "configs" / (name + ".toml"), overrides);
+}
+
+/// A coarse plate (a few seconds of offline work).
+CaseConfig coarse_case(const std::string& name, std::vector<std::string> overrides) {
     overrides.insert(overrides.begin(),
                      {"mesh.nx=10", "mesh.ny=10", "mesh.nz=1", "modes.count=24"});
-    return load_case(fs::path(PDAMP_SOURCE_DIR) / "configs" / (name + ".toml"), overrides);
+    return study_case(name, overrides);
 }
 
 TEST(ImpactRun, EmptyBoxRingsAtF1WithTheRayleighRatioOfModeOne) {
@@ -284,6 +291,44 @@ TEST(ImpactRun, RigidAttachmentConservesEnergyUndamped) {
         // The ball has left the plate and most of its energy is in the plate's vibration.
         EXPECT_GT(e.kinetic_j + e.strain_j, 0.2 * e.input_j) << run.model;
     }
+}
+
+// The rigid attachment on the empty box's own mesh (44 x 44 x 1), undamped and with an
+// elastic ball: the plate between the ball and the tied footprint is a layer on a rigid floor,
+// whose compression and shear the basis holds as vectors of 97 and 138 kHz and a few tens of
+// milligrams at the patch. The staggered coupling cannot follow them at the DEM step: kept,
+// they created 10 times the ball's energy within the first contact. The modal plate leaves
+// them out (plate/coupled_modes.hpp); kept on purpose, the run's energy check stops the run
+// at the step where it blows up and names the vector.
+TEST(ImpactRun, RigidAttachmentOnTheCaseMeshConservesEnergyWithAnElasticBall) {
+    const std::vector<std::string> elastic = {
+        "container.attachment=\"rigid\"", "damping.zeta=[0.0, 0.0]",
+        "restitution.acrylic-steel=1.0", "time.duration=0.004"};
+    const CaseConfig config = study_case("fig8a_empty", elastic);
+    const RunResult run = run_impact(config);
+    ASSERT_EQ(run.status, RunStatus::completed) << run.error;
+    ASSERT_FALSE(run.modes_left_out_hz.empty());
+    for (const Real f : run.modes_left_out_hz) {
+        EXPECT_GT(f, 50e3);  // the layer's, not the plate's bending
+    }
+    EXPECT_LT(run.left_out_compliance_share, max_left_out_compliance_share);
+    EXPECT_LT(run.energy.balance_relative_error, 2e-3);
+    // Elastic: the ball keeps or hands the plate all its energy.
+    EXPECT_LT(std::abs(run.energy.dissipated_contact_j), 2e-3 * run.energy.input_j);
+    ASSERT_TRUE(run.rebound_speed_m_s.has_value());
+    // The full model of the same case (dt 2.5 us, its FEM step 5 us at the impact) sends the
+    // ball back at 3.686 m/s.
+    EXPECT_NEAR(*run.rebound_speed_m_s, 3.686, 0.03 * 3.686);
+
+    RunOptions every_vector;
+    every_vector.coupling_rate_limit = std::numeric_limits<Real>::infinity();
+    const RunResult unstable = run_impact(config, every_vector);
+    EXPECT_EQ(unstable.status, RunStatus::failed);
+    EXPECT_NE(unstable.error.find("energy balance is off by"), std::string::npos) << unstable.error;
+    EXPECT_NE(unstable.error.find("(t = "), std::string::npos) << unstable.error;
+    EXPECT_NE(unstable.error.find("basis vector 30 of 30 (137814 Hz)"), std::string::npos)
+        << unstable.error;
+    EXPECT_LT(unstable.steps, 200);  // stopped within the first contact
 }
 
 TEST(ImpactRun, FullPlateRefusesAFemStepOfOneDemStep) {

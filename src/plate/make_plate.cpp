@@ -23,8 +23,8 @@ std::unique_ptr<ModalPlate> make_modal_plate(const CaseConfig& config, const Mod
                                              const CouplingGeometry& geometry, Real dt,
                                              Real coupling_rate_limit) {
     // The vectors the coupling cannot follow at this step are left out (coupled_modes.hpp).
-    const ModalBasis coupled = coupled_basis(
-        basis, coupled_modes(basis, impact_contact_stiffness(config), dt, coupling_rate_limit));
+    const ModalBasis coupled =
+        coupled_basis(basis, case_coupled_modes(config, basis, dt, coupling_rate_limit));
     const int substeps =
         modal_plate_substeps(config, dt, std::sqrt(coupled.eigenvalues.maxCoeff()), "basis's");
     // The DEM sees the container on one pose ramp per plate step, and on the interpolant every
@@ -42,6 +42,13 @@ std::unique_ptr<FullPlate> make_full_plate(const CaseConfig& config, const Rayle
 }
 
 }  // namespace
+
+CoupledModes case_coupled_modes(const CaseConfig& config, const ModalBasis& basis, Real dt,
+                                Real rate_limit) {
+    // Against the ball's contact at the DEM step only: a plate step too long for the kept
+    // vectors is refused (modal_plate_substeps), not thinned until it fits.
+    return coupled_modes(basis, impact_contact_stiffness(config), dt, 1, rate_limit);
+}
 
 int modal_plate_substeps(const CaseConfig& config, Real dt, Real omega_max_rad_s,
                          std::string_view whose) {

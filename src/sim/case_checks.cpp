@@ -224,7 +224,10 @@ CaseEstimate estimate_case(const CaseConfig& config, PlateModelKind model) {
         (void)full_plate_substeps(config, e.dt_s);
     } else if (model == PlateModelKind::modal) {
         if (basis) {
-            (void)modal_plate_substeps(config, e.dt_s, std::sqrt(basis->eigenvalues.maxCoeff()),
+            // The vectors the run keeps (plate/coupled_modes.hpp): the faster ones it leaves out.
+            const ModalBasis coupled =
+                coupled_basis(*basis, case_coupled_modes(config, *basis, e.dt_s));
+            (void)modal_plate_substeps(config, e.dt_s, std::sqrt(coupled.eigenvalues.maxCoeff()),
                                        "basis's");
         } else {
             (void)modal_plate_substeps(config, e.dt_s, lowest_fastest_omega(config),

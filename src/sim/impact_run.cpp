@@ -375,8 +375,8 @@ void ImpactRun::make_plate_model() {
                          m_options.coupling_rate_limit);
     if (m_kind == PlateModelKind::modal) {
         const ModalBasis& basis = m_basis->basis;
-        const CoupledModes band = coupled_modes(basis, impact_contact_stiffness(m_config), m_dt,
-                                                m_options.coupling_rate_limit);
+        const CoupledModes band =
+            case_coupled_modes(m_config, basis, m_dt, m_options.coupling_rate_limit);
         for (const Index i : band.left_out) {
             m_result.modes_left_out_hz.push_back(basis.frequencies_hz(i));
         }

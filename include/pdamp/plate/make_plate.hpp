@@ -32,6 +32,11 @@ namespace pdamp {
 [[nodiscard]] int modal_plate_substeps(const CaseConfig& config, Real dt, Real omega_max_rad_s,
                                        std::string_view whose);
 
+/// The basis vectors the case's modal plate keeps at the DEM step `dt` (coupled_modes.hpp),
+/// against the ball's Hertz contact; time.modal_dt is then checked on them.
+[[nodiscard]] CoupledModes case_coupled_modes(const CaseConfig& config, const ModalBasis& basis,
+                                              Real dt, Real rate_limit = max_coupling_rate);
+
 /// DEM steps per FEM step of the full model, usual and during impacts (0: none).
 struct FullPlateSubsteps {
     int substeps = 1;

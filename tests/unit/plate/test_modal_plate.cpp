@@ -458,6 +458,13 @@ TEST(CoupledModes, LeaveOutTheVectorTooFastForTheCoupling) {
     EXPECT_EQ(coupled.container.cols(), 2);
     // Nothing too fast: the same basis.
     EXPECT_EQ(coupled_basis(basis, coupled_modes(basis, k_c, 1e-8)).mode_count(), 3);
+    // At a tenth of a microsecond the ball's contact is followed (Omega 0.095), but a plate
+    // step of 20 DEM steps is past w H = 1.7 for the layer's vector: the sub-cycled plate's
+    // interpolant would not follow it.
+    const CoupledModes sub_cycled = coupled_modes(basis, k_c, 1e-7, 20);
+    EXPECT_LT(sub_cycled.coupling_rate(2), 0.1);
+    EXPECT_EQ(sub_cycled.left_out, (std::vector<Index>{2}));
+    EXPECT_TRUE(coupled_modes(basis, k_c, 1e-7, 1).left_out.empty());
 }
 
 // What leaving it out is for: the ball's contact rings on the plate for 2 ms (460 steps)

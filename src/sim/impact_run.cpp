@@ -644,17 +644,6 @@ RunEnergy ImpactRun::energy_now() const {
         energy.potential_j += bed.potential;
         energy.dissipated_contact_j += bed.dissipated;
         bed_now = bed.kinetic + bed.potential + bed.dissipated;
-        SurrogateInfo& info = *m_result.surrogate;
-        info.largest_gamma = field->largest_gamma();
-        info.share_beyond_table = field->share_beyond_table();
-        const DescribingFunction& describing = field->describing_function();
-        info.lowest_frequency_hz = describing.lowest_measured_hz();
-        info.highest_frequency_hz = describing.highest_measured_hz();
-        info.share_frequency_clamped = describing.half_periods() > 0
-                                           ? static_cast<Real>(describing.clamped_half_periods()) /
-                                                 static_cast<Real>(describing.half_periods())
-                                           : 0.0;
-        info.bed_dissipated_j = bed.dissipated;
     }
     const Real start = m_dem_start.mechanical() + m_plate_start.kinetic + m_plate_start.strain;
     const Real now = dem.mechanical() + plate_energy.kinetic + plate_energy.strain +
@@ -698,6 +687,19 @@ void ImpactRun::check_energy(Index step, Real time) {
 RunResult ImpactRun::summarise() {
     m_result.full_plate = m_plate->solver_stats();
     m_result.energy = energy_now();
+    if (const auto* field = dynamic_cast<const SurrogatePlate*>(m_plate.get())) {
+        SurrogateInfo& info = *m_result.surrogate;
+        info.largest_gamma = field->largest_gamma();
+        info.share_beyond_table = field->share_beyond_table();
+        const DescribingFunction& describing = field->describing_function();
+        info.lowest_frequency_hz = describing.lowest_measured_hz();
+        info.highest_frequency_hz = describing.highest_measured_hz();
+        info.share_frequency_clamped = describing.half_periods() > 0
+                                           ? static_cast<Real>(describing.clamped_half_periods()) /
+                                                 static_cast<Real>(describing.half_periods())
+                                           : 0.0;
+        info.bed_dissipated_j = field->bed_energy().dissipated;
+    }
     m_result.fewest_steps_per_contact = m_world->contact_watch().shortest_contact_time_s / m_dt;
     m_result.warnings = validity_warnings();
     m_result.wall_time_s = seconds_since(m_run_start);

@@ -70,7 +70,9 @@ MpiSession::MpiSession() {
 
 MpiSession::~MpiSession() {
 #if PDAMP_HAVE_MPI
-    if (m_initialised) {
+    if (m_initialised && m_peer_lost) {
+        MPI_Abort(MPI_COMM_WORLD, 1);
+    } else if (m_initialised) {
         MPI_Finalize();
     }
 #endif

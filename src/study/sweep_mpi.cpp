@@ -186,6 +186,7 @@ class Coordinator {
                 continue;
             }
             rank.dead = true;
+            m_mpi.peer_lost();
             const std::string reason =
                 silent ? fmt::format(
                              "interrupted: rank {} stopped answering (silent for over {} "
@@ -311,6 +312,7 @@ class Worker {
                 m_options.stop_requested != nullptr && m_options.stop_requested->load();
             if (seconds_between(last_heard, now) > m_timeout_s) {
                 m_lost_coordinator = true;
+                m_mpi.peer_lost();
             }
             if (signalled || m_lost_coordinator) {
                 m_stop_cases = true;

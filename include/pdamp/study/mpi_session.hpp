@@ -43,6 +43,11 @@ class MpiSession {
     /// The next message that has arrived, if any; never waits.
     [[nodiscard]] std::optional<Message> poll();
 
+    /// Says that a peer died. MPI_Finalize waits for every rank, a dead one too, and the
+    /// survivors would then hang once their work is written: the session ends with MPI_Abort
+    /// (exit code 1) instead, which ends every rank of the job.
+    void peer_lost() { m_peer_lost = true; }
+
     /// Whether this build can run on MPI ranks.
     [[nodiscard]] static bool available();
     /// The rank count a launcher asks for, read from its environment (1 without one).
@@ -52,6 +57,7 @@ class MpiSession {
     int m_rank = 0;
     int m_ranks = 1;
     bool m_initialised = false;
+    bool m_peer_lost = false;
 };
 
 }  // namespace pdamp

@@ -129,7 +129,7 @@ class Study:
         return folder
 
     def points(self):
-        """(model, mu_r of steel-steel, folder, rows of sweep.csv) for every point."""
+        """(model, mu_r of steel-steel, the sweep folder holding it) for every point."""
         points = []
         none = self.sweep("none", ["none"], 1)
         points.append(("none", 0.0, none))

@@ -16,9 +16,10 @@ set_source_files_properties(world.cpp detail/pair_pass.cpp detail/wall_pass.cpp 
                             "-fno-math-errno;-ffp-contract=off;-fno-tree-loop-distribute-patterns")
 # The batched contact law (contact_forces): without trapping math GCC turns its selects into
 # blends and runs the loop in SIMD lanes; neither option changes a result (IEEE values, no
-# contraction into FMA: the batch equals contact_force() bit for bit).
+# contraction into FMA: the batch equals contact_force() bit for bit). The zeros CDT stores
+# into the rolling history stay in the loop (not three memset calls per batch).
 set_source_files_properties(contact_law.cpp PROPERTIES COMPILE_OPTIONS
-                            "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+                            "-fno-math-errno;-fno-trapping-math;-ffp-contract=off;-fno-tree-loop-distribute-patterns")
 # neighbour_list.cpp's displacement check is cloned like world.cpp's loops: no contraction, so
 # that the lists are rebuilt at the same steps on every processor (pair_contacts.cpp and
 # wall_candidates.cpp likewise).

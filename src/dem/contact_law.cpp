@@ -81,7 +81,7 @@ ContactParameters make_contact_parameters(const ContactBody& a, const ContactBod
     p.tangential_damping = alpha * std::sqrt(m_star * p.tangential_stiffness);
     p.friction_static = pair.friction_static;
     p.friction_kinetic = pair.friction_kinetic;
-    p.rolling_model = static_cast<int>(pair.rolling_model);
+    p.rolling_model = pair.rolling_model;
     if (!(pair.rolling_friction >= 0.0)) {
         throw InputError(fmt::format("rolling friction {} must be >= 0", pair.rolling_friction));
     }
@@ -129,9 +129,11 @@ ContactForce contact_force(const ContactParameters& p, const ContactKinematics& 
         .spin = lanes(contact.relative_spin),
         .rolling_spring = lanes(history.rolling),
     };
+    using enum RollingModel;
     const kernel::ContactResult<Real, bool> c =
-        p.rolling_model != 0 ? kernel::tsuji_contact<Real, bool, true>(p, in, dt)
-                             : kernel::tsuji_contact<Real, bool, false>(p, in, dt);
+        p.rolling_model == cdt     ? kernel::tsuji_contact<Real, bool, cdt>(p, in, dt)
+        : p.rolling_model == epsd2 ? kernel::tsuji_contact<Real, bool, epsd2>(p, in, dt)
+                                   : kernel::tsuji_contact<Real, bool, none>(p, in, dt);
     ContactForce result;
     result.force = vec(c.force);
     result.normal_force = c.normal_force;
@@ -150,15 +152,21 @@ namespace {
 // The kernels lane by lane over the batch, straight-line code with every choice a select: the
 // compiler runs the loop in SIMD registers. The history arrays come as restrict parameters:
 // GCC does not trust restrict pointers copied from a struct, and without them vectorises the
-// loop only behind run-time overlap checks, a limited number of which it will emit.
-/// The batch's lanes through the law, with or without rolling resistance.
-template <bool Rolling>
+// loop only behind run-time overlap checks, a limited number of which it will emit. The
+// rolling model is a template argument: a branch on it inside the loop (even one the same for
+// every lane) keeps GCC from vectorising the loop at all.
+/// The batch's lanes through the law with rolling resistance R (none: the rolling arrays are
+/// neither read nor written; CDT writes them, zero, without reading them).
+template <RollingModel R>
 PDAMP_KERNEL void contact_lanes_body(const ContactParameters& p, ContactBatch& __restrict b,
                                      Real* __restrict spring_x, Real* __restrict spring_y,
                                      Real* __restrict spring_z, Real* __restrict last_overlap,
                                      Real* __restrict sliding, Real* __restrict rolling_x,
                                      Real* __restrict rolling_y, Real* __restrict rolling_z,
                                      Real dt) {
+    constexpr bool rolls = R != RollingModel::none;
+    constexpr bool keeps_spring = R == RollingModel::epsd2;
+    const kernel::Lanes3<Real> zero{0.0, 0.0, 0.0};
     const std::size_t count = b.size;
     for (std::size_t k = 0; k < count; ++k) {
         const kernel::ContactState<Real, bool> in{
@@ -169,14 +177,12 @@ PDAMP_KERNEL void contact_lanes_body(const ContactParameters& p, ContactBatch& _
             .spring = {spring_x[k], spring_y[k], spring_z[k]},
             .last_overlap = last_overlap[k],
             .was_sliding = sliding[k] != 0.0,
-            .spin = Rolling ? kernel::Lanes3<Real>{b.spin_x[k], b.spin_y[k], b.spin_z[k]}
-                            : kernel::Lanes3<Real>{0.0, 0.0, 0.0},
-            .rolling_spring = Rolling
+            .spin = rolls ? kernel::Lanes3<Real>{b.spin_x[k], b.spin_y[k], b.spin_z[k]} : zero,
+            .rolling_spring = keeps_spring
                                   ? kernel::Lanes3<Real>{rolling_x[k], rolling_y[k], rolling_z[k]}
-                                  : kernel::Lanes3<Real>{0.0, 0.0, 0.0},
+                                  : zero,
         };
-        const kernel::ContactResult<Real, bool> c =
-            kernel::tsuji_contact<Real, bool, Rolling>(p, in, dt);
+        const kernel::ContactResult<Real, bool> c = kernel::tsuji_contact<Real, bool, R>(p, in, dt);
         // A lane that does not touch gets the default history.
         const bool touches = b.touching[k] != 0.0;
         spring_x[k] = touches ? c.tangential.spring.x : 0.0;
@@ -195,7 +201,8 @@ PDAMP_KERNEL void contact_lanes_body(const ContactParameters& p, ContactBatch& _
         b.friction[k] = c.tangential.friction_loss;
         b.stiffening[k] = c.tangential.stiffening;
         b.rolling[k] = c.rolling.loss;
-        if constexpr (Rolling) {
+        if constexpr (rolls) {
+            // CDT keeps no spring: it clears the stored torque (zero), as contact_force() does.
             rolling_x[k] = touches ? c.rolling.spring.x : 0.0;
             rolling_y[k] = touches ? c.rolling.spring.y : 0.0;
             rolling_z[k] = touches ? c.rolling.spring.z : 0.0;
@@ -206,10 +213,6 @@ PDAMP_KERNEL void contact_lanes_body(const ContactParameters& p, ContactBatch& _
     }
 }
 
-// The kernels lane by lane over the batch, straight-line code with every choice a select: the
-// compiler runs the loop in SIMD registers. The history arrays are restrict locals: GCC does
-// not trust restrict pointers copied from a struct, and without them vectorises the loop only
-// behind run-time overlap checks, a limited number of which it will emit.
 #if defined(__GNUC__) && defined(__x86_64__) && defined(__ELF__)
 // One clone per vector width, the widest the processor has chosen at load time; without FMA
 // contraction (-ffp-contract=off) every clone gives the same bits.
@@ -217,35 +220,36 @@ PDAMP_KERNEL void contact_lanes_body(const ContactParameters& p, ContactBatch& _
 #else
 #define PDAMP_LANE_CLONES
 #endif
-PDAMP_LANE_CLONES void contact_lanes(const ContactParameters& p, ContactBatch& __restrict b,
-                                     Real* __restrict spring_x, Real* __restrict spring_y,
-                                     Real* __restrict spring_z, Real* __restrict last_overlap,
-                                     Real* __restrict sliding, Real dt) {
-    contact_lanes_body<false>(p, b, spring_x, spring_y, spring_z, last_overlap, sliding, nullptr,
-                              nullptr, nullptr, dt);
-}
-PDAMP_LANE_CLONES void rolling_contact_lanes(const ContactParameters& p, ContactBatch& __restrict b,
-                                             Real* __restrict spring_x, Real* __restrict spring_y,
-                                             Real* __restrict spring_z,
-                                             Real* __restrict last_overlap,
-                                             Real* __restrict sliding, Real* __restrict rolling_x,
-                                             Real* __restrict rolling_y, Real* __restrict rolling_z,
-                                             Real dt) {
-    contact_lanes_body<true>(p, b, spring_x, spring_y, spring_z, last_overlap, sliding, rolling_x,
-                             rolling_y, rolling_z, dt);
-}
+// One entry point per rolling model (GCC clones functions, not function templates), the
+// history arrays restrict parameters of the clone itself.
+#define PDAMP_CONTACT_LANES(name, model)                                                           \
+    PDAMP_LANE_CLONES void name(const ContactParameters& p, ContactBatch& __restrict b,            \
+                                Real* __restrict spring_x, Real* __restrict spring_y,              \
+                                Real* __restrict spring_z, Real* __restrict last_overlap,          \
+                                Real* __restrict sliding, Real* __restrict rolling_x,              \
+                                Real* __restrict rolling_y, Real* __restrict rolling_z, Real dt) { \
+        contact_lanes_body<model>(p, b, spring_x, spring_y, spring_z, last_overlap, sliding,       \
+                                  rolling_x, rolling_y, rolling_z, dt);                            \
+    }
+PDAMP_CONTACT_LANES(contact_lanes, RollingModel::none)
+PDAMP_CONTACT_LANES(cdt_contact_lanes, RollingModel::cdt)
+PDAMP_CONTACT_LANES(epsd2_contact_lanes, RollingModel::epsd2)
+#undef PDAMP_CONTACT_LANES
 
 }  // namespace
 
 void contact_forces(const ContactParameters& p, ContactBatch& batch,
                     const ContactHistoryWindow& history, Real dt) {
-    if (p.rolling_model != 0) {
-        rolling_contact_lanes(p, batch, history.spring_x, history.spring_y, history.spring_z,
-                              history.overlap, history.sliding, history.rolling_x,
-                              history.rolling_y, history.rolling_z, dt);
+    const ContactHistoryWindow& h = history;
+    if (p.rolling_model == RollingModel::cdt) {
+        cdt_contact_lanes(p, batch, h.spring_x, h.spring_y, h.spring_z, h.overlap, h.sliding,
+                          h.rolling_x, h.rolling_y, h.rolling_z, dt);
+    } else if (p.rolling_model == RollingModel::epsd2) {
+        epsd2_contact_lanes(p, batch, h.spring_x, h.spring_y, h.spring_z, h.overlap, h.sliding,
+                            h.rolling_x, h.rolling_y, h.rolling_z, dt);
     } else {
-        contact_lanes(p, batch, history.spring_x, history.spring_y, history.spring_z,
-                      history.overlap, history.sliding, dt);
+        contact_lanes(p, batch, h.spring_x, h.spring_y, h.spring_z, h.overlap, h.sliding,
+                      h.rolling_x, h.rolling_y, h.rolling_z, dt);
     }
 }
 

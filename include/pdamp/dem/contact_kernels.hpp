@@ -21,6 +21,7 @@
 
 #include <cmath>
 
+#include "pdamp/config/materials.hpp"
 #include "pdamp/core/types.hpp"
 
 namespace pdamp {
@@ -36,8 +37,8 @@ struct ContactParameters {
     Real tangential_damping = 0.0;    ///< alpha sqrt(m* k_T), N s/m^{5/4}
     Real friction_static = 0.0;       ///< mu_s
     Real friction_kinetic = 0.0;      ///< mu_k <= mu_s
-    /// Rolling resistance (contact_law.hpp, "Rolling resistance"): 0 none, 1 CDT, 2 EPSD2.
-    int rolling_model = 0;
+    /// Rolling resistance (contact_law.hpp, "Rolling resistance").
+    RollingModel rolling_model = RollingModel::none;
     Real rolling_lever = 0.0;      ///< mu_r R*, m: the torque's limit is this times N
     Real rolling_stiffness = 0.0;  ///< EPSD2: k_T R*^2, k_r = this d^{1/2}, N m/rad/m^{1/2}
     Real rolling_inertia = 0.0;    ///< I* = 1/(1/I_a + 1/I_b), kg m^2 (CDT's stop)
@@ -218,34 +219,58 @@ struct RollingResult {
     T loss;            ///< ContactEnergy::rolling, -M_r.w dt
 };
 
-/// The rolling resistance torque over one step from the relative rotation rate w (of a
-/// relative to b, in the tangent plane: twisting is not rolling) and the normal load N
-/// (contact_law.hpp, "Rolling resistance"):
-/// - CDT (model 1): M_r = -mu_r R* N w/|w|, but never more than stops w within the step,
-///   I* |w| / dt (the plain CDT torque reverses a slow rotation every step and feeds it);
-/// - EPSD2 (model 2): the spring M* = M_old - k_r w dt, k_r = k_T d^{1/2} R*^2, shortened
-///   along itself to mu_r R* N when beyond it (full mobilisation).
-/// `spring` is EPSD2's stored torque, already rotated into the tangent plane.
+/// CDT's torque from the relative rotation rate w (in the tangent plane) and the normal load N:
+/// M_r = -mu_r R* N w/|w|, but never more than stops w within the step, I* |w| / dt (the plain
+/// CDT torque reverses a slow rotation every step and feeds it); zero while w = 0.
 template <class T>
-PDAMP_KERNEL RollingResult<T> rolling_resistance(const ContactParameters& p,
-                                                 const OverlapRoots<T>& roots, const T& normal_load,
-                                                 const Lanes3<T>& w, const Lanes3<T>& spring,
-                                                 Real dt) {
-    const T limit = p.rolling_lever * normal_load;
+PDAMP_KERNEL Lanes3<T> cdt_torque(Real rolling_lever, Real rolling_inertia, const T& normal_load,
+                                  const Lanes3<T>& w, Real dt) {
+    const T limit = rolling_lever * normal_load;
     const T speed = std::sqrt(dot(w, w));
     const auto turning = speed > T(0.0);
-    const T stop = p.rolling_inertia * speed / dt;
-    const T cdt_size = select(limit < stop, limit, stop);
-    const Lanes3<T> cdt = (-cdt_size / select(turning, speed, T(1.0))) * w;
-    const Lanes3<T> trial = spring - (p.rolling_stiffness * roots.half * dt) * w;
+    const T stop = rolling_inertia * speed / dt;
+    const T size = select(limit < stop, limit, stop);
+    const Lanes3<T> torque = (-size / select(turning, speed, T(1.0))) * w;
+    return select(turning, torque, Lanes3<T>{T(0.0), T(0.0), T(0.0)});
+}
+
+/// EPSD2's spring torque after the step: M* = M_old - k_r w dt, k_r = k_T d^{1/2} R*^2,
+/// shortened along itself to mu_r R* N when beyond it (full mobilisation). `spring` is the
+/// stored torque, already rotated into the tangent plane.
+template <class T>
+PDAMP_KERNEL Lanes3<T> epsd2_torque(Real rolling_lever, Real rolling_stiffness,
+                                    const OverlapRoots<T>& roots, const T& normal_load,
+                                    const Lanes3<T>& w, const Lanes3<T>& spring, Real dt) {
+    const T limit = rolling_lever * normal_load;
+    const Lanes3<T> trial = spring - (rolling_stiffness * roots.half * dt) * w;
     const T trial_size = std::sqrt(dot(trial, trial));
     const auto mobilised = trial_size > limit;
-    const Lanes3<T> epsd =
-        select(mobilised, (limit / select(mobilised, trial_size, T(1.0))) * trial, trial);
-    const bool is_cdt = p.rolling_model == 1;
+    return select(mobilised, (limit / select(mobilised, trial_size, T(1.0))) * trial, trial);
+}
+
+/// The rolling resistance torque of model R over one step (contact_law.hpp, "Rolling
+/// resistance"), from the relative rotation rate `spin` (of a relative to b; only its part in
+/// the tangent plane of n resists: twisting is not rolling) and the normal load N. The model
+/// is a template argument, so that each instance computes its own law alone and the loop
+/// around it has no branch. EPSD2 reads its stored torque `kept` (not yet rotated); CDT keeps
+/// none.
+template <RollingModel R, class T>
+PDAMP_KERNEL RollingResult<T> rolling_resistance(const ContactParameters& p,
+                                                 const OverlapRoots<T>& roots, const T& normal_load,
+                                                 const Lanes3<T>& n, const Lanes3<T>& spin,
+                                                 const Lanes3<T>& kept, Real dt) {
+    static_assert(R != RollingModel::none);
+    const Lanes3<T> w = spin - dot(n, spin) * n;
     const Lanes3<T> zero{T(0.0), T(0.0), T(0.0)};
-    const Lanes3<T> torque = is_cdt ? select(turning, cdt, zero) : epsd;
-    return {.torque = torque, .spring = is_cdt ? zero : epsd, .loss = -dot(torque, w) * dt};
+    if constexpr (R == RollingModel::cdt) {
+        const Lanes3<T> torque = cdt_torque(p.rolling_lever, p.rolling_inertia, normal_load, w, dt);
+        return {.torque = torque, .spring = zero, .loss = -dot(torque, w) * dt};
+    } else {
+        const Lanes3<T> torque =
+            epsd2_torque(p.rolling_lever, p.rolling_stiffness, roots, normal_load, w,
+                         rotate_into_tangent_plane(kept, n), dt);
+        return {.torque = torque, .spring = torque, .loss = -dot(torque, w) * dt};
+    }
 }
 
 // --- the whole contact ----------------------------------------------------------------------
@@ -262,7 +287,7 @@ struct ContactState {
     T last_overlap;        ///< d of the last step
     M was_sliding;
     Lanes3<T> spin;            ///< w_a - w_b, predicted full-step (rolling only)
-    Lanes3<T> rolling_spring;  ///< EPSD2's torque as kept (not yet rotated; rolling only)
+    Lanes3<T> rolling_spring;  ///< EPSD2's torque as kept (not yet rotated; EPSD2 only)
 };
 
 template <class T, class M>
@@ -275,9 +300,8 @@ struct ContactResult {
 };
 
 /// The Tsuji force over one step: the spring rotated into the tangent plane, the normal spring
-/// and dashpot, the tangential part; with Rolling, the rolling resistance torque of the
-/// rotation rate in the tangent plane.
-template <class T, class M, bool Rolling = false>
+/// and dashpot, the tangential part; with a rolling model, its rolling resistance torque.
+template <class T, class M, RollingModel Rolling = RollingModel::none>
 PDAMP_KERNEL ContactResult<T, M> tsuji_contact(const ContactParameters& p,
                                                const ContactState<T, M>& in, Real dt) {
     const Lanes3<T>& n = in.normal;
@@ -301,9 +325,9 @@ PDAMP_KERNEL ContactResult<T, M> tsuji_contact(const ContactParameters& p,
         mindlin_tangential(p.tangential_stiffness, p.tangential_damping, p.friction_static,
                            p.friction_kinetic, state, dt);
     RollingResult<T> rolling{{T(0.0), T(0.0), T(0.0)}, {T(0.0), T(0.0), T(0.0)}, T(0.0)};
-    if constexpr (Rolling) {
-        rolling = rolling_resistance(p, roots, state.normal_load, in.spin - dot(n, in.spin) * n,
-                                     rotate_into_tangent_plane(in.rolling_spring, n), dt);
+    if constexpr (Rolling != RollingModel::none) {
+        rolling = rolling_resistance<Rolling>(p, roots, state.normal_load, n, in.spin,
+                                              in.rolling_spring, dt);
     }
     return {
         .force = normal_force * n + tangential.force,

@@ -56,6 +56,8 @@ PDAMP_VECTOR_CLONES void normals_and_overlaps(std::size_t n, ContactBatch& __res
 /// (v_i - v_j) - (r_i w_i + r_j w_j) x n, and u likewise from the predicted velocities. A
 /// contact that ended adds what its springs held at its last step to the separation; one that
 /// begins, its Hertz contact time at its approach speed n.(u_j - u_i) to the watch.
+/// With Rolling, also the relative rotation rate u_w,i - u_w,j.
+template <bool Rolling>
 inline void gather(const PairWindow& w, const PairContacts& list, const ContactParameters& p,
                    const ParticleMotion& particles, ContactBatch& batch, PassTotals& totals) {
     const std::int32_t* fi = list.first() + w.first;
@@ -75,7 +77,10 @@ inline void gather(const PairWindow& w, const PairContacts& list, const ContactP
     const Vec3* rw = particles.spin_arm;
     const Vec3* rpw = particles.predicted_spin_arm;
     Real fastest_start = 0.0;
-    const bool rolling = p.rolling_model != 0;
+    // A kind is a pair of species, (material, radius) pairs (DemWorld::species_index()): one
+    // pair of radii for the window.
+    const Real inverse_i = 1.0 / list.radius_first()[w.first];
+    const Real inverse_j = 1.0 / list.radius_second()[w.first];
     for (std::size_t b = 0; b < w.size; ++b) {
         const std::int32_t i = fi[b];
         const std::int32_t j = fj[b];
@@ -105,10 +110,10 @@ inline void gather(const PairWindow& w, const PairContacts& list, const ContactP
         batch.correction_x[b] = ((ui[0] - uj[0]) - d.x) - vx;
         batch.correction_y[b] = ((ui[1] - uj[1]) - d.y) - vy;
         batch.correction_z[b] = ((ui[2] - uj[2]) - d.z) - vz;
-        if (rolling) {
-            // w_i - w_j, predicted, from the arms r u_w.
-            const Real inverse_i = 1.0 / list.radius_first()[w.first + b];
-            const Real inverse_j = 1.0 / list.radius_second()[w.first + b];
+        if constexpr (Rolling) {
+            // From the arms r u_w.
+            PDAMP_ASSERT(list.radius_first()[w.first + b] == list.radius_first()[w.first] &&
+                         list.radius_second()[w.first + b] == list.radius_second()[w.first]);
             batch.spin_x[b] = qi[0] * inverse_i - qj[0] * inverse_j;
             batch.spin_y[b] = qi[1] * inverse_i - qj[1] * inverse_j;
             batch.spin_z[b] = qi[2] * inverse_i - qj[2] * inverse_j;
@@ -127,10 +132,10 @@ inline void gather(const PairWindow& w, const PairContacts& list, const ContactP
 }
 
 /// Lanes: the torques arm_i x f_T = -r_i n x f_T and arm_j x f_T = r_j n x f_T (i gains the
-/// first, j loses the second), with the rolling torque M_r (i gains it, j loses it), in SIMD
-/// lanes.
-inline void torques(const PairWindow& w, const PairContacts& list, bool rolling,
-                    ContactScratch& s) {
+/// first, j loses the second), with Rolling the rolling torque M_r added to both (i gains it,
+/// j loses it), in SIMD lanes.
+template <bool Rolling>
+inline void torques(const PairWindow& w, const PairContacts& list, ContactScratch& s) {
     const ContactBatch& batch = s.batch;
     const Real* radius_first = list.radius_first() + w.first;
     const Real* radius_second = list.radius_second() + w.first;
@@ -139,21 +144,23 @@ inline void torques(const PairWindow& w, const PairContacts& list, bool rolling,
                                batch.tangential_x[b], batch.tangential_y[b], batch.tangential_z[b]);
         const Real ri = -radius_first[b];
         const Real rj = radius_second[b];
-        s.torque_a[0][b] = ri * nt.x;
-        s.torque_a[1][b] = ri * nt.y;
-        s.torque_a[2][b] = ri * nt.z;
-        s.torque_b[0][b] = rj * nt.x;
-        s.torque_b[1][b] = rj * nt.y;
-        s.torque_b[2][b] = rj * nt.z;
-    }
-    if (rolling) {
-        for (std::size_t b = 0; b < w.size; ++b) {
-            s.torque_a[0][b] += batch.rolling_x[b];
-            s.torque_a[1][b] += batch.rolling_y[b];
-            s.torque_a[2][b] += batch.rolling_z[b];
-            s.torque_b[0][b] += batch.rolling_x[b];
-            s.torque_b[1][b] += batch.rolling_y[b];
-            s.torque_b[2][b] += batch.rolling_z[b];
+        if constexpr (Rolling) {
+            const Real mx = batch.rolling_x[b];
+            const Real my = batch.rolling_y[b];
+            const Real mz = batch.rolling_z[b];
+            s.torque_a[0][b] = ri * nt.x + mx;
+            s.torque_a[1][b] = ri * nt.y + my;
+            s.torque_a[2][b] = ri * nt.z + mz;
+            s.torque_b[0][b] = rj * nt.x + mx;
+            s.torque_b[1][b] = rj * nt.y + my;
+            s.torque_b[2][b] = rj * nt.z + mz;
+        } else {
+            s.torque_a[0][b] = ri * nt.x;
+            s.torque_a[1][b] = ri * nt.y;
+            s.torque_a[2][b] = ri * nt.z;
+            s.torque_b[0][b] = rj * nt.x;
+            s.torque_b[1][b] = rj * nt.y;
+            s.torque_b[2][b] = rj * nt.z;
         }
     }
 }
@@ -234,21 +241,32 @@ inline void scatter(const PairWindow& w, const PairContacts& list, const Contact
     totals.contacts += touching;
 }
 
+/// One window through the four stages, with or without rolling resistance.
+template <bool Rolling>
+inline void pass_window(const PairWindow& w, PairContacts& list, const ContactParameters& p,
+                        const ParticleMotion& particles, const ParticleLoads& loads,
+                        ContactScratch& scratch, Real dt, PassTotals& totals) {
+    gather<Rolling>(w, list, p, particles, scratch.batch, totals);
+    contact_forces(p, scratch.batch, history_window(list.history(), w.first), dt);
+    scratch.batch.size = 0;
+    torques<Rolling>(w, list, scratch);
+    scatter(w, list, p, scratch, loads, totals);
+}
+
 }  // namespace
 
 PDAMP_FLATTEN PDAMP_VECTOR_CLONES PassTotals pair_pass(
     PairContacts& list, std::span<const ContactParameters> parameters,
     const ParticleMotion& particles, const ParticleLoads& loads, ContactScratch& scratch, Real dt) {
     PassTotals totals;
-    ContactBatch& batch = scratch.batch;
     for (std::size_t first = 0; first < list.size();) {
         const PairWindow w = window_at(list, first);
         const ContactParameters& p = parameters[static_cast<std::size_t>(w.kind)];
-        gather(w, list, p, particles, batch, totals);
-        contact_forces(p, batch, history_window(list.history(), w.first), dt);
-        batch.size = 0;
-        torques(w, list, p.rolling_model != 0, scratch);
-        scatter(w, list, p, scratch, loads, totals);
+        if (p.rolling_model != RollingModel::none) {
+            pass_window<true>(w, list, p, particles, loads, scratch, dt, totals);
+        } else {
+            pass_window<false>(w, list, p, particles, loads, scratch, dt, totals);
+        }
         first += w.size;
     }
     return totals;

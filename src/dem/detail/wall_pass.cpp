@@ -95,6 +95,7 @@ class WallWindows {
         if (m_lanes == 0) {
             m_parameters = t.parameters;
             m_radius = t.radius;
+            m_inverse_radius = 1.0 / t.radius;
             m_first = t.candidate;
         }
         // A parameter set is a species, a (material, radius) pair (DemWorld::species_index()).
@@ -163,12 +164,11 @@ class WallWindows {
         batch.correction_x[b] = ((pvk[0] + cq.x) - wvx) - vx;
         batch.correction_y[b] = ((pvk[1] + cq.y) - wvy) - vy;
         batch.correction_z[b] = ((pvk[2] + cq.z) - wvz) - vz;
-        if (t.parameters->rolling_model != 0) {
-            // w_k, predicted, from the arm r u_w, less the container's rotation rate.
-            const Real inverse = 1.0 / t.radius;
-            batch.spin_x[b] = pwk[0] * inverse - m.ox;
-            batch.spin_y[b] = pwk[1] * inverse - m.oy;
-            batch.spin_z[b] = pwk[2] * inverse - m.oz;
+        if (t.parameters->rolling_model != RollingModel::none) {
+            // u_w,k from the arm r u_w, less the container's rotation rate.
+            batch.spin_x[b] = pwk[0] * m_inverse_radius - m.ox;
+            batch.spin_y[b] = pwk[1] * m_inverse_radius - m.oy;
+            batch.spin_z[b] = pwk[2] * m_inverse_radius - m.oz;
         }
         if (!m_history.active(t.candidate)) {
             // A contact that begins: its approach speed -n.u for the watch (flush()).
@@ -193,15 +193,20 @@ class WallWindows {
             m_fastest_start = 0.0;
         }
         contact_forces(*m_parameters, batch, history_window(m_history, m_first), m_dt);
-        lanes();
+        if (m_parameters->rolling_model != RollingModel::none) {
+            lanes<true>();
+        } else {
+            lanes<false>();
+        }
         scatter();
         batch.size = 0;
         m_lanes = 0;
     }
 
-    /// Lanes: each contact's torque on its particle, arm x f_T = -r n x f_T, its moment on the
-    /// container about the frame origin, (q - p) x (-f), and its overlap over the particle's
-    /// radius, in SIMD lanes.
+    /// Lanes: each contact's torque on its particle, arm x f_T = -r n x f_T (with Rolling, plus
+    /// the rolling torque M_r), its moment on the container about the frame origin,
+    /// (q - p) x (-f), and its overlap over the particle's radius, in SIMD lanes.
+    template <bool Rolling>
     void lanes() {
         ContactScratch& s = m_scratch;
         const ContactBatch& batch = s.batch;
@@ -210,22 +215,21 @@ class WallWindows {
             const Cross nt =
                 cross(batch.normal_x[b], batch.normal_y[b], batch.normal_z[b],
                       batch.tangential_x[b], batch.tangential_y[b], batch.tangential_z[b]);
-            s.torque_a[0][b] = arm * nt.x;
-            s.torque_a[1][b] = arm * nt.y;
-            s.torque_a[2][b] = arm * nt.z;
+            if constexpr (Rolling) {
+                s.torque_a[0][b] = arm * nt.x + batch.rolling_x[b];
+                s.torque_a[1][b] = arm * nt.y + batch.rolling_y[b];
+                s.torque_a[2][b] = arm * nt.z + batch.rolling_z[b];
+            } else {
+                s.torque_a[0][b] = arm * nt.x;
+                s.torque_a[1][b] = arm * nt.y;
+                s.torque_a[2][b] = arm * nt.z;
+            }
             const Cross m = cross(s.point[0][b], s.point[1][b], s.point[2][b], -batch.force_x[b],
                                   -batch.force_y[b], -batch.force_z[b]);
             s.moment[0][b] = m.x;
             s.moment[1][b] = m.y;
             s.moment[2][b] = m.z;
             s.overlap_ratio[b] = batch.overlap[b] / m_radius;
-        }
-        if (m_parameters->rolling_model != 0) {
-            for (std::size_t b = 0; b < m_lanes; ++b) {
-                s.torque_a[0][b] += batch.rolling_x[b];
-                s.torque_a[1][b] += batch.rolling_y[b];
-                s.torque_a[2][b] += batch.rolling_z[b];
-            }
         }
     }
 
@@ -298,8 +302,9 @@ class WallWindows {
     PassTotals m_totals;
     std::size_t m_lanes = 0;  // lanes of the open window; 0: none open
     const ContactParameters* m_parameters = nullptr;
-    Real m_radius = 0.0;         // one parameter set, one species: one radius
-    Real m_fastest_start = 0.0;  // the window's fastest approach of a contact that begins
+    Real m_radius = 0.0;          // one parameter set, one species: one radius
+    Real m_inverse_radius = 0.0;  // 1 / m_radius
+    Real m_fastest_start = 0.0;   // the window's fastest approach of a contact that begins
     std::size_t m_first = 0;
 };
 

@@ -209,9 +209,15 @@ TEST(DemWorld, SpinningContactsGiveTheForcesOfTheContactLaw) {
 // moving, turning box, spread apart so that no two meet, touching or hovering in runs of every
 // length: first a stretch of one size whose gaps keep one window open past a full batch, then
 // gaps that close it and spheres of a second size. Each one must move, bit for bit, as it does
-// alone, and the world's sums must be those of the lone spheres.
-TEST(DemWorld, WallContactsAmongApartCandidatesMoveAsLoneSpheres) {
-    const MaterialTable table = materials(0.5, 0.4, 0.3);
+// alone (a lone sphere's contact is a window of one lane: the SIMD loop's scalar remainder),
+// and the world's sums must be those of the lone spheres; without rolling resistance and with
+// each model of it (the spheres spin).
+class WallWindows : public ::testing::TestWithParam<RollingModel> {};
+
+TEST_P(WallWindows, WallContactsAmongApartCandidatesMoveAsLoneSpheres) {
+    MaterialTable table = materials(0.5, 0.4, 0.3);
+    table.set_rolling_model(GetParam());
+    table.set_rolling_friction("steel", "aluminium", 0.02);
     const ContainerGeometry box = ContainerGeometry::box(0.9, 0.02, 0.0085);
     const Real floor_z = -0.5 * 0.0085;
     struct Sphere {
@@ -309,6 +315,7 @@ TEST(DemWorld, WallContactsAmongApartCandidatesMoveAsLoneSpheres) {
         sum.tangential_stiffening += e.tangential_stiffening;
         sum.separation += e.separation;
         sum.wall_work += e.wall_work;
+        sum.rolling += e.rolling;
         wrench.force += world->container_wrench().force;
         wrench.moment += world->container_wrench().moment;
     }
@@ -320,6 +327,8 @@ TEST(DemWorld, WallContactsAmongApartCandidatesMoveAsLoneSpheres) {
     EXPECT_TRUE(near(e.tangential_stiffening, sum.tangential_stiffening));
     EXPECT_TRUE(near(e.separation, sum.separation));
     EXPECT_TRUE(near(e.wall_work, sum.wall_work));
+    EXPECT_TRUE(near(e.rolling, sum.rolling));
+    EXPECT_EQ(sum.rolling > 0.0, GetParam() != RollingModel::none);  // the spins roll
     EXPECT_LE((all->container_wrench().force - wrench.force).norm(), 1e-12 * wrench.force.norm());
     EXPECT_LE((all->container_wrench().moment - wrench.moment).norm(),
               1e-12 * wrench.moment.norm());
@@ -331,6 +340,79 @@ TEST(DemWorld, WallContactsAmongApartCandidatesMoveAsLoneSpheres) {
     EXPECT_GE(contacts, resting * 1500);
     EXPECT_LT(contacts, (resting + static_cast<Index>(spheres.size())) * 1500 / 2);
 }
+
+INSTANTIATE_TEST_SUITE_P(Rolling, WallWindows,
+                         ::testing::Values(RollingModel::none, RollingModel::cdt,
+                                           RollingModel::epsd2));
+
+// The pair pass likewise: stacks of two spinning spheres in a row on the floor, far enough
+// apart that only the two of a stack meet, in runs of one size and then of two sizes (windows
+// of many lanes that the kinds close). Each stack must move, bit for bit, as it does alone
+// (one lane), with each rolling model.
+class PairWindows : public ::testing::TestWithParam<RollingModel> {};
+
+TEST_P(PairWindows, PairContactsMoveAsLoneStacks) {
+    MaterialTable table = materials(0.5, 0.4, 0.3);
+    table.set_rolling_model(GetParam());
+    table.set_rolling_friction("steel", "steel", 0.02);
+    table.set_rolling_friction("steel", "aluminium", 0.01);
+    const ContainerGeometry box = ContainerGeometry::box(0.9, 0.02, 0.0085);
+    const Real floor_z = -0.5 * 0.0085;
+    constexpr int stacks = 110;
+    const auto world_of = [&](int first, int count) {
+        auto world = std::make_unique<DemWorld>(table, box, "aluminium");
+        for (int s = first; s < first + count; ++s) {
+            // Stacks 80 on: every third of the smaller size (another kind of pair).
+            const Real r = s >= 80 && s % 3 == 0 ? 0.0015 : radius;
+            const Real t = 0.7 * s;
+            const Vec3 bottom(-0.44 + 0.0075 * s, 0.0, floor_z + r - 1e-8);
+            const Vec3 axis = Vec3(0.1 * std::sin(t), 0.1 * std::cos(t), 1.0).normalized();
+            world->add_particle(bottom, r, "steel");
+            world->add_particle(bottom + (2.0 * r - 2e-8) * axis, r, "steel");
+            Particles& p = world->particles();
+            const std::size_t b = p.velocity.size() - 2;
+            p.velocity[b + 1] = Vec3(0.01 * std::cos(t), -0.01, 0.0);
+            p.angular_velocity[b] = Vec3(30.0 * std::cos(t), 20.0, -5.0);
+            p.angular_velocity[b + 1] = Vec3(-10.0, 40.0 * std::sin(t), 8.0);
+        }
+        return world;
+    };
+    const auto all = world_of(0, stacks);
+    std::vector<std::unique_ptr<DemWorld>> lone;
+    for (int s = 0; s < stacks; ++s) {
+        lone.push_back(world_of(s, 1));
+    }
+    for (int step = 1; step <= 1000; ++step) {
+        all->step(1e-6);
+        Index pairs = 0;
+        for (auto& world : lone) {
+            world->step(1e-6);
+            pairs += world->pair_contacts();
+        }
+        ASSERT_EQ(all->pair_contacts(), pairs) << "step " << step;
+    }
+    ASSERT_EQ(all->pair_contacts(), stacks);  // the stacks still stand
+    const Particles& a = all->particles();
+    EnergyLedger sum;
+    for (int s = 0; s < stacks; ++s) {
+        const Particles& b = lone[static_cast<std::size_t>(s)]->particles();
+        for (int k = 0; k < 2; ++k) {
+            const Index i = 2 * s + k;
+            for (int c = 0; c < 3; ++c) {
+                ASSERT_EQ(a.position[i][c], b.position[k][c]) << "stack " << s;
+                ASSERT_EQ(a.velocity[i][c], b.velocity[k][c]) << "stack " << s;
+                ASSERT_EQ(a.angular_velocity[i][c], b.angular_velocity[k][c]) << "stack " << s;
+            }
+        }
+        sum.rolling += lone[static_cast<std::size_t>(s)]->energy().rolling;
+    }
+    EXPECT_NEAR(all->energy().rolling, sum.rolling, 1e-12 * sum.rolling);
+    EXPECT_EQ(sum.rolling > 0.0, GetParam() != RollingModel::none);
+}
+
+INSTANTIATE_TEST_SUITE_P(Rolling, PairWindows,
+                         ::testing::Values(RollingModel::none, RollingModel::cdt,
+                                           RollingModel::epsd2));
 
 // A blow-up stops the run at the step it happens, naming the particle, the step and the time:
 // a speed that overflows (the final kick's check) and a position that does (the drift's,

@@ -137,11 +137,13 @@ BENCHMARK(BM_SettledBed)->Args({20000, none})->Iterations(800)->Unit(benchmark::
 // 8.5 mm box, the container shaken vertically as the struck plate shakes it (77 Hz, 0.05 mm:
 // 1.2 g, so that the spheres hop and many wall candidates are apart at a step), dt = 1e-6 s.
 // The settled beds above have nearly every candidate touching; this one guards the passes'
-// cost when few do.
+// cost when few do. The second argument is the rolling model, as for the beds: what rolling
+// resistance adds to a step of the study's case.
 void BM_ShakenLayer(benchmark::State& state) {
     const Index count = state.range(0);
     const ContainerGeometry box = ContainerGeometry::box(0.06, 0.06, height);
-    const MaterialTable materials = load_materials(PDAMP_SOURCE_DIR "/configs/materials.toml");
+    MaterialTable materials = load_materials(PDAMP_SOURCE_DIR "/configs/materials.toml");
+    materials.set_rolling_model(static_cast<RollingModel>(state.range(1)));
     DemWorld world(materials, box, "aluminium");
     world.fill(count, radius, "steel", 1);
     (void)settle(world, {.dt = 2e-6, .max_time = 0.05, .kinetic_fraction = 1e-7});
@@ -172,7 +174,12 @@ void BM_ShakenLayer(benchmark::State& state) {
     state.counters["sliding/contact"] = sliding_fraction(world);
 }
 
-BENCHMARK(BM_ShakenLayer)->Arg(150)->Iterations(500000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ShakenLayer)
+    ->Args({150, none})
+    ->Args({150, static_cast<std::int64_t>(RollingModel::cdt)})
+    ->Args({150, static_cast<std::int64_t>(RollingModel::epsd2)})
+    ->Iterations(500000)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace pdamp

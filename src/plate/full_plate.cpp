@@ -86,7 +86,7 @@ FullPlate::FullPlate(PlateSystem system, const RayleighDamping& damping,
     m_shared_pattern = same_pattern(m_stiffness, m_mass);
     const Index n = m_stiffness.rows();
     m_has_container = system.io.container.has_value();
-    const SpMat no_container(6, n);
+    const SpMat no_container(container_patch_dofs, n);
     if (m_has_container) {
         m_container_patch = system.io.container->operator_matrix;
         m_container_mass = system.container_mass;
@@ -149,9 +149,9 @@ void FullPlate::build_stepper(Stepper& stepper, int substeps, CholeskyOrdering o
     }
     const MatX loads = 2.0 * MatX(m_coupling.transpose());
     const Index n = m_stiffness.rows();
-    stepper.gain.resize(n, 9);
+    stepper.gain.resize(n, coupling_dofs);
     VecX column(n);
-    for (Index j = 0; j < 9; ++j) {
+    for (Index j = 0; j < coupling_dofs; ++j) {
         solve_effective(stepper, loads.col(j), column);
         stepper.gain.col(j) = column;
     }
@@ -181,7 +181,7 @@ FullPlate::CouplingVector FullPlate::coupling_load(const PlateLoads& loads) cons
         pdamp::coupling_load(loads, m_geometry.container_patch_point + m_patch_displacement,
                              m_kinematics.container.position);
     if (!m_has_container) {
-        load.head<6>().setZero();
+        load.head<container_patch_dofs>().setZero();
     }
     return load;
 }
@@ -289,8 +289,9 @@ void FullPlate::set_static_state(const PlateLoads& loads) {
 
 void FullPlate::set_readouts(const Readout& displacement, const Readout& velocity) {
     m_patch_displacement = displacement.head<3>();
-    m_kinematics = coupling_kinematics(m_geometry, displacement.head<9>(), velocity.head<9>());
-    m_sensors = {displacement(9), velocity(9)};
+    m_kinematics = coupling_kinematics(m_geometry, displacement.head<coupling_dofs>(),
+                                       velocity.head<coupling_dofs>());
+    m_sensors = {displacement(sensor_row), velocity(sensor_row)};
 }
 
 PlateEnergy FullPlate::energy() const {

@@ -35,7 +35,9 @@ struct ModalPropagator {
 
 namespace {
 
+using detail::interface_motion_rows;
 using detail::ModalPropagator;
+using detail::padded_readout_rows;
 using detail::SubstepInterpolant;
 
 /// The cubic Hermite interpolant on [0, h] through the values a0, a1 with the slopes b0, b1,
@@ -83,8 +85,11 @@ class HermiteWeights {
                                                      const Real* __restrict free_end,
                                                      const Real* __restrict mean_load,
                                                      Real* __restrict end) {
-    constexpr int rows = 24;
-    const int columns = mean_load[6] == 0.0 && mean_load[7] == 0.0 && mean_load[8] == 0.0 ? 6 : 9;
+    constexpr int rows = interface_motion_rows;
+    const Real* impact_load = mean_load + impact_patch_row;
+    const int columns = impact_load[0] == 0.0 && impact_load[1] == 0.0 && impact_load[2] == 0.0
+                            ? container_patch_dofs
+                            : coupling_dofs;
     for (int r = 0; r < rows; ++r) {
         end[r] = free_end[r];
     }
@@ -106,7 +111,7 @@ class HermiteWeights {
     const CouplingReadout load =
         coupling_load(loads, step.geometry->container_patch_point + *step.patch_displacement,
                       *step.container_origin);
-    for (int r = 0; r < 9; ++r) {
+    for (int r = 0; r < coupling_dofs; ++r) {
         load_sum[r] += load[r];
         mean_load[r] = predicted_mean_load(load_sum[r], load[r], step.done, step.substeps);
     }
@@ -124,14 +129,14 @@ PDAMP_PLATE_CLONES void interpolate_substep(const SubstepInterpolant& step, cons
                                             Real* __restrict patch_translation,
                                             Real* __restrict patch_rotation,
                                             PlateKinematics& kinematics) {
-    alignas(32) Real end[24];
+    alignas(32) Real end[interface_motion_rows];
     predicted_end_motion(step, loads, load_sum, mean_load, end);
-    alignas(32) Real displacement[12], velocity[12];
+    alignas(32) Real displacement[padded_readout_rows], velocity[padded_readout_rows];
     const HermiteWeights w(step.plate_dt, step.inverse_plate_dt, step.fraction);
     const Real* __restrict start = step.start;
-    for (int r = 0; r < 12; ++r) {
-        const Real a0 = start[r], b0 = start[12 + r];
-        const Real a1 = end[r], b1 = end[12 + r];
+    for (int r = 0; r < padded_readout_rows; ++r) {
+        const Real a0 = start[r], b0 = start[padded_readout_rows + r];
+        const Real a1 = end[r], b1 = end[padded_readout_rows + r];
         displacement[r] = w.value(a0, b0, a1, b1);
         velocity[r] = w.slope(a0, b0, a1, b1);
     }
@@ -148,12 +153,13 @@ PDAMP_PLATE_CLONES void interpolate_substep(const SubstepInterpolant& step, cons
 PDAMP_PLATE_CLONES void interpolate_node(const SubstepInterpolant& step, const PlateLoads& loads,
                                          Real* __restrict load_sum, Real* __restrict mean_load,
                                          Real* __restrict node) {
-    alignas(32) Real end[24];
+    alignas(32) Real end[interface_motion_rows];
     predicted_end_motion(step, loads, load_sum, mean_load, end);
     const HermiteWeights w(step.plate_dt, step.inverse_plate_dt, step.fraction);
     const Real* __restrict start = step.start;
-    for (int r = 0; r < 12; ++r) {
-        node[r] = w.value(start[r], start[12 + r], end[r], end[12 + r]);
+    for (int r = 0; r < padded_readout_rows; ++r) {
+        node[r] =
+            w.value(start[r], start[padded_readout_rows + r], end[r], end[padded_readout_rows + r]);
     }
 }
 
@@ -171,7 +177,7 @@ PDAMP_PLATE_CLONES void generalised_forces_into(Index n, const Real* __restrict 
     for (Index i = 0; i < n; ++i) {
         force[i] = coupling[i] * load[0];
     }
-    for (int r = 1; r < 9; ++r) {
+    for (int r = 1; r < coupling_dofs; ++r) {
         const Real* __restrict row = coupling + r * n;
         const Real l = load[r];
         for (Index i = 0; i < n; ++i) {
@@ -224,7 +230,7 @@ PDAMP_PLATE_CLONES void propagate_modes(Index n, const ModalPropagator& p,
                                                        const Real* __restrict b,
                                                        Real* __restrict readout_a,
                                                        Real* __restrict readout_b) {
-    constexpr int rows = 12;
+    constexpr int rows = padded_readout_rows;
     alignas(32) Real even_a[rows] = {}, odd_a[rows] = {};
     alignas(32) Real even_b[rows] = {}, odd_b[rows] = {};
     Index i = 0;
@@ -244,7 +250,7 @@ PDAMP_PLATE_CLONES void propagate_modes(Index n, const ModalPropagator& p,
             even_b[r] += readout[rows * i + r] * b[i];
         }
     }
-    for (int r = 0; r < 9; ++r) {
+    for (int r = 0; r < coupling_dofs; ++r) {
         readout_a[r] = even_a[r] + odd_a[r];
         readout_b[r] = even_b[r] + odd_b[r];
     }
@@ -300,20 +306,20 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
     if (n == 0) {
         throw RunError("modal plate: the basis has no modes");
     }
-    if (basis.impact.cols() != n || basis.sensor.cols() != n || basis.impact.rows() != 3 ||
-        basis.sensor.rows() != 3 ||
+    if (basis.impact.cols() != n || basis.sensor.cols() != n ||
+        basis.impact.rows() != impact_patch_dofs || basis.sensor.rows() != 3 ||
         (basis.container.size() > 0 &&
-         (basis.container.rows() != 6 || basis.container.cols() != n))) {
+         (basis.container.rows() != container_patch_dofs || basis.container.cols() != n))) {
         throw RunError("modal plate: the basis's coupling blocks do not match its " +
                        std::to_string(n) + " modes");
     }
-    m_coupling.setZero(9, n);
+    m_coupling.setZero(coupling_dofs, n);
     if (basis.container.size() > 0) {
-        m_coupling.topRows<6>() = basis.container;
+        m_coupling.topRows<container_patch_dofs>() = basis.container;
     }
-    m_coupling.bottomRows<3>() = basis.impact;
-    m_readout.setZero(12, n);
-    m_readout.topRows<9>() = m_coupling;
+    m_coupling.bottomRows<impact_patch_dofs>() = basis.impact;
+    m_readout.setZero(padded_readout_rows, n);
+    m_readout.topRows<coupling_dofs>() = m_coupling;
     m_sensor_z = basis.sensor.row(2).transpose();
     m_omega2 = basis.eigenvalues;
     // Multiplying by 1 / w^2 each step, not dividing: a hundred divisions cost more than the
@@ -379,9 +385,9 @@ void ModalPlate::prepare_propagator(Real plate_dt) {
         m_gain_q = (1.0 - m_e11.array()) * m_inv_omega2.array();
         m_gain_v = -m_e21.array() * m_inv_omega2.array();
         m_end_gain.setZero();
-        m_end_gain.topRows<9>().noalias() =
+        m_end_gain.topRows<coupling_dofs>().noalias() =
             m_coupling * m_gain_q.asDiagonal() * m_coupling.transpose();
-        m_end_gain.middleRows<9>(velocity_row).noalias() =
+        m_end_gain.middleRows<coupling_dofs>(velocity_row).noalias() =
             m_coupling * m_gain_v.asDiagonal() * m_coupling.transpose();
     }
 }
@@ -524,10 +530,11 @@ void ModalPlate::ramp_interface(const PlateLoads& loads) {
         // A node: the interpolant at the ramp's far end, under the mean load predicted now.
         const int node_substep = std::min(m_substep - 1 + m_pose_interval, m_substeps);
         const int steps = node_substep - (m_substep - 1);
-        alignas(32) Real node[12];
+        alignas(32) Real node[padded_readout_rows];
         interpolate_node(interpolant_at(node_substep), loads, m_load_sum.data(), m_mean_load.data(),
                          node);
-        const Eigen::Map<const Vec3> translation(node), theta(node + 3), impact(node + 6);
+        const Eigen::Map<const Vec3> translation(node), theta(node + 3),
+            impact(node + impact_patch_row);
         const Mat3 rotation = rotation_from_vector(theta);
         const Vec3 position =
             m_geometry.container_patch_point + translation +

@@ -16,7 +16,14 @@ struct CouplingGeometry {
     Vec3 impact_rest_point = Vec3::Zero();      ///< impact patch centre on the top face
 };
 
-using CouplingReadout = Eigen::Matrix<Real, 9, 1>;
+/// The readouts' layout (the rows of T, T Phi, and of the loads conjugate to them): the
+/// container patch's (t, theta) first, then the impact patch's translation.
+inline constexpr int container_patch_dofs = 6;
+inline constexpr int impact_patch_dofs = 3;
+inline constexpr int impact_patch_row = container_patch_dofs;
+inline constexpr int coupling_dofs = container_patch_dofs + impact_patch_dofs;
+
+using CouplingReadout = Eigen::Matrix<Real, coupling_dofs, 1>;
 
 /// The container frame moved rigidly with the patch (rotation_from_vector(theta), its origin
 /// carried about c) and the impact patch translated, written into `kinematics` (the sub-cycled
@@ -39,8 +46,8 @@ using CouplingReadout = Eigen::Matrix<Real, 9, 1>;
     container.velocity = translation_velocity + omega.cross(arm);
     container.angular_velocity = omega;
     kinematics.impact.rest_point = geometry.impact_rest_point;
-    kinematics.impact.displacement = Eigen::Map<const Vec3>(displacement + 6);
-    kinematics.impact.velocity = Eigen::Map<const Vec3>(velocity + 6);
+    kinematics.impact.displacement = Eigen::Map<const Vec3>(displacement + impact_patch_row);
+    kinematics.impact.velocity = Eigen::Map<const Vec3>(velocity + impact_patch_row);
 }
 
 [[nodiscard]] inline PlateKinematics coupling_kinematics(const CouplingGeometry& geometry,
@@ -60,7 +67,7 @@ using CouplingReadout = Eigen::Matrix<Real, 9, 1>;
     load.segment<3>(0) = loads.container.force;
     load.segment<3>(3) =
         loads.container.moment + (container_origin - patch_point).cross(loads.container.force);
-    load.segment<3>(6) = loads.impact_force;
+    load.segment<impact_patch_dofs>(impact_patch_row) = loads.impact_force;
     return load;
 }
 

@@ -120,9 +120,11 @@ class FullPlate final : public PlateModel {
     [[nodiscard]] std::optional<PlateSolverStats> solver_stats() const override;
 
   private:
+    /// The readouts' row after the coupling points': the sensor's vertical displacement.
+    static constexpr int sensor_row = coupling_dofs;
     /// Rows 0-5 container patch (t, theta) (zero without a container), 6-8 impact patch,
     /// 9 the sensor's vertical displacement.
-    using Readout = Eigen::Matrix<Real, 10, 1>;
+    using Readout = Eigen::Matrix<Real, sensor_row + 1, 1>;
     using CouplingVector = CouplingReadout;
 
     /// What a FEM step of one length needs: K_eff's factor, its Woodbury correction for the
@@ -131,10 +133,10 @@ class FullPlate final : public PlateModel {
         Real h = 0.0;
         int substeps = 1;
         std::unique_ptr<SparseCholesky> factor;
-        MatX woodbury_z;                          ///< A^-1 T_c^T, n x 6
-        Mat6 woodbury_w = Mat6::Zero();           ///< (C^-1 + T_c A^-1 T_c^T)^-1
-        MatX gain;                                ///< G = K_eff^-1 2 T^T, n x 9
-        Eigen::Matrix<Real, 10, 9> readout_gain;  ///< R G
+        MatX woodbury_z;                 ///< A^-1 T_c^T, n x 6
+        Mat6 woodbury_w = Mat6::Zero();  ///< (C^-1 + T_c A^-1 T_c^T)^-1
+        MatX gain;                       ///< G = K_eff^-1 2 T^T, n x 9
+        Eigen::Matrix<Real, sensor_row + 1, coupling_dofs> readout_gain;  ///< R G
     };
 
     [[nodiscard]] CouplingVector coupling_load(const PlateLoads& loads) const;

@@ -54,6 +54,11 @@
 namespace pdamp {
 
 namespace detail {
+/// The modal plate's interface motion: the coupling readouts padded to three whole AVX lanes
+/// (the rows past coupling_dofs zero), the displacements' block then the velocities'.
+inline constexpr int padded_readout_rows = 12;
+inline constexpr int interface_motion_rows = 2 * padded_readout_rows;
+
 struct ModalPropagator;     // modal_plate.cpp: exp(A H) per mode, for the cloned loops
 struct SubstepInterpolant;  // modal_plate.cpp: what a sub-step reads of its plate step
 }  // namespace detail
@@ -131,9 +136,9 @@ class ModalPlate final : public PlateModel {
     /// The coupling points' motion: the nine displacements in rows 0-8, the nine velocities in
     /// rows 12-20, each block padded to three whole AVX lanes; and a plate step's end motion
     /// as an affine map of its mean load.
-    using InterfaceMotion = Eigen::Matrix<Real, 24, 1>;
-    using EndMotionGain = Eigen::Matrix<Real, 24, 9>;
-    static constexpr int velocity_row = 12;
+    using InterfaceMotion = Eigen::Matrix<Real, detail::interface_motion_rows, 1>;
+    using EndMotionGain = Eigen::Matrix<Real, detail::interface_motion_rows, coupling_dofs>;
+    static constexpr int velocity_row = detail::padded_readout_rows;
 
     /// (force, moment about the patch point, impact force): what (T Phi)^T multiplies.
     /// Inline: returned through memory, it stalled the sub-step on store forwarding.
@@ -165,10 +170,10 @@ class ModalPlate final : public PlateModel {
     /// Rows 0-5: the container patch's (t, theta); rows 6-8: the impact patch, per unit q_i.
     /// Row-major, for the loads' product (T Phi)^T L: nine stride-1 updates over the modes,
     /// SIMD across them (the readouts (T Phi) q use m_readout below).
-    Eigen::Matrix<Real, 9, Eigen::Dynamic, Eigen::RowMajor> m_coupling;
+    Eigen::Matrix<Real, coupling_dofs, Eigen::Dynamic, Eigen::RowMajor> m_coupling;
     /// The same block column-major, twelve rows a column (rows 9-11 zero), for the readouts
     /// (T Phi) q: twelve-row axpys over the modes vectorise with no reduction to reorder.
-    Eigen::Matrix<Real, 12, Eigen::Dynamic> m_readout;
+    Eigen::Matrix<Real, detail::padded_readout_rows, Eigen::Dynamic> m_readout;
     VecX m_sensor_z;  ///< n: the vertical displacement at the sensor per unit q
     VecX m_omega2, m_inv_omega2, m_zeta;
     CouplingGeometry m_geometry;

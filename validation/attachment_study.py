@@ -35,6 +35,9 @@ import sys
 import time
 from pathlib import Path
 
+from intervals import ci95_half_width, mean_sd
+from timed_run import timed_run
+
 ATTACHMENTS = ("distributed", "rigid", "meshed")
 # The study's particles (configs/fig8b.toml, configs/fig4_box.toml) and mass ratios.
 PARTICLES = {"steel 4.0 mm": (7850.0, 0.0040), "copper 6.35 mm": (8960.0, 0.00635)}
@@ -75,11 +78,7 @@ class Study:
         if self.reuse and (folder / marker).exists():
             return
         folder.mkdir(parents=True, exist_ok=True)
-        command = [self.pdamp] + args + ["--out", str(folder), "--quiet"]
-        print("+", " ".join(command), flush=True)
-        started = time.time()
-        subprocess.run(command, check=True, env=self.env)
-        print(f"  {time.time() - started:.0f} s", flush=True)
+        timed_run([self.pdamp] + args + ["--out", str(folder), "--quiet"], self.env)
 
     def modes(self, case, attachment, fine=False):
         folder = self.out / "modes" / f"{case}-{attachment}{'-fine' if fine else ''}"
@@ -129,10 +128,7 @@ class Study:
             command = [self.pdamp, "sweep", str(sweep), "--out", str(folder), "--quiet"]
             if self.jobs:
                 command += ["--jobs", str(self.jobs)]
-            print("+", " ".join(command), flush=True)
-            started = time.time()
-            subprocess.run(command, check=True, env=self.env)
-            print(f"  {time.time() - started:.0f} s", flush=True)
+            timed_run(command, self.env)
         rows = list(csv.DictReader((folder / "sweep.csv").open()))
         summaries = {}
         for row in rows:
@@ -173,29 +169,13 @@ def particle_count(m1, particle, mass_ratio):
     return round(mass_ratio * m1 / (density * math.pi * diameter ** 3 / 6.0))
 
 
-def mean_sd(values):
-    values = [v for v in values if v is not None and math.isfinite(v)]
-    if not values:
-        return math.nan, math.nan, 0
-    mean = sum(values) / len(values)
-    if len(values) < 2:
-        return mean, math.nan, 1
-    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
-    return mean, sd, len(values)
-
-
-# Student t quantiles (two-sided 95 %) by degrees of freedom.
-T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306,
-       9: 2.262, 10: 2.228}
-
-
 def fmt_ci(values, scale, digits):
     mean, sd, n = mean_sd(values)
     if n == 0:
         return "n/a"
     if n < 2:
         return f"{mean * scale:.{digits}f}"
-    half = T95.get(n - 1, 1.96) * sd / math.sqrt(n)
+    half = ci95_half_width(sd, n)
     return (f"{mean * scale:.{digits}f} ± {sd * scale:.{digits}f} "
             f"[{(mean - half) * scale:.{digits}f}, {(mean + half) * scale:.{digits}f}]")
 

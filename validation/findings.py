@@ -33,10 +33,11 @@ import math
 import os
 import subprocess
 import sys
-import time
 
 import numpy as np
 from scipy import stats
+
+from timed_run import timed_run
 
 ZETA = "equivalent_damping_ratio"
 SWEEPS = {"fig5": "findings_fig5.toml", "fig4": "findings_fig4.toml", "fig6": "findings_fig6.toml"}
@@ -53,14 +54,8 @@ def run_sweep(args, name):
         command.append("--resume")
     for setting in args.set or []:
         command += ["--set", setting]
-    start, cpu = time.time(), os.times()
-    if not args.reuse:
-        subprocess.run(command, check=True)
-    end = os.times()
-    return out, {"wall_s": time.time() - start,
-                 "cpu_s": (end.children_user + end.children_system) -
-                          (cpu.children_user + cpu.children_system),
-                 "command": " ".join(command)}
+    timing = {"wall_s": 0.0, "cpu_s": 0.0} if args.reuse else timed_run(command)
+    return out, dict(timing, command=" ".join(command))
 
 
 def summary_rows(folder):

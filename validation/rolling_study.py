@@ -26,9 +26,10 @@ import csv
 import json
 import math
 import os
-import subprocess
-import time
 from pathlib import Path
+
+from intervals import mean_ci
+from timed_run import timed_run
 
 # mu_r of the two pairs fig8b's particles touch, at scale 1 (configs/materials.toml).
 BASE_MU_R = {"steel-steel": 0.002, "aluminium-steel": 0.002}
@@ -37,29 +38,6 @@ MODELS = ("cdt", "epsd2")
 LATE_AMPLITUDE_SHARE = 0.25  # "late": below this share of the first peak
 LATE_WINDOW_S = 0.05  # the kinetic energy's window, before the ball's second impact
 BALL_RISEN_M = 1e-3  # the ball has left the plate once it is this high above it
-
-
-def t95(dof):
-    """Two-sided 95 % Student t quantile."""
-    try:
-        from scipy.stats import t
-
-        return float(t.ppf(0.975, dof))
-    except ImportError:
-        return {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365}.get(
-            dof, 1.96)
-
-
-def mean_ci(values):
-    values = [v for v in values if v is not None and math.isfinite(v)]
-    n = len(values)
-    if n == 0:
-        return math.nan, math.nan, 0
-    mean = sum(values) / n
-    if n < 2:
-        return mean, math.nan, n
-    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
-    return mean, t95(n - 1) * sd / math.sqrt(n), n
 
 
 def late_damping_ratio(folder):
@@ -122,10 +100,7 @@ class Study:
                 command += ["--set", f"time.duration={self.duration}"]
             if self.jobs:
                 command += ["--jobs", str(self.jobs)]
-            print("+", " ".join(command), flush=True)
-            started = time.time()
-            subprocess.run(command, check=True, env=self.env)
-            print(f"  {time.time() - started:.0f} s", flush=True)
+            timed_run(command, self.env)
         return folder
 
     def points(self):

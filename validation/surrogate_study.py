@@ -33,9 +33,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from intervals import ci95_half_width, mean_sd, t95  # noqa: E402
+
 CASES = ["fig8b", "fig5_lambda_05", "fig5_lambda_10", "fig5_lambda_15", "fig5_lambda_20",
          "fig5_lambda_25", "fig5_lambda_30"]
-T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262}
 
 
 def run(pdamp, config, out, extra, reuse):
@@ -76,13 +77,9 @@ def interpolate(points, a):
 
 
 def mean_ci(values):
-    n = len(values)
-    m = sum(values) / n
-    if n < 2:
-        return m, math.nan, math.nan
-    sd = math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1))
-    half = T95.get(n - 1, 1.96) * sd / math.sqrt(n)
-    return m, sd, half
+    """(mean, standard deviation, half-width of the mean's 95 % interval) of the seeds."""
+    m, sd, n = mean_sd(values)
+    return m, sd, ci95_half_width(sd, n)
 
 
 def amplitude_band(dem_folders, surrogate_folder):
@@ -101,7 +98,7 @@ def amplitude_band(dem_folders, surrogate_folder):
         zs = [interpolate(c, a) for c in curves]
         zs = [z for z in zs if z is not None]
         m, sd, _ = mean_ci(zs)
-        half = T95.get(len(zs) - 1, 1.96) * sd * math.sqrt(1 + 1 / len(zs))
+        half = t95(len(zs) - 1) * sd * math.sqrt(1 + 1 / len(zs))
         band.append((a, m, m - half, m + half, interpolate(own, a)))
     judged = [b for b in band if b[4] is not None]
     inside = sum(1 for b in judged if b[2] <= b[4] <= b[3])

@@ -6,24 +6,7 @@
 set -u
 pdamp=$1
 configs=$(cd "$2" && pwd)
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export PDAMP_CACHE_DIR="$work/cache"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-expect() {  # expect CODE PATTERN -- COMMAND...: the exit code, and PATTERN in the output
-    local code=$1 pattern=$2
-    shift 3
-    local output status
-    output=$("$@" 2>&1)
-    status=$?
-    if [ "$status" -ne "$code" ]; then
-        fail "'$*' exited $status, expected $code"; echo "$output" | tail -3
-    elif [ -n "$pattern" ] && ! grep -qF -- "$pattern" <<<"$output"; then
-        fail "'$*' did not print '$pattern'"; echo "$output" | tail -3
-    fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 no_basis_computed() {  # nothing expensive ran: no basis in the cache
     if ls "$PDAMP_CACHE_DIR"/basis-* >/dev/null 2>&1; then
         fail "$1: a basis was computed before the refusal"
@@ -142,7 +125,4 @@ mkdir -p "$work/precious" && echo keep > "$work/precious/notes.txt"
 expect 2 "holds files that are not pdamp results" -- "$pdamp" run "$default" --out "$work/precious"
 [ -f "$work/precious/notes.txt" ] || fail "a run replaced a folder that was not its own"
 
-if [ "$failures" -eq 0 ]; then
-    echo "bad_input: all passed"
-fi
-exit $((failures > 0))
+finish bad_input

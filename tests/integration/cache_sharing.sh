@@ -6,11 +6,7 @@
 set -u
 pdamp=$1
 configs=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export PDAMP_CACHE_DIR="$work/cache"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 coarse=(--set mesh.nx=10 --set mesh.ny=10 --set mesh.nz=1 --set modes.count=12
         --set time.duration=0.005 --set time.settle_time=0.05 --quiet)
 
@@ -31,5 +27,4 @@ print(sum(json.load(open(f))['$1'] for f in sys.argv[1:]))" "$work/a/summary.jso
 cmp -s "$work/a/timeseries.csv" "$work/b/timeseries.csv" || fail "the two runs' series differ"
 ls "$PDAMP_CACHE_DIR"/*.lock >/dev/null 2>&1 || fail "no lock files in the cache"
 
-[ "$failures" -eq 0 ] && echo "cache sharing: ok"
-exit "$failures"
+finish cache_sharing

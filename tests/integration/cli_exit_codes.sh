@@ -4,24 +4,7 @@
 set -u
 pdamp=$1
 configs=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-
-expect() {  # expect CODE PATTERN -- COMMAND...
-    local code=$1 pattern=$2
-    shift 3
-    local output status
-    output=$("$@" 2>&1)
-    status=$?
-    if [ "$status" -ne "$code" ]; then
-        echo "FAIL: '$*' exited $status, expected $code"; echo "$output" | tail -3
-        failures=$((failures + 1))
-    elif [ -n "$pattern" ] && ! grep -qF -- "$pattern" <<<"$output"; then
-        echo "FAIL: '$*' did not print '$pattern'"; echo "$output" | tail -3
-        failures=$((failures + 1))
-    fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 sed 's/^thickness = "5 mm"/thicknes = "5 mm"/' "$configs/fig8b.toml" > "$work/typo.toml"
 cp "$configs/materials.toml" "$work/"
@@ -39,33 +22,32 @@ expect 2 "" -- "$pdamp" check
 expect 0 "" -- "$pdamp" --help
 
 # The online stage end to end on a coarse plate, with its basis cached in the work folder.
-export PDAMP_CACHE_DIR="$work/cache"
 coarse=(--set mesh.nx=10 --set mesh.ny=10 --set mesh.nz=1 --set modes.count=12 --set time.duration=0.004)
 expect 0 "wrote $work/run" -- "$pdamp" run "$configs/default.toml" "${coarse[@]}" --out "$work/run"
 for file in summary.json timeseries.csv damping_per_cycle.csv; do
-    [ -s "$work/run/$file" ] || { echo "FAIL: pdamp run wrote no $file"; failures=$((failures + 1)); }
+    [ -s "$work/run/$file" ] || fail "pdamp run wrote no $file"
 done
 head -1 "$work/run/timeseries.csv" | grep -q '^t_s,w_center_m,v_center_m_s,' ||
-    { echo "FAIL: timeseries.csv header"; failures=$((failures + 1)); }
+    fail "timeseries.csv header"
 for key in model particle_count mass_ratio m1_kg f1_hz rayleigh_alpha rayleigh_beta dt_s steps \
     peak_displacement_m equivalent_damping_ratio log_decrement settling_time_s rms_displacement_m \
     dominant_frequency_hz energy input_j kinetic_j potential_j strain_j dissipated_contact_j \
     dissipated_friction_j dissipated_rayleigh_j balance_relative_error wall_time_s phase_times_s \
     particle_steps_per_s fewest_steps_per_contact warnings config; do
     grep -q "\"$key\":" "$work/run/summary.json" ||
-        { echo "FAIL: summary.json has no $key"; failures=$((failures + 1)); }
+        fail "summary.json has no $key"
 done
 expect 0 "" -- "$pdamp" run "$configs/default.toml" "${coarse[@]}" --out "$work/run2" --quiet
 cmp -s "$work/run/timeseries.csv" "$work/run2/timeseries.csv" ||
-    { echo "FAIL: the same config and seed gave another timeseries.csv"; failures=$((failures + 1)); }
+    fail "the same config and seed gave another timeseries.csv"
 # compare writes into a new folder (--out, or results/compare-A-vs-B), never into DIR_A.
 (cd "$work" && "$pdamp" compare run run2 >"$work/compare.log" 2>&1) ||
-    { echo "FAIL: compare of two runs exited $?"; failures=$((failures + 1)); }
+    fail "compare of two runs exited $?"
 grep -q '"nrmse": 0.0' "$work/results/compare-run-vs-run2/compare.json" ||
-    { echo "FAIL: two identical runs compared as different"; failures=$((failures + 1)); }
-[ ! -e "$work/run/compare.json" ] || { echo "FAIL: compare wrote into DIR_A"; failures=$((failures + 1)); }
+    fail "two identical runs compared as different"
+[ ! -e "$work/run/compare.json" ] || fail "compare wrote into DIR_A"
 if grep -qw "nan" "$work/compare.log" || grep -q " 0\.00$" "$work/compare.log"; then
-    echo "FAIL: compare printed nan or a zero ratio:"; cat "$work/compare.log"; failures=$((failures + 1))
+    fail "compare printed nan or a zero ratio:"; cat "$work/compare.log"
 fi
 expect 2 "cannot open '$work/absent/summary.json'" -- "$pdamp" compare "$work/run" "$work/absent" --out "$work/c"
 # It refuses a run that did not complete, and an ensemble whose runs differ in more than the seed.
@@ -85,7 +67,7 @@ expect 2 "expected a whole number >= 1, not 0" -- "$pdamp" sweep "$configs/sweep
 expect 0 "wrote $work/full" -- "$pdamp" run "$configs/default.toml" "${coarse[@]}" --model full \
     --out "$work/full"
 grep -q '"model": "full"' "$work/full/summary.json" ||
-    { echo "FAIL: the full run's summary.json does not say model full"; failures=$((failures + 1)); }
+    fail "the full run's summary.json does not say model full"
 expect 2 "time.full_dt" -- "$pdamp" check "$configs/default.toml" --set time.full_dt=-1e-5
 # A modal plate step too long for the basis's fastest vector is refused with the limit.
 expect 2 "time.modal_dt" -- "$pdamp" run "$configs/default.toml" "${coarse[@]}" \
@@ -100,15 +82,12 @@ expect 2 "beyond the sphere radius" -- "$pdamp" contact --materials "$configs/ma
 expect 1 "the contact of the ball with the plate overlaps" -- "$pdamp" run "$configs/default.toml" \
     "${coarse[@]}" --set impactor.drop_height=1e4 --out "$work/deep" --quiet
 grep -q '"status": "failed"' "$work/deep/summary.json" ||
-    { echo "FAIL: the stopped run kept no summary"; failures=$((failures + 1)); }
+    fail "the stopped run kept no summary"
 expect 0 "warning: the energy balance" -- "$pdamp" run "$configs/default.toml" "${coarse[@]}" \
     --set time.max_contact_speed=1e-6 --out "$work/coarse_step" --quiet
 grep -q '"warnings": \[$' "$work/coarse_step/summary.json" ||
-    { echo "FAIL: summary.json lists no warnings"; failures=$((failures + 1)); }
+    fail "summary.json lists no warnings"
 grep -q '"warnings": \[\]' "$work/run/summary.json" ||
-    { echo "FAIL: the default run has warnings"; failures=$((failures + 1)); }
+    fail "the default run has warnings"
 
-if [ "$failures" -eq 0 ]; then
-    echo "cli_exit_codes: all passed"
-fi
-exit $((failures > 0))
+finish cli_exit_codes

@@ -14,10 +14,7 @@ set -u
 pdamp=$1
 configs=$2
 command -v mpirun >/dev/null || { echo "no mpirun: skipped"; exit 77; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 # Containers often forbid the cross-memory attach of Open MPI's shared-memory transport.
 export OMPI_MCA_btl_vader_single_copy_mechanism=none
 mpi=(mpirun --allow-run-as-root --oversubscribe)
@@ -137,5 +134,4 @@ grep -q "$interrupted run ($interrupted completed, 0 failed), $completed already
     fail "--resume after recovery: $output"
 same_files "$work/local-long" "$work/recovered" || fail "recovered and resumed differs from --jobs 1"
 
-[ "$failures" -eq 0 ] && echo "mpi sweep: ok"
-exit "$failures"
+finish mpi_sweep

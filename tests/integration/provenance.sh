@@ -7,11 +7,7 @@
 set -u
 pdamp=$1
 configs=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export PDAMP_CACHE_DIR="$work/cache"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 key() {  # key FILE KEY: the JSON value of a top-level key
     /usr/bin/env python3 -c 'import json,sys; v = json.load(open(sys.argv[1])).get(sys.argv[2]); print(v if isinstance(v, str) else json.dumps(v))' "$1" "$2"
 }
@@ -88,7 +84,4 @@ before=$(key "$work/first/summary.json" started_at)
     >/dev/null 2>&1 && fail "the refused run exited 0"
 [ "$(key "$work/first/summary.json" started_at)" = "$before" ] || fail "a refused run touched the folder"
 
-if [ "$failures" -eq 0 ]; then
-    echo "provenance: all passed"
-fi
-exit $((failures > 0))
+finish provenance

@@ -7,9 +7,7 @@
 set -u
 pdamp=$1
 config=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export PDAMP_CACHE_DIR="$work/cache"
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 coarse=(--set time.duration=0.003 --set time.settle_time=0.02 --set output.vtk_interval=0)
 if ! grep -q '^source = "gmsh"' "$config"; then
     coarse+=(--set mesh.nx=12 --set mesh.ny=12 --set mesh.nz=1 --set modes.count=12)

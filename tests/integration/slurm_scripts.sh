@@ -9,11 +9,7 @@ set -u
 pdamp=$1
 source_dir=$2
 scripts="$source_dir/scripts/slurm"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export PDAMP_CACHE_DIR="$work/cache"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 known="job-name nodes ntasks ntasks-per-node cpus-per-task time output array dependency mem"
 for script in "$scripts"/*.sbatch; do
@@ -67,5 +63,4 @@ for table in sweep.csv sweep_summary.csv; do
         fail "the array's $table differs from the plain sweep's"
 done
 
-[ "$failures" -eq 0 ] && echo "slurm scripts: ok"
-exit "$failures"
+finish slurm_scripts

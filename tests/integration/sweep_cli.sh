@@ -9,11 +9,7 @@
 set -u
 pdamp=$1
 configs=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export PDAMP_CACHE_DIR="$work/cache"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 loud=(--set mesh.nx=10 --set mesh.ny=10 --set mesh.nz=1 --set modes.count=12
       --set time.duration=0.01 --set time.settle_time=0.05)
@@ -135,7 +131,4 @@ grep -qF "$work/bad.toml:3:" <<<"$output" && grep -qF "key 'vary.particles.mass_
 output=$("$pdamp" sweep "$work/tiny.toml" --case 4 --out "$work/none" 2>&1)
 [ $? -eq 2 ] || fail "--case out of range should exit 2: $output"
 
-if [ "$failures" -eq 0 ]; then
-    echo "sweep_cli: all passed"
-fi
-exit $((failures > 0))
+finish sweep_cli

@@ -119,10 +119,7 @@ FullPlate::FullPlate(PlateSystem system, const RayleighDamping& damping,
 void FullPlate::build_stepper(Stepper& stepper, int substeps, CholeskyOrdering ordering) {
     stepper.substeps = substeps;
     stepper.h = substeps * m_dt;
-    // K_eff = (1 + 2 beta / H) K + (4 / H^2 + 2 alpha / H) M.
-    const Real h = stepper.h;
-    const Real k_coefficient = 1.0 + 2.0 * m_damping.beta / h;
-    const Real m_coefficient = 4.0 / (h * h) + 2.0 * m_damping.alpha / h;
+    const auto [k_coefficient, m_coefficient] = m_damping.trapezoidal_coefficients(stepper.h);
     if (!(k_coefficient > 0.0 && m_coefficient > 0.0)) {
         throw InputError("full plate: Rayleigh damping alpha = " + std::to_string(m_damping.alpha) +
                          ", beta = " + std::to_string(m_damping.beta) +
@@ -217,8 +214,7 @@ void FullPlate::end_fem_step() {
     }
     m_stats.matrix_vector_s += seconds_since(start);
     // E1 - E0 = f . du - du^T C du / H exactly (the trapezoidal rule's energy identity).
-    m_energy.dissipated_rayleigh +=
-        (m_damping.alpha * du.dot(m_du) + m_damping.beta * du.dot(k_du)) / h;
+    m_energy.dissipated_rayleigh += m_damping.dissipated_over_step(du.dot(m_du), du.dot(k_du), h);
     m_energy.input_work += mean_load.dot(m_coupling * du);
     m_u += du;
     m_v = (2.0 / h) * du - m_v;

@@ -282,18 +282,6 @@ PDAMP_PLATE_CLONES void free_end_motion(Index n, const ModalPropagator& p, const
 
 }  // namespace
 
-RayleighDamping RayleighDamping::from_ratios(Real omega1, Real zeta1, Real omega2, Real zeta2) {
-    if (!(omega1 > 0.0 && omega2 > 0.0) || omega1 == omega2) {
-        throw InputError(
-            "Rayleigh damping from two ratios needs two distinct positive "
-            "frequencies");
-    }
-    // Solve [1/(2 w1)  w1/2; 1/(2 w2)  w2/2] (alpha, beta) = (zeta1, zeta2).
-    const Real determinant = (omega2 / omega1 - omega1 / omega2) / 4.0;
-    return {(zeta1 * omega2 / 2.0 - zeta2 * omega1 / 2.0) / determinant,
-            (zeta2 / (2.0 * omega1) - zeta1 / (2.0 * omega2)) / determinant};
-}
-
 ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
                        const CouplingGeometry& geometry, int substeps, int pose_interval)
     : m_geometry(geometry), m_substeps(substeps), m_pose_interval(pose_interval) {

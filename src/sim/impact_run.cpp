@@ -33,21 +33,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-RayleighDamping rayleigh_damping(const CaseConfig& config, const ModalBasis& basis) {
-    if (!config.damping.zeta) {
-        return {config.damping.alpha, config.damping.beta};
-    }
-    const auto [i, j] = config.damping.zeta_modes;
-    if (std::max(i, j) > basis.mode_count()) {
-        throw InputError(config.location_of("damping.zeta_modes"), "damping.zeta_modes",
-                         "mode " + std::to_string(std::max(i, j)) + " is beyond the " +
-                             std::to_string(basis.mode_count()) + " modes of the basis");
-    }
-    const auto& zeta = *config.damping.zeta;
-    return RayleighDamping::from_ratios(std::sqrt(basis.eigenvalues(i - 1)), zeta[0],
-                                        std::sqrt(basis.eigenvalues(j - 1)), zeta[1]);
-}
-
 /// The particles' kinetic energy (without the impactor), J.
 Real particle_kinetic_energy(const Particles& p) {
     Real energy = 0.0;

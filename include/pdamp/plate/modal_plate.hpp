@@ -50,6 +50,7 @@
 #include "pdamp/modal/modal_basis.hpp"
 #include "pdamp/plate/coupling_points.hpp"
 #include "pdamp/plate/plate_model.hpp"
+#include "pdamp/plate/rayleigh.hpp"
 
 namespace pdamp {
 
@@ -62,20 +63,6 @@ inline constexpr int interface_motion_rows = 2 * padded_readout_rows;
 struct ModalPropagator;     // modal_plate.cpp: exp(A H) per mode, for the cloned loops
 struct SubstepInterpolant;  // modal_plate.cpp: what a sub-step reads of its plate step
 }  // namespace detail
-
-struct RayleighDamping {
-    Real alpha = 0.0;  ///< 1/s, the mass-proportional part
-    Real beta = 0.0;   ///< s, the stiffness-proportional part
-
-    /// zeta = alpha / (2 w) + beta w / 2.
-    [[nodiscard]] Real ratio(Real omega) const {
-        return alpha / (2.0 * omega) + beta * omega / 2.0;
-    }
-
-    /// The alpha, beta that give damping ratios zeta1, zeta2 at w1 != w2.
-    [[nodiscard]] static RayleighDamping from_ratios(Real omega1, Real zeta1, Real omega2,
-                                                     Real zeta2);
-};
 
 class ModalPlate final : public PlateModel {
   public:

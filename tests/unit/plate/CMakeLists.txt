@@ -1,5 +1,5 @@
 pdamp_add_test(test_plate
-    SOURCES test_rigid_plate.cpp test_modal_plate.cpp test_surrogate_plate.cpp
+    SOURCES test_rigid_plate.cpp test_rayleigh.cpp test_modal_plate.cpp test_surrogate_plate.cpp
     DEPS pdamp::plate)
 
 # The full plate's Newmark integrator on a coarse plate: frequencies, energy, preload,

@@ -362,18 +362,6 @@ TEST(ModalPlate, RefusesAStepChangeWithinASubCycledStep) {
     EXPECT_THROW(ModalPlate(toy_basis({90.0}), {}, {}, 4, 0), InternalError);
 }
 
-TEST(RayleighDamping, FromTwoRatiosReproducesThem) {
-    const Real w1 = 2.0 * pi * 90.0, w6 = 2.0 * pi * 330.0;
-    const RayleighDamping damping = RayleighDamping::from_ratios(w1, 0.015, w6, 0.015);
-    EXPECT_NEAR(damping.ratio(w1), 0.015, 1e-15);
-    EXPECT_NEAR(damping.ratio(w6), 0.015, 1e-15);
-    EXPECT_GT(damping.alpha, 0.0);
-    EXPECT_GT(damping.beta, 0.0);
-    // Between the two frequencies the ratio dips below the target, above them it grows.
-    EXPECT_LT(damping.ratio(2.0 * pi * 170.0), 0.015);
-    EXPECT_GT(damping.ratio(2.0 * pi * 3000.0), 0.05);
-}
-
 TEST(ModalPlate, RefusesABasisThatCannotBeRight) {
     ModalBasis unclamped = toy_basis({90.0});
     unclamped.eigenvalues(0) = 0.0;

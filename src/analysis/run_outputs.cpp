@@ -35,6 +35,21 @@ nlohmann::json settled_bed_of(const CaseConfig& config, const RunResult& result)
     }
 }
 
+/// One object per contact of the ball with the plate (sim/impact_contacts.hpp); speeds along
+/// +z, a contact still in progress at the run's end without speed_after_m_s.
+nlohmann::json impact_contacts_json(const std::vector<ImpactContact>& contacts) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const ImpactContact& c : contacts) {
+        list.push_back({{"start_s", c.start_s},
+                        {"duration_s", c.duration_s},
+                        {"peak_force_n", c.peak_force_n},
+                        {"impulse_n_s", c.impulse_n_s},
+                        {"speed_before_m_s", c.speed_before_m_s},
+                        {"speed_after_m_s", finite_or_null(c.speed_after_m_s)}});
+    }
+    return list;
+}
+
 }  // namespace
 
 RunMetrics run_metrics(const RunResult& result) {
@@ -110,6 +125,7 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
     j["rebound_speed_m_s"] = result.rebound_speed_m_s ? nlohmann::json(*result.rebound_speed_m_s)
                                                       : nlohmann::json(nullptr);
     j["impact_times_s"] = result.impact_times_s;
+    j["impact_contacts"] = impact_contacts_json(result.impact_contacts);
     j["basis_from_cache"] = result.basis_from_cache;
     j["bed_from_cache"] = result.bed_from_cache;
     j["settle_time_s"] = result.settle_time_s;

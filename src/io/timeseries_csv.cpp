@@ -14,9 +14,16 @@
 namespace pdamp {
 namespace {
 
-constexpr const char* fixed_columns[] = {
-    "t_s",           "w_center_m",        "v_center_m_s", "impactor_height_m", "impactor_speed_m_s",
-    "container_w_m", "particle_kinetic_j"};
+constexpr const char* fixed_columns[] = {"t_s",
+                                         "w_center_m",
+                                         "v_center_m_s",
+                                         "impactor_height_m",
+                                         "impactor_speed_m_s",
+                                         "container_w_m",
+                                         "particle_kinetic_j",
+                                         "impact_force_n"};
+/// Files written before impact_force_n end their fixed columns before it; they read with it 0.
+constexpr std::size_t required_count = 7;
 constexpr std::size_t fixed_count = std::size(fixed_columns);
 
 /// The fixed columns of a series, in file order (const or mutable as the series is).
@@ -28,7 +35,8 @@ auto fixed_series(Series& series) {
                       &series.impactor_height_m,
                       &series.impactor_speed_m_s,
                       &series.container_w_m,
-                      &series.particle_kinetic_j};
+                      &series.particle_kinetic_j,
+                      &series.impact_force_n};
 }
 
 }  // namespace
@@ -45,6 +53,12 @@ std::string timeseries_csv(const RunSeries& series) {
     }
     out.push_back('\n');
     const auto fixed = fixed_series(series);
+    for (std::size_t c = 0; c < fixed_count; ++c) {
+        PDAMP_VERIFY(fixed[c]->size() == series.t_s.size(),
+                     std::string("timeseries: column ") + fixed_columns[c] + " has " +
+                         std::to_string(fixed[c]->size()) + " rows for " +
+                         std::to_string(series.t_s.size()) + " times");
+    }
     for (std::size_t row = 0; row < series.t_s.size(); ++row) {
         for (std::size_t c = 0; c < fixed_count; ++c) {
             fmt::format_to(std::back_inserter(out), "{}{}", c == 0 ? "" : ",", (*fixed[c])[row]);
@@ -79,10 +93,14 @@ RunSeries parse_timeseries_csv(std::string_view text, const std::string& name) {
     for (std::stringstream cells(line); std::getline(cells, header.emplace_back(), ',');) {
     }
     header.pop_back();
-    if (header.size() < fixed_count) {
+    if (header.size() < required_count) {
         fail(1, "expected the columns t_s, w_center_m, ...");
     }
-    for (std::size_t c = 0; c < fixed_count; ++c) {
+    const std::size_t present =
+        header.size() > required_count && header[required_count] == fixed_columns[required_count]
+            ? fixed_count
+            : required_count;
+    for (std::size_t c = 0; c < present; ++c) {
         if (header[c] != fixed_columns[c]) {
             fail(1, "column " + std::to_string(c + 1) + " is '" + header[c] + "', expected '" +
                         fixed_columns[c] + "'");
@@ -90,7 +108,7 @@ RunSeries parse_timeseries_csv(std::string_view text, const std::string& name) {
     }
     RunSeries series;
     const auto fixed = fixed_series(series);
-    const std::size_t modes = header.size() - fixed_count;
+    const std::size_t modes = header.size() - present;
     for (int number = 2; std::getline(in, line); ++number) {
         if (line.empty()) {
             continue;
@@ -118,10 +136,11 @@ RunSeries parse_timeseries_csv(std::string_view text, const std::string& name) {
                              std::to_string(header.size()) + " columns");
         }
         for (std::size_t c = 0; c < fixed_count; ++c) {
-            fixed[c]->push_back(values[c]);
+            fixed[c]->push_back(c < present ? values[c] : 0.0);
         }
         if (modes > 0) {
-            series.modal_coordinates.emplace_back(values.begin() + fixed_count, values.end());
+            series.modal_coordinates.emplace_back(
+                values.begin() + static_cast<std::ptrdiff_t>(present), values.end());
         }
     }
     return series;

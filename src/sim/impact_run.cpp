@@ -24,6 +24,7 @@
 #include "pdamp/sim/case_checks.hpp"
 #include "pdamp/sim/case_estimates.hpp"
 #include "pdamp/sim/effective_field_cache.hpp"
+#include "pdamp/sim/impact_contacts.hpp"
 #include "pdamp/sim/impact_tracker.hpp"
 #include "pdamp/sim/time_share.hpp"
 #include "pdamp/sim/time_step_choice.hpp"
@@ -150,6 +151,11 @@ class PlateTimeSampler {
     Clock::time_point m_window_start;
 };
 
+/// The ball's normal contact force on the plate (>= 0), N: the plate's load from it points down.
+Real impact_force_n(const DemWorld& world) {
+    return std::max(0.0, -world.plate_force().z());
+}
+
 /// Whether the impactor is on the plate, or reaches it within `horizon_s` at the speeds now.
 bool impact_imminent(const DemWorld& world, const PlateModel& plate, Real horizon_s) {
     const std::optional<Impactor>& ball = world.impactor();
@@ -170,7 +176,8 @@ bool impact_imminent(const DemWorld& world, const PlateModel& plate, Real horizo
 void reserve_rows(RunSeries& series, std::size_t rows) {
     for (std::vector<Real>* column :
          {&series.t_s, &series.w_center_m, &series.v_center_m_s, &series.impactor_height_m,
-          &series.impactor_speed_m_s, &series.container_w_m, &series.particle_kinetic_j}) {
+          &series.impactor_speed_m_s, &series.container_w_m, &series.particle_kinetic_j,
+          &series.impact_force_n}) {
         column->reserve(rows);
     }
     series.modal_coordinates.reserve(rows);
@@ -423,6 +430,7 @@ void ImpactRun::record() {
     const auto* field = dynamic_cast<const SurrogatePlate*>(m_plate.get());
     series.particle_kinetic_j.push_back(field ? field->bed_energy().kinetic
                                               : particle_kinetic_energy(world.particles()));
+    series.impact_force_n.push_back(impact_force_n(world));
     const std::span<const Real> q = m_plate->reduced_coordinates();
     const auto columns =
         std::min(q.size(), static_cast<std::size_t>(std::max(0, m_options.modal_columns)));
@@ -467,6 +475,7 @@ void ImpactRun::integrate() {
         m_result.error = error.what();
     }
     ImpactTracker impacts(0.25 / m_result.f1_hz);
+    ImpactContacts contacts;
     PlateTimeSampler plate_time;
     PlateLoads previous_loads{world.container_wrench(), world.plate_force()};
     // The surrogate strides over whole output intervals while the ball is away (no particle
@@ -508,6 +517,9 @@ void ImpactRun::integrate() {
             const Real now = static_cast<Real>(s) * m_dt;
             impacts.observe(now, world.plate_force().squaredNorm() > 0.0,
                             world.impactor() ? world.impactor()->velocity.z() : 0.0);
+            if (const auto& ball = world.impactor()) {
+                contacts.observe(now, step_dt, impact_force_n(world), ball->velocity.z());
+            }
             if (s % output_every == 0) {
                 check_state(world, plate, s, now);
                 check_energy(s, now);
@@ -533,6 +545,7 @@ void ImpactRun::integrate() {
     }
     m_result.impact_times_s = impacts.impact_times_s();
     m_result.rebound_speed_m_s = impacts.rebound_speed_m_s();
+    m_result.impact_contacts = contacts.records();
     const Real impact_seconds = seconds_since(start);
     m_result.phase_times_s["impact"] = impact_seconds;
     // The surrogate's loop is its plate's, bar one ballistic ball.

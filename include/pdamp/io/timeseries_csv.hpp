@@ -1,7 +1,8 @@
 #pragma once
 // timeseries.csv (docs/interface.md, "Outputs"): a header line, then one row an output interval
 // from the impact on. Columns: t_s, w_center_m, v_center_m_s, impactor_height_m,
-// impactor_speed_m_s, container_w_m, particle_kinetic_j, then q1, q2, ... (the modal
+// impactor_speed_m_s, container_w_m, particle_kinetic_j, impact_force_n (the ball's normal
+// contact force on the plate, >= 0; a file without it reads as 0), then q1, q2, ... (the modal
 // coordinates of the modal model's lowest modes). Numbers are written in their shortest
 // round-trip form, so a file read back gives the doubles that were written.
 

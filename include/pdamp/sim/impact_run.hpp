@@ -30,6 +30,7 @@
 #include "pdamp/dem/rigid_motion.hpp"
 #include "pdamp/plate/coupled_modes.hpp"
 #include "pdamp/plate/plate_model.hpp"
+#include "pdamp/sim/impact_contacts.hpp"
 
 namespace pdamp {
 
@@ -44,6 +45,8 @@ struct RunSeries {
     std::vector<Real> impactor_speed_m_s;  ///< vertical velocity of the ball, up positive
     std::vector<Real> container_w_m;  ///< vertical displacement of the container from the preload
     std::vector<Real> particle_kinetic_j;
+    /// The ball's normal contact force on the plate, >= 0 (0 out of contact), N.
+    std::vector<Real> impact_force_n;
     std::vector<std::vector<Real>> modal_coordinates;  ///< per output, the first modes' q
 };
 
@@ -105,6 +108,8 @@ struct RunResult {
     /// When each contact of the ball with the plate began, from t = 0 (the first is the
     /// impact; later ones are the ball falling back after its rebound).
     std::vector<Real> impact_times_s;
+    /// Every contact of the ball with the plate (impact_contacts.hpp).
+    std::vector<ImpactContact> impact_contacts;
     Real settle_time_s = 0.0;
     bool settled = true;
     bool basis_from_cache = false;  ///< the basis was read from the cache, not computed

@@ -32,7 +32,7 @@ fs::path fake_run(const std::string& name, Real amplitude, Real zeta, Real wall_
         series.w_center_m.push_back(amplitude * std::exp(-zeta * omega * t) * std::sin(omega * t));
         for (auto* column :
              {&series.v_center_m_s, &series.impactor_height_m, &series.impactor_speed_m_s,
-              &series.container_w_m, &series.particle_kinetic_j}) {
+              &series.container_w_m, &series.particle_kinetic_j, &series.impact_force_n}) {
             column->push_back(0.0);
         }
     }

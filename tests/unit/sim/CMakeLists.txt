@@ -1,5 +1,6 @@
 pdamp_add_test(test_sim
-    SOURCES test_case_checks.cpp test_case_estimates.cpp test_impact_tracker.cpp test_time_share.cpp
+    SOURCES test_case_checks.cpp test_case_estimates.cpp test_impact_contacts.cpp
+            test_impact_tracker.cpp test_time_share.cpp
             test_time_step_choice.cpp
     DEPS pdamp::sim fmt::fmt)
 

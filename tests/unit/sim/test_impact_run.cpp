@@ -347,6 +347,32 @@ TEST(ImpactRun, FullPlateRefusesAFemStepOfOneDemStep) {
     }
 }
 
+TEST(ImpactRun, ContactsMatchTheForceSeriesAndTheBallsMomentum) {
+    // Output every DEM step: impact_force_n is the ball's force on the plate, its largest value
+    // within the first contact that contact's peak; impulse-momentum on the ball holds.
+    const CaseConfig config = coarse_case(
+        "plate_bare", {"time.duration=0.002", "time.output_interval=2.5e-6", "time.dt=2.5e-6"});
+    const RunResult run = run_impact(config);
+    ASSERT_EQ(run.status, RunStatus::completed) << run.error;
+    ASSERT_FALSE(run.impact_contacts.empty());
+    const ImpactContact& first = run.impact_contacts.front();
+    Real largest = 0.0;
+    for (std::size_t k = 0; k < run.series.t_s.size(); ++k) {
+        EXPECT_GE(run.series.impact_force_n[k], 0.0);
+        if (run.series.t_s[k] <= first.start_s + first.duration_s + 1e-9) {
+            largest = std::max(largest, run.series.impact_force_n[k]);
+        }
+    }
+    EXPECT_EQ(largest, first.peak_force_n);
+    const Real ball_mass = config.materials.material("steel").density * pi / 6.0 *
+                           std::pow(config.impactor.diameter, 3);
+    EXPECT_NEAR(first.speed_before_m_s, -run.impact_speed_m_s, 1e-3 * run.impact_speed_m_s);
+    EXPECT_NEAR(first.impulse_n_s,
+                ball_mass * (first.speed_after_m_s - first.speed_before_m_s) +
+                    ball_mass * standard_gravity * (first.duration_s + run.dt_s),
+                1e-6 * first.impulse_n_s);
+}
+
 TEST(ImpactRun, StopRequestKeepsWhatWasRecorded) {
     const CaseConfig config = coarse_case("fig8b", {"time.duration=0.01"});
     std::atomic<bool> stop{true};

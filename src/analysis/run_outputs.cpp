@@ -126,6 +126,12 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
                                                       : nlohmann::json(nullptr);
     j["impact_times_s"] = result.impact_times_s;
     j["impact_contacts"] = impact_contacts_json(result.impact_contacts);
+    if (!result.damping_model.empty()) {
+        j["damping_model"] = result.damping_model;
+        if (result.damping_model == "modal") {
+            j["modal_damping_ratio"] = result.modal_damping_ratio;
+        }
+    }
     j["basis_from_cache"] = result.basis_from_cache;
     j["bed_from_cache"] = result.bed_from_cache;
     j["settle_time_s"] = result.settle_time_s;

@@ -280,6 +280,19 @@ DampingConfig read_damping(TableReader& reader, int mode_count) {
         damping.alpha = reader.quantity("alpha", Dimension::frequency, non_negative(), 0.0);
         damping.beta = reader.quantity("beta", Dimension::time, non_negative(), 0.0);
     }
+    // The damping law (plate/plate_damping.hpp). Rayleigh's keys above are read and checked
+    // whatever the model, used by "rayleigh" alone: a case file keeps them when a study sets
+    // the model to "modal", as modes.ritz_blocks is kept for another enrichment.
+    damping.model = reader.choice<DampingModel>(
+        "model", {{"rayleigh", DampingModel::rayleigh}, {"modal", DampingModel::modal}},
+        DampingModel::rayleigh);
+    if (damping.model == DampingModel::modal && !reader.has("zeta_all")) {
+        reader.fail("zeta_all",
+                    "missing; damping.model = \"modal\" takes one damping ratio for every "
+                    "vector of the basis, e.g. zeta_all = 0.015");
+    }
+    damping.zeta_all =
+        reader.quantity("zeta_all", Dimension::dimensionless, Bounds{0.0, false, 1.0, true}, 0.0);
     return damping;
 }
 

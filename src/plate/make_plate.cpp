@@ -19,7 +19,7 @@ int substeps_of(Real plate_dt, Real dt) {
 }
 
 std::unique_ptr<ModalPlate> make_modal_plate(const CaseConfig& config, const ModalBasis& basis,
-                                             const RayleighDamping& damping,
+                                             const PlateDamping& damping,
                                              const CouplingGeometry& geometry, Real dt,
                                              Real coupling_rate_limit) {
     // The vectors the coupling cannot follow at this step are left out (coupled_modes.hpp).
@@ -110,7 +110,7 @@ CouplingGeometry coupling_geometry(const CaseConfig& config, const ModalBasis& b
 }
 
 std::unique_ptr<PlateModel> make_plate(PlateModelKind kind, const CaseConfig& config,
-                                       const ModalBasis& basis, const RayleighDamping& damping,
+                                       const ModalBasis& basis, const PlateDamping& damping,
                                        const CouplingGeometry& geometry, Real dt,
                                        const Wrench& preload, Real coupling_rate_limit) {
     std::unique_ptr<PlateModel> plate;
@@ -119,7 +119,7 @@ std::unique_ptr<PlateModel> make_plate(PlateModelKind kind, const CaseConfig& co
             plate = make_modal_plate(config, basis, damping, geometry, dt, coupling_rate_limit);
             break;
         case PlateModelKind::full:
-            plate = make_full_plate(config, damping, geometry, dt);
+            plate = make_full_plate(config, full_plate_damping(config, basis), geometry, dt);
             break;
         case PlateModelKind::surrogate:
             throw RunError(
@@ -137,7 +137,7 @@ std::unique_ptr<PlateModel> make_plate(PlateModelKind kind, const CaseConfig& co
 }
 
 std::unique_ptr<PlateModel> make_surrogate_plate(const ModalBasis& basis,
-                                                 const RayleighDamping& damping,
+                                                 const PlateDamping& damping,
                                                  const CouplingGeometry& geometry,
                                                  const EffectiveFieldTable& table) {
     // The plate steps with the DEM (here the ball's step): the bed's force is solved against

@@ -6,6 +6,7 @@
 
 #include "pdamp/core/constants.hpp"
 #include "pdamp/core/error.hpp"
+#include "pdamp/plate/damped_oscillator.hpp"
 
 namespace pdamp {
 
@@ -282,7 +283,7 @@ PDAMP_PLATE_CLONES void free_end_motion(Index n, const ModalPropagator& p, const
 
 }  // namespace
 
-ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
+ModalPlate::ModalPlate(const ModalBasis& basis, const PlateDamping& damping,
                        const CouplingGeometry& geometry, int substeps, int pose_interval)
     : m_geometry(geometry), m_substeps(substeps), m_pose_interval(pose_interval) {
     PDAMP_VERIFY(substeps >= 1, "modal plate: " + std::to_string(substeps) +
@@ -322,7 +323,7 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
         }
         m_zeta(i) = damping.ratio(std::sqrt(m_omega2(i)));
         if (!(m_zeta(i) >= 0.0)) {
-            throw InputError("modal plate: Rayleigh damping gives mode " + std::to_string(i + 1) +
+            throw InputError("modal plate: the damping law gives mode " + std::to_string(i + 1) +
                              " a negative damping ratio " + std::to_string(m_zeta(i)));
         }
     }
@@ -346,28 +347,11 @@ void ModalPlate::prepare_propagator(Real plate_dt) {
     m_e21.resize(n);
     m_e22.resize(n);
     for (Index i = 0; i < n; ++i) {
-        const Real omega = std::sqrt(m_omega2(i));
-        const Real zeta = m_zeta(i);
-        const Real decay = std::exp(-zeta * omega * dt);
-        // exp(A dt) = e^{-zeta w dt} [C + zeta w S, S; -w^2 S, C - zeta w S] with C, S the
-        // cos/sin (under-damped), cosh/sinh (over-damped) pair over the (pseudo-)frequency:
-        // C = cos(w_d dt), S = sin(w_d dt) / w_d; at critical damping C = 1, S = dt.
-        Real c = 1.0, s = dt;
-        const Real detuning = 1.0 - zeta * zeta;
-        if (std::abs(detuning) > 1e-10) {
-            const Real omega_d = omega * std::sqrt(std::abs(detuning));
-            if (detuning > 0.0) {
-                c = std::cos(omega_d * dt);
-                s = std::sin(omega_d * dt) / omega_d;
-            } else {
-                c = std::cosh(omega_d * dt);
-                s = std::sinh(omega_d * dt) / omega_d;
-            }
-        }
-        m_e11(i) = decay * (c + zeta * omega * s);
-        m_e12(i) = decay * s;
-        m_e21(i) = -decay * m_omega2(i) * s;
-        m_e22(i) = decay * (c - zeta * omega * s);
+        const OscillatorPropagator e = damped_oscillator_propagator(m_omega2(i), m_zeta(i), dt);
+        m_e11(i) = e.e11;
+        m_e12(i) = e.e12;
+        m_e21(i) = e.e21;
+        m_e22(i) = e.e22;
     }
     if (m_substeps > 1) {
         m_gain_q = (1.0 - m_e11.array()) * m_inv_omega2.array();

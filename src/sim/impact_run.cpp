@@ -241,7 +241,7 @@ class ImpactRun {
     PlateModelKind m_kind = PlateModelKind::modal;
     std::optional<CachedBasis> m_basis;
     ParticleLoad m_load;
-    RayleighDamping m_damping;
+    PlateDamping m_damping;
     Real m_dt = 0.0;
     CouplingGeometry m_geometry;
     RigidMotion m_rest;  ///< the container's pose on the undeformed plate
@@ -284,9 +284,17 @@ void ImpactRun::set_up() {
     m_result.particle_count = m_load.count;
     m_result.particle_mass_kg = m_load.particle_mass_kg;
     m_result.mass_ratio = m_load.mass_ratio;
-    m_damping = rayleigh_damping(m_config, basis);
-    m_result.rayleigh_alpha = m_damping.alpha;
-    m_result.rayleigh_beta = m_damping.beta;
+    // The damping law; the full model takes only what it can exactly (plate_damping.hpp),
+    // checked here, before any expensive work.
+    m_damping = plate_damping(m_config, basis);
+    if (m_kind == PlateModelKind::full) {
+        (void)full_plate_damping(m_config, basis);
+    }
+    const bool rayleigh = m_damping.model == DampingModel::rayleigh;
+    m_result.rayleigh_alpha = rayleigh ? m_damping.rayleigh.alpha : 0.0;
+    m_result.rayleigh_beta = rayleigh ? m_damping.rayleigh.beta : 0.0;
+    m_result.damping_model = rayleigh ? "rayleigh" : "modal";
+    m_result.modal_damping_ratio = m_damping.zeta_all;
     // The surrogate keeps run's step, so that the ball's contact is resolved as in the coupled
     // run it stands for; it strides while the ball is away (integrate).
     m_dt = choose_time_step(m_config).dt_s;

@@ -89,5 +89,9 @@ grep -q '"warnings": \[$' "$work/coarse_step/summary.json" ||
     fail "summary.json lists no warnings"
 grep -q '"warnings": \[\]' "$work/run/summary.json" ||
     fail "the default run has warnings"
+# One modal ratio for every vector: the modal model's alone; the full one names the key.
+expect 2 "damping.zeta_all" -- "$pdamp" check "$configs/default.toml" --set 'damping.model="modal"'
+expect 2 "damping.zeta_all" -- "$pdamp" run "$configs/default.toml" "${coarse[@]}" --model full \
+    --set 'damping.model="modal"' --set damping.zeta_all=0.02 --out "$work/modal-full"
 
 finish cli_exit_codes

@@ -57,14 +57,20 @@ struct ModesConfig {
     int ritz_blocks = 7;  ///< Krylov blocks of "ritz" (read whatever the enrichment)
 };
 
+/// The plate's damping law (plate/plate_damping.hpp): Rayleigh's or one modal ratio.
+enum class DampingModel { rayleigh, modal };
+
 /// Rayleigh damping C = alpha M + beta K, given directly or as target modal damping ratios
 /// zeta at two modes (1-based mode numbers), from which alpha and beta follow once the
-/// frequencies are known: zeta_i = alpha / (2 w_i) + beta w_i / 2.
+/// frequencies are known: zeta_i = alpha / (2 w_i) + beta w_i / 2. Or (model = modal) one
+/// ratio zeta_all for every vector of the reduced basis.
 struct DampingConfig {
+    DampingModel model = DampingModel::rayleigh;
     Real alpha = 0.0;  ///< 1/s
     Real beta = 0.0;   ///< s
     std::optional<std::array<Real, 2>> zeta;
     std::array<int, 2> zeta_modes{1, 2};
+    Real zeta_all = 0.0;  ///< model = modal: the ratio of every basis vector
 };
 
 /// How the container is bonded to the plate over its footprint (modal/plate_interface.hpp):

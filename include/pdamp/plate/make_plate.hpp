@@ -15,6 +15,7 @@
 #include "pdamp/plate/coupled_modes.hpp"
 #include "pdamp/plate/effective_field.hpp"
 #include "pdamp/plate/modal_plate.hpp"
+#include "pdamp/plate/plate_damping.hpp"
 #include "pdamp/plate/plate_model.hpp"
 
 namespace pdamp {
@@ -49,12 +50,14 @@ struct FullPlateSubsteps {
 /// The `kind` of plate for the case, stepping every `substeps()` DEM steps of `dt` (the case's
 /// time.modal_dt or time.full_dt, rounded to whole DEM steps), in static equilibrium under
 /// `preload` on the container. The full model is assembled from the case's mesh; the rigid one
-/// holds the container at `geometry.container_origin`. The modal model keeps the basis vectors
-/// the coupling follows at `dt` (coupled_modes.hpp, under `coupling_rate_limit`). InputError
-/// for a plate step the model cannot take (naming the time key).
+/// holds the container at `geometry.container_origin`; the full one takes of `damping` what it
+/// can exactly (full_plate_damping). The modal model keeps the basis vectors the coupling
+/// follows at `dt` (coupled_modes.hpp, under `coupling_rate_limit`). InputError for a plate
+/// step the model cannot take (naming the time key) or a damping law it cannot take (naming
+/// the damping key).
 [[nodiscard]] std::unique_ptr<PlateModel> make_plate(PlateModelKind kind, const CaseConfig& config,
                                                      const ModalBasis& basis,
-                                                     const RayleighDamping& damping,
+                                                     const PlateDamping& damping,
                                                      const CouplingGeometry& geometry, Real dt,
                                                      const Wrench& preload,
                                                      Real coupling_rate_limit = max_coupling_rate);
@@ -64,7 +67,7 @@ struct FullPlateSubsteps {
 /// describing function starts at the riding bed's frequency f1 / sqrt(1 + M_p / m1), within
 /// the table's frequencies.
 [[nodiscard]] std::unique_ptr<PlateModel> make_surrogate_plate(const ModalBasis& basis,
-                                                               const RayleighDamping& damping,
+                                                               const PlateDamping& damping,
                                                                const CouplingGeometry& geometry,
                                                                const EffectiveFieldTable& table);
 

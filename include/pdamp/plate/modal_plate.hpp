@@ -49,8 +49,8 @@
 
 #include "pdamp/modal/modal_basis.hpp"
 #include "pdamp/plate/coupling_points.hpp"
+#include "pdamp/plate/plate_damping.hpp"
 #include "pdamp/plate/plate_model.hpp"
-#include "pdamp/plate/rayleigh.hpp"
 
 namespace pdamp {
 
@@ -71,7 +71,7 @@ class ModalPlate final : public PlateModel {
     /// step). RunError for a basis without modes, with a non-positive eigenvalue, or whose
     /// coupling blocks do not match its mode count; InternalError for substeps or pose_interval
     /// below 1.
-    ModalPlate(const ModalBasis& basis, const RayleighDamping& damping,
+    ModalPlate(const ModalBasis& basis, const PlateDamping& damping,
                const CouplingGeometry& geometry, int substeps = 1, int pose_interval = 1);
 
     [[nodiscard]] std::string_view name() const override { return "modal"; }

@@ -95,6 +95,8 @@ struct RunResult {
     Real left_out_compliance_share = 0.0;
     Real rayleigh_alpha = 0.0;
     Real rayleigh_beta = 0.0;
+    std::string damping_model;       ///< "rayleigh" or "modal"
+    Real modal_damping_ratio = 0.0;  ///< damping.zeta_all, for "modal"
     Real dt_s = 0.0;
     /// DEM steps per plate step, whatever the model (1: the plate steps with the DEM).
     int plate_substeps = 1;

@@ -43,7 +43,7 @@ TEST_P(Propagator, IsExactForFreeDecayAndStepLoadAtAnyStep) {
     const auto [zeta, dt] = GetParam();
     const Real f_hz = 90.0;
     const Real omega = 2.0 * pi * f_hz;
-    ModalPlate plate(toy_basis({f_hz}), {2.0 * zeta * omega, 0.0}, {});
+    ModalPlate plate(toy_basis({f_hz}), RayleighDamping{2.0 * zeta * omega, 0.0}, {});
     ASSERT_NEAR(plate.damping_ratios()(0), zeta, 1e-14);
 
     // Released from the static deflection under 1 N: q0 = 1 / w^2.
@@ -58,7 +58,7 @@ TEST_P(Propagator, IsExactForFreeDecayAndStepLoadAtAnyStep) {
     }
 
     // A step load from rest: q = (f / w^2) (1 - free decay of unit amplitude).
-    ModalPlate loaded(toy_basis({f_hz}), {2.0 * zeta * omega, 0.0}, {});
+    ModalPlate loaded(toy_basis({f_hz}), RayleighDamping{2.0 * zeta * omega, 0.0}, {});
     for (int step = 1; step <= 200; ++step) {
         loaded.advance(impact_load(1.0), dt);
         const Real t = step * dt;
@@ -104,7 +104,8 @@ TEST(ModalPlate, EnergyLedgerBalancesUnderAnArbitraryLoad) {
 
 TEST(ModalPlate, PreloadedPlateStaysAtRestUnderItsPreload) {
     ModalPlate plate(toy_basis({90.0, 300.0}, (Vec6() << 0, 0, 1, 0.5, 0, 0).finished()),
-                     {1.0, 1e-6}, {Vec3(0, 0, -0.0025), Vec3(0, 0, -0.0115), Vec3(0, 0, 0.0025)});
+                     RayleighDamping{1.0, 1e-6},
+                     {Vec3(0, 0, -0.0025), Vec3(0, 0, -0.0115), Vec3(0, 0, 0.0025)});
     PlateLoads preload;
     preload.container.force = Vec3(0.0, 0.0, -0.4);
     preload.container.moment = Vec3(1e-3, 0.0, 0.0);
@@ -277,7 +278,7 @@ TEST(ModalPlate, PoseRampMovesTheWallsByTheVelocityItGives) {
     // work the DEM books on the walls, F . v dt a step, is the plate's input work.
     const Vec6 shape = (Vec6() << 0.2, 0.0, 1.0, 0.0, 0.0, 0.0).finished();
     const ModalBasis basis = toy_basis({90.0, 1500.0}, shape);
-    ModalPlate plate(basis, {2.0, 2e-6}, {}, 9, 9);
+    ModalPlate plate(basis, RayleighDamping{2.0, 2e-6}, {}, 9, 9);
     PlateLoads held;
     held.container.force = Vec3(0.5, 0.0, -2.0);
     const Real dt = 2.3e-7;

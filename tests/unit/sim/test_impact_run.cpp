@@ -347,6 +347,29 @@ TEST(ImpactRun, FullPlateRefusesAFemStepOfOneDemStep) {
     }
 }
 
+TEST(ImpactRun, ModalDampingRingsAtItsRatioAndTheFullModelRefusesIt) {
+    // damping.model = "modal": every vector at zeta_all, so the empty box's free decay at f1
+    // has that ratio whatever the Rayleigh keys still say (zeta = 1.5 % at modes 1 and 2).
+    const CaseConfig config = coarse_case(
+        "fig8a_empty", {"time.duration=0.3", "damping.model=\"modal\"", "damping.zeta_all=0.03"});
+    const RunResult run = run_impact(config);
+    ASSERT_EQ(run.status, RunStatus::completed) << run.error;
+    EXPECT_EQ(run.damping_model, "modal");
+    EXPECT_EQ(run.rayleigh_alpha, 0.0);
+    const ResponseMetrics m = analyse_response(run.series.t_s, run.series.w_center_m);
+    EXPECT_NEAR(m.equivalent_damping_ratio, 0.03, 0.03 * 0.03);
+    // The full model has no sparse damping matrix for one ratio over all its modes.
+    RunOptions full_model;
+    full_model.model = PlateModelKind::full;
+    try {
+        (void)run_impact(config, full_model);
+        FAIL() << "the full model took a constant modal ratio";
+    } catch (const InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("damping.zeta_all"), std::string::npos)
+            << error.what();
+    }
+}
+
 TEST(ImpactRun, ContactsMatchTheForceSeriesAndTheBallsMomentum) {
     // Output every DEM step: impact_force_n is the ball's force on the plate, its largest value
     // within the first contact that contact's peak; impulse-momentum on the ball holds.

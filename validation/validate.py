@@ -31,6 +31,11 @@ the config's seed.
 
 Each study is one function taking the Context and adding rows, checks and figures to it;
 STUDIES lists them in report order, so another study is one function and one list entry.
+
+The last study (not in --short) is the contact itself, validation/impact_study.py: the bare plate
+and fig8a_empty undamped with elastic contact against the full model at a converged 5 us step
+(contact force, contact time, rebound, first peak, centre NRMSE), the same with the default
+damping, and fig8a_empty with mass-proportional damping alone over 0.2 s.
 """
 
 import argparse
@@ -141,11 +146,12 @@ class Context:
         return self.configs / (case + ".toml")
 
     def plain_modes_config(self, case, alpha, beta):
-        """The case with a plain modal basis (no modes.enrichment) and its damping given as
-        alpha, beta (what zeta and zeta_modes gave the reference run), so bases of fewer modes
-        than zeta_modes names take the same C."""
+        """The case with a plain modal basis (no modes.enrichment, no impact modes or residual)
+        and its damping given as alpha, beta (what zeta and zeta_modes gave the reference run),
+        so bases of fewer modes than zeta_modes names take the same C."""
         dropped = {"[damping]": ("zeta", "zeta_modes", "alpha", "beta"),
-                   "[modes]": ("enrichment", "ritz_blocks")}
+                   "[modes]": ("enrichment", "ritz_blocks", "impact_modes", "impact_residual",
+                               "impact_residual_window")}
         lines, table = [], ""
         for line in self.config(case).read_text().splitlines():
             stripped = line.strip()
@@ -155,7 +161,7 @@ class Context:
                 if table == "[damping]":
                     lines += ["alpha = %.17g" % alpha, "beta = %.17g" % beta]
                 if table == "[modes]":
-                    lines.append('enrichment = "none"')
+                    lines += ['enrichment = "none"', "impact_modes = 0", "impact_residual = false"]
                 continue
             if stripped.split("=")[0].strip() in dropped.get(table, ()):
                 continue
@@ -688,7 +694,24 @@ def study_fem_step_particles(ctx):
     ctx.sections.append(("The FEM step with particles", text + "\n".join(rows) + "\n"))
 
 
-STUDIES = [study_cases, study_mode_count, study_fem_step, study_fem_step_particles]
+def study_impact(ctx):
+    """The contact itself, undamped and damped, on the default mesh (validation/impact_study.py:
+    its pairs, checks and figures). Not in --short: a coarse mesh has no band to truncate."""
+    if ctx.short:
+        return
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+    import impact_study  # noqa: E402
+
+    args = argparse.Namespace(pdamp=ctx.pdamp, configs=ctx.configs, out=ctx.out,
+                              reuse=ctx.reuse, env=ctx.env)
+    lines, results = impact_study.study(args, list(impact_study.PAIRS))
+    for label, value, limit in results:
+        # impact_study's limits are inclusive; the report's are strict, a hair above them.
+        ctx.check("impact: " + label, value, limit * (1 + 1e-12))
+    ctx.sections.append(("The reduced model at the impact", "\n".join(lines) + "\n"))
+
+
+STUDIES = [study_cases, study_mode_count, study_fem_step, study_fem_step_particles, study_impact]
 
 
 def write_report(ctx, elapsed):

@@ -43,10 +43,10 @@ void print_summary(const RunResult& result, const RunFiles& files) {
     }
     const RunEnergy& e = result.energy;
     fmt::print(
-        "energy: input {:.4g} J; dissipated contact {:.4g}, friction {:.4g}, Rayleigh "
-        "{:.4g}; balance error {:.2e}\n",
+        "energy: input {:.4g} J; dissipated contact {:.4g}, friction {:.4g}, damping "
+        "{:.4g}; into the truncated band {:.4g}; balance error {:.2e}\n",
         e.input_j, e.dissipated_contact_j, e.dissipated_friction_j, e.dissipated_rayleigh_j,
-        e.balance_relative_error);
+        e.truncated_band_j, e.balance_relative_error);
     const auto impact = result.phase_times_s.find("impact");
     const Real impact_s = impact != result.phase_times_s.end() ? impact->second : 0.0;
     fmt::print("wall {:.2f} s (impact {:.2f} s, plate {:.1f} %), {:.3g} particle-steps/s\n",

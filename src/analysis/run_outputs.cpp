@@ -125,6 +125,8 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
     j["rebound_speed_m_s"] = result.rebound_speed_m_s ? nlohmann::json(*result.rebound_speed_m_s)
                                                       : nlohmann::json(nullptr);
     j["impact_times_s"] = result.impact_times_s;
+    j["basis_from_cache"] = result.basis_from_cache;
+    j["bed_from_cache"] = result.bed_from_cache;
     j["impact_contacts"] = impact_contacts_json(result.impact_contacts);
     if (!result.damping_model.empty()) {
         j["damping_model"] = result.damping_model;
@@ -132,8 +134,6 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
             j["modal_damping_ratio"] = result.modal_damping_ratio;
         }
     }
-    j["basis_from_cache"] = result.basis_from_cache;
-    j["bed_from_cache"] = result.bed_from_cache;
     j["settle_time_s"] = result.settle_time_s;
     j["bed_settle_time_s"] = result.settle_time_s;
     j["settled"] = result.settled;
@@ -181,6 +181,7 @@ nlohmann::json run_summary_json(const CaseConfig& config, const RunResult& resul
                    {"dissipated_contact_j", e.dissipated_contact_j},
                    {"dissipated_friction_j", e.dissipated_friction_j},
                    {"dissipated_rayleigh_j", e.dissipated_rayleigh_j},
+                   {"truncated_band_j", e.truncated_band_j},
                    {"balance_relative_error", e.balance_relative_error}};
     const ProcessRole& role = process_role();
     j["run_by"] = {{"rank", role.rank}, {"ranks", role.ranks}, {"host", role.host}};

@@ -547,6 +547,12 @@ CaseConfig read_case(toml::table root, const fs::path& source,
     // Read (and checked) whatever the enrichment, used by "ritz" alone: a case file may keep
     // its ritz_blocks when a study sets the enrichment to something else.
     config.modes.ritz_blocks = modes.integer("ritz_blocks", 1, 20, 7);
+    // The impact's residual band (modal/impact_residual.hpp): on by default; its window must
+    // outlast a contact, which the run checks.
+    config.modes.impact_residual = modes.boolean("impact_residual", true);
+    config.modes.impact_modes = modes.integer("impact_modes", 0, 400, 40);
+    config.modes.impact_residual_window = modes.quantity("impact_residual_window", Dimension::time,
+                                                         Bounds{0.0, false, 0.05, true}, 300e-6);
     modes.finish();
 
     TableReader damping = reader_for("damping");

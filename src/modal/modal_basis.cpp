@@ -134,6 +134,10 @@ void write_basis_file(const std::filesystem::path& path, const ModalBasis& basis
     if (basis.enrichment_count > 0) {
         blocks.emplace_back("enrichment_count", &enrichment);
     }
+    const MatX impact_modes = MatX::Constant(1, 1, static_cast<Real>(basis.impact_mode_count));
+    if (basis.impact_mode_count > 0) {
+        blocks.emplace_back("impact_mode_count", &impact_modes);
+    }
     const MatX container_reference = basis.container_reference;
     if (basis.container.size() > 0) {
         blocks.emplace_back("container", &basis.container);
@@ -143,6 +147,14 @@ void write_basis_file(const std::filesystem::path& path, const ModalBasis& basis
     blocks.emplace_back("sensor", &basis.sensor);
     if (basis.full.size() > 0) {
         blocks.emplace_back("full", &basis.full);
+    }
+    const ImpactResidual& residual = basis.impact_residual;
+    MatX residual_band(residual.omega.size(), 3), residual_window(1, 3);
+    if (!residual.empty()) {
+        residual_band << residual.omega, residual.impact_weight, residual.sensor_weight;
+        residual_window << residual.window_s, residual.step_s, residual.fit_error;
+        blocks.emplace_back("impact_residual", &residual_band);
+        blocks.emplace_back("impact_residual_window", &residual_window);
     }
     put<std::uint64_t>(out, blocks.size());
     for (const auto& [name, values] : blocks) {
@@ -269,6 +281,30 @@ BasisReadResult parse_basis_file(std::string_view bytes, const std::filesystem::
                            "'" + path.string() + "' has an impossible enrichment count");
         }
         basis.enrichment_count = static_cast<Index>(count);
+    }
+    if (auto it = blocks.find("impact_mode_count"); it != blocks.end()) {
+        const Real count = it->second.size() == 1 ? it->second(0) : -1.0;
+        if (!(count >= 0.0 &&
+              count <= static_cast<Real>(n) - static_cast<Real>(basis.enrichment_count))) {
+            return failure(BasisStatus::corrupt,
+                           "'" + path.string() + "' has an impossible impact mode count");
+        }
+        basis.impact_mode_count = static_cast<Index>(count);
+    }
+    if (auto it = blocks.find("impact_residual"); it != blocks.end()) {
+        const auto window = blocks.find("impact_residual_window");
+        const MatX& band = it->second;
+        if (band.cols() != 3 || window == blocks.end() || window->second.size() != 3 ||
+            !(band.col(0).array() > 0.0).all() || !(band.col(1).array() >= 0.0).all()) {
+            return failure(BasisStatus::corrupt,
+                           "'" + path.string() + "' has an impossible impact residual");
+        }
+        basis.impact_residual.omega = band.col(0);
+        basis.impact_residual.impact_weight = band.col(1);
+        basis.impact_residual.sensor_weight = band.col(2);
+        basis.impact_residual.window_s = window->second(0);
+        basis.impact_residual.step_s = window->second(1);
+        basis.impact_residual.fit_error = window->second(2);
     }
     BasisReadResult result;
     result.status = BasisStatus::ok;

@@ -1,5 +1,6 @@
 #include "pdamp/modal/offline_stage.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <sstream>
 #include <system_error>
 #include <unistd.h>
+#include <vector>
 
 #include "pdamp/core/constants.hpp"
 #include "pdamp/core/error.hpp"
@@ -21,6 +23,7 @@
 #include "pdamp/mesh/gmsh_reader.hpp"
 #include "pdamp/mesh/structured_plate.hpp"
 #include "pdamp/mesh/topology.hpp"
+#include "pdamp/modal/impact_modes.hpp"
 #include "pdamp/modal/plate_interface.hpp"
 #include "pdamp/modal/shift_invert_operator.hpp"
 
@@ -138,6 +141,50 @@ void tie_container_rigidly(PlateSystem& system) {
     system.tie = std::move(tie);
 }
 
+/// The truncated band's residual at the impact patch (impact_residual.hpp): the full model's
+/// response to a unit normal force on the patch, by its own trapezoidal rule on the
+/// eigensolver's factorisation refactorised (same pattern), fitted above the eigenmodes.
+ImpactResidual impact_residual_of(const PlateMatrices& km, const PlateInterface& io,
+                                  const VecX& eigenvalues, const MatX& modes,
+                                  const VecX& impact_static, SparseCholesky factor,
+                                  const ImpactResidualOptions& options) {
+    const SpMat impact_z = io.impact.operator_matrix.middleRows(2, 1);
+    const SpMat sensor_z = io.sensor.middleRows(2, 1);
+    SpMat readout(2, impact_z.cols());
+    {
+        std::vector<Triplet> entries;
+        for (int row = 0; row < 2; ++row) {
+            const SpMat& r = row == 0 ? impact_z : sensor_z;
+            for (Index c = 0; c < r.outerSize(); ++c) {
+                for (SpMat::InnerIterator it(r, c); it; ++it) {
+                    entries.emplace_back(row, static_cast<int>(it.col()), it.value());
+                }
+            }
+        }
+        readout.setFromTriplets(entries.begin(), entries.end());
+    }
+    const VecX load = VecX(impact_z.transpose());
+    const int steps = std::max(2, static_cast<int>(std::lround(options.window_s / options.step_s)));
+    const MatX response = trapezoidal_step_response(factor, km.stiffness, km.mass, load, readout,
+                                                    options.step_s, steps);
+    const MatX participations = readout * modes;
+    const Vec2 statics = readout * impact_static;
+    const VecX inverse_omega2 = eigenvalues.cwiseInverse();
+    const Vec2 residual(
+        statics(0) - participations.row(0).cwiseAbs2().dot(inverse_omega2.transpose()),
+        statics(1) - participations.row(0)
+                         .cwiseProduct(participations.row(1))
+                         .dot(inverse_omega2.transpose()));
+    return fit_impact_residual(response, eigenvalues, participations, residual, options);
+}
+
+/// `m` without its column `column`.
+MatX without_column(const MatX& m, Index column) {
+    MatX out(m.rows(), m.cols() - 1);
+    out << m.leftCols(column), m.rightCols(m.cols() - column - 1);
+    return out;
+}
+
 }  // namespace
 
 Tet10Mesh case_mesh(const CaseConfig& config) {
@@ -203,6 +250,17 @@ std::string basis_hash_key(const CaseConfig& config, const OfflineOptions& optio
             << "\nenrichment.continued=impact_z\nenrichment.krylov=shifted\n";
     }
     const EigenOptions& e = options.eigen;
+    if (config.modes.impact_modes > 0) {
+        key << "impact_modes.steps=" << config.modes.impact_modes
+            << "\nimpact_modes.tolerance=" << hex_real(ImpactModesOptions{}.residual_tolerance)
+            << "\n";
+    }
+    if (config.modes.impact_residual) {
+        const ImpactResidualOptions residual{.window_s = config.modes.impact_residual_window};
+        key << "impact_residual.window=" << hex_real(residual.window_s)
+            << "\nimpact_residual.step=" << hex_real(residual.step_s)
+            << "\nimpact_residual.frequencies=" << residual.frequencies << "\n";
+    }
     key << "eigen.extra=" << e.extra << "\neigen.ncv_factor=" << hex_real(e.ncv_factor)
         << "\neigen.tolerance=" << hex_real(e.arpack_tolerance) << "\neigen.seed=" << e.seed
         << "\n";
@@ -357,8 +415,7 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
     eigen_options.count = config.modes.count;
     eigen_options.shift = config.modes.shift.value_or(default_modal_shift);
     start = Clock::now();
-    const ShiftInvertOperator op(km.stiffness, km.mass, *eigen_options.shift,
-                                 eigen_options.ordering);
+    ShiftInvertOperator op(km.stiffness, km.mass, *eigen_options.shift, eigen_options.ordering);
     result.timings.factorise_s = seconds_since(start);
     result.blas = loaded_blas();
     const CholeskyStats& chol = op.factor_stats();
@@ -402,9 +459,45 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
     const StaticStiffness stiffness =
         static_stiffness(static_responses(io, km.stiffness.rows(), solve_static, bare_centre));
     const bool enriched = config.modes.enrichment != ModeEnrichment::none;
-    const MatX statics = enriched ? solve_static(loads) : MatX();
+    const bool for_impact = config.modes.impact_modes > 0 || config.modes.impact_residual;
+    const MatX statics = enriched || for_impact ? solve_static(loads) : MatX();
     result.timings.static_s += seconds_since(start);
 
+    // The impact's modes (impact_modes.hpp), from the impact patch's normal static response on
+    // the eigensolver's shifted factorisation; they join the eigenmodes as exact modes.
+    const Index impact_column = container_rows + 2;
+    if (config.modes.impact_modes > 0) {
+        start = Clock::now();
+        const ShiftedSolve shifted = [&](const VecX& b) {
+            VecX x(b.size());
+            op.solve(b.data(), x.data());
+            return x;
+        };
+        result.impact_modes =
+            impact_modes(km.stiffness, km.mass, result.eigen.modes, statics.col(impact_column),
+                         shifted, {.steps = config.modes.impact_modes});
+        result.timings.impact_modes_s = seconds_since(start);
+        say(options, "impact modes: " + std::to_string(result.impact_modes.vectors.cols()) +
+                         " of " + std::to_string(result.impact_modes.offered) +
+                         " Lanczos vectors converged, " +
+                         std::to_string(result.timings.impact_modes_s) + " s");
+    }
+    const MatX exact_modes = [&] {
+        MatX modes(result.eigen.modes.rows(),
+                   result.eigen.modes.cols() + result.impact_modes.vectors.cols());
+        modes << result.eigen.modes, result.impact_modes.vectors;
+        return modes;
+    }();
+    VecX exact_eigenvalues(exact_modes.cols());
+    exact_eigenvalues << result.eigen.eigenvalues, result.impact_modes.eigenvalues;
+    // With the impact residual the patch's normal load needs no static vector of its own: the
+    // residual holds what the modes leave of its static response (impact_residual.hpp), and a
+    // static vector would ring after the contact where the plate has no mode.
+    const bool drop_impact_normal = config.modes.impact_residual &&
+                                    config.modes.enrichment == ModeEnrichment::residual_flexibility;
+    const MatX enrichment_loads = drop_impact_normal ? without_column(loads, impact_column) : loads;
+    const MatX enrichment_statics =
+        drop_impact_normal ? without_column(statics, impact_column) : statics;
     if (enriched) {
         start = Clock::now();
         EnrichmentOptions enrichment_options;
@@ -419,7 +512,9 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
         // on fig8a_empty with 30 vectors: continuing the four out-of-plane loads (container
         // t_z, theta_x, theta_y, impact z) leaves fewer blocks for the impact and a first peak
         // 7 to 13 % high, against 4 to 5 % continuing the impact's alone.
-        enrichment_options.continued_columns = {container_rows + 2};
+        if (!drop_impact_normal) {
+            enrichment_options.continued_columns = {impact_column};
+        }
         // The first block is the static solve already made: hand it over instead of solving
         // again. The Krylov blocks after it need no exact K^-1: (K - sigma M)^-1 M X spans a
         // load-dependent Ritz sequence as good (sigma is 1e-6 of the w^2 they reach; it is
@@ -429,7 +524,7 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
         const StaticSolver reuse_first = [&](const MatX& f) -> MatX {
             if (first) {
                 first = false;
-                return statics;
+                return enrichment_statics;
             }
             if (direct) {
                 return direct->solve_many(f);
@@ -440,7 +535,7 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
             }
             return x;
         };
-        result.enrichment = enrich_basis(km.stiffness, km.mass, result.eigen.modes, loads,
+        result.enrichment = enrich_basis(km.stiffness, km.mass, exact_modes, enrichment_loads,
                                          reuse_first, enrichment_options);
         result.timings.enrichment_s = seconds_since(start);
         say(options, "enrichment (" + std::string(to_string(config.modes.enrichment)) +
@@ -449,16 +544,30 @@ OfflineResult compute_modes(const CaseConfig& config, const OfflineOptions& opti
                          std::to_string(result.enrichment.dropped) + " already in the span), " +
                          std::to_string(result.timings.enrichment_s) + " s");
     }
+    if (config.modes.impact_residual) {
+        start = Clock::now();
+        result.basis.impact_residual = impact_residual_of(
+            km, io, exact_eigenvalues, exact_modes, statics.col(impact_column),
+            std::move(op).release_factor(), {.window_s = config.modes.impact_residual_window});
+        result.timings.impact_residual_s = seconds_since(start);
+        const ImpactResidual& residual = result.basis.impact_residual;
+        say(options, "impact residual: " + std::to_string(residual.omega.size()) +
+                         " oscillators fitted to " + std::to_string(residual.window_s * 1e6) +
+                         " us of the full model's response (max error " +
+                         std::to_string(100.0 * residual.fit_error) + " %), " +
+                         std::to_string(result.timings.impact_residual_s) + " s");
+    }
     const Index extra = result.enrichment.vectors.cols();
-    MatX vectors(result.eigen.modes.rows(), result.eigen.modes.cols() + extra);
-    vectors << result.eigen.modes, result.enrichment.vectors;
+    MatX vectors(exact_modes.rows(), exact_modes.cols() + extra);
+    vectors << exact_modes, result.enrichment.vectors;
     VecX omega2(vectors.cols());
-    omega2 << result.eigen.eigenvalues, result.enrichment.eigenvalues;
+    omega2 << exact_eigenvalues, result.enrichment.eigenvalues;
 
     ModalBasis& basis = result.basis;
     basis.eigenvalues = omega2;
     basis.frequencies_hz = omega2.cwiseSqrt() / (2.0 * pi);
     basis.enrichment_count = extra;
+    basis.impact_mode_count = result.impact_modes.vectors.cols();
     basis.shift = result.eigen.shift;
     basis.k1_n_per_m = stiffness.k1_n_per_m;
     basis.k1_footprint_mean_n_per_m = stiffness.footprint_mean_n_per_m;

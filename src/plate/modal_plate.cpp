@@ -7,6 +7,7 @@
 #include "pdamp/core/constants.hpp"
 #include "pdamp/core/error.hpp"
 #include "pdamp/plate/damped_oscillator.hpp"
+#include "pdamp/plate/impact_residual_kernel.hpp"
 
 namespace pdamp {
 
@@ -285,7 +286,10 @@ PDAMP_PLATE_CLONES void free_end_motion(Index n, const ModalPropagator& p, const
 
 ModalPlate::ModalPlate(const ModalBasis& basis, const PlateDamping& damping,
                        const CouplingGeometry& geometry, int substeps, int pose_interval)
-    : m_geometry(geometry), m_substeps(substeps), m_pose_interval(pose_interval) {
+    : m_geometry(geometry)
+    , m_damping(damping)
+    , m_substeps(substeps)
+    , m_pose_interval(pose_interval) {
     PDAMP_VERIFY(substeps >= 1, "modal plate: " + std::to_string(substeps) +
                                     " DEM steps per plate step; it needs at least one");
     PDAMP_VERIFY(pose_interval >= 1, "modal plate: a pose node every " +
@@ -333,6 +337,16 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const PlateDamping& damping,
     m_work_per_mode = VecX::Zero(n);
     m_x = VecX::Zero(n);
     m_x_next = VecX::Zero(n);
+    if (!basis.impact_residual.empty()) {
+        // What the residual's kernel needs of the basis (impact_residual_kernel.hpp): the band
+        // and the enrichment vectors' response at the patch and the sensor.
+        m_residual_basis.eigenvalues = basis.eigenvalues;
+        m_residual_basis.impact = basis.impact;
+        m_residual_basis.sensor = basis.sensor;
+        m_residual_basis.enrichment_count = basis.enrichment_count;
+        m_residual_basis.impact_residual = basis.impact_residual;
+        m_residual.emplace();
+    }
     update_kinematics();
 }
 
@@ -353,6 +367,9 @@ void ModalPlate::prepare_propagator(Real plate_dt) {
         m_e21(i) = e.e21;
         m_e22(i) = e.e22;
     }
+    if (m_residual) {
+        prepare_residual(plate_dt);
+    }
     if (m_substeps > 1) {
         m_gain_q = (1.0 - m_e11.array()) * m_inv_omega2.array();
         m_gain_v = -m_e21.array() * m_inv_omega2.array();
@@ -361,6 +378,11 @@ void ModalPlate::prepare_propagator(Real plate_dt) {
             m_coupling * m_gain_q.asDiagonal() * m_coupling.transpose();
         m_end_gain.middleRows<coupling_dofs>(velocity_row).noalias() =
             m_coupling * m_gain_v.asDiagonal() * m_coupling.transpose();
+        if (m_residual) {
+            // The residual's response to the step's own mean normal force.
+            m_end_gain(impact_z, impact_z) += m_residual->kernel.displacement(0);
+            m_end_gain(velocity_row + impact_z, impact_z) += m_residual->kernel.velocity(0);
+        }
     }
 }
 
@@ -388,7 +410,11 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
     }
     m_time += dt;
     if (m_substeps == 1) {
-        propagate(coupling_load(loads));
+        const CouplingVector load = coupling_load(loads);
+        if (m_residual) {
+            residual_free_end();
+        }
+        propagate(load);
         update_kinematics();
         return;
     }
@@ -456,6 +482,52 @@ Vec3 ModalPlate::predicted_patch_velocity(const PlateLoads& loads, Real dt) {
 void ModalPlate::propagate(const CouplingVector& load) {
     propagate_modes(mode_count(), propagator(), m_coupling.data(), load.data(), m_q.data(),
                     m_qdot.data(), m_dissipated_per_mode.data(), m_work_per_mode.data());
+    if (m_residual) {
+        advance_residual(load(impact_z));
+    }
+}
+
+void ModalPlate::prepare_residual(Real plate_dt) {
+    ResidualState& r = *m_residual;
+    r.kernel = make_impact_residual_kernel(m_residual_basis, m_damping, plate_dt);
+    r.forces.assign(static_cast<std::size_t>(r.kernel.taps()), 0.0);
+    r.newest = 0;
+    r.quiet_steps = r.kernel.taps();
+    r.start = r.free_end = Vec4::Zero();
+}
+
+void ModalPlate::residual_free_end() {
+    ResidualState& r = *m_residual;
+    r.free_end.setZero();
+    const Index taps = r.kernel.taps();
+    if (r.quiet_steps >= taps) {
+        return;  // no force within the kernel's memory
+    }
+    // Tap m takes the force of the step m steps back; the newest stored is one step back.
+    const auto size = static_cast<Index>(r.forces.size());
+    for (Index m = 1; m < taps; ++m) {
+        const Real force = r.forces[static_cast<std::size_t>((r.newest - (m - 1) + size) % size)];
+        if (force != 0.0) {
+            r.free_end += force * Vec4(r.kernel.displacement(m), r.kernel.velocity(m),
+                                       r.kernel.sensor(m), r.kernel.sensor_velocity(m));
+        }
+    }
+}
+
+void ModalPlate::advance_residual(Real mean_force) {
+    ResidualState& r = *m_residual;
+    const Vec4 end =
+        r.free_end + mean_force * Vec4(r.kernel.displacement(0), r.kernel.velocity(0),
+                                       r.kernel.sensor(0), r.kernel.sensor_velocity(0));
+    // The work of the force held over the step on the residual's displacement: what the
+    // truncated band took (plate_model.hpp, PlateEnergy::truncated_band).
+    r.work += mean_force * (end(0) - r.start(0));
+    r.start = end;
+    r.free_end.setZero();
+    const auto size = static_cast<Index>(r.forces.size());
+    r.newest = (r.newest + 1) % size;
+    r.forces[static_cast<std::size_t>(r.newest)] = mean_force;
+    r.quiet_steps = mean_force != 0.0 ? 0 : r.quiet_steps + 1;
 }
 
 void ModalPlate::start_plate_step() {
@@ -463,6 +535,11 @@ void ModalPlate::start_plate_step() {
     free_end_motion(mode_count(), propagator(), m_q.data(), m_qdot.data(), m_x.data(),
                     m_x_next.data(), m_readout.data(), m_free_end.data(),
                     m_free_end.data() + velocity_row);
+    if (m_residual) {
+        residual_free_end();
+        m_free_end(impact_z) += m_residual->free_end(0);
+        m_free_end(velocity_row + impact_z) += m_residual->free_end(1);
+    }
     m_ramp_steps_left = 0;
 }
 
@@ -537,14 +614,27 @@ PlateSensors ModalPlate::interpolated_sensors() const {
     const Real force_response_velocity = m_sensor_z.dot(force.cwiseProduct(m_gain_v));
     const HermiteWeights weights(m_plate_dt, m_inverse_plate_dt,
                                  static_cast<Real>(m_substep) * m_inverse_substeps);
-    const Real start = m_sensor_z.dot(m_q), start_velocity = m_sensor_z.dot(m_qdot);
-    const Real end = m_sensor_z.dot(m_x) + force_response;
-    const Real end_velocity = m_sensor_z.dot(m_x_next) + force_response_velocity;
+    Real start = m_sensor_z.dot(m_q), start_velocity = m_sensor_z.dot(m_qdot);
+    Real end = m_sensor_z.dot(m_x) + force_response;
+    Real end_velocity = m_sensor_z.dot(m_x_next) + force_response_velocity;
+    if (m_residual) {
+        const ResidualState& r = *m_residual;
+        const Real impact_force = m_mean_load(impact_z);
+        start += r.start(2);
+        start_velocity += r.start(3);
+        end += r.free_end(2) + impact_force * r.kernel.sensor(0);
+        end_velocity += r.free_end(3) + impact_force * r.kernel.sensor_velocity(0);
+    }
     return {weights.value(start, start_velocity, end, end_velocity),
             weights.slope(start, start_velocity, end, end_velocity)};
 }
 
 void ModalPlate::set_static_state(const PlateLoads& loads) {
+    if (m_residual && loads.impact_force.squaredNorm() > 0.0) {
+        throw RunError(
+            "modal plate: a static load on the impact patch with an impact residual (the "
+            "residual's memory starts from rest)");
+    }
     // The load's generalised forces depend on where the container is (the moment arm), which
     // the static deflection moves: a second pass settles it to the plate's small-rotation
     // accuracy.
@@ -556,11 +646,18 @@ void ModalPlate::set_static_state(const PlateLoads& loads) {
     m_dissipated_per_mode.setZero();
     m_work_per_mode.setZero();
     m_substep = 0;
+    if (m_residual) {
+        m_residual->work = 0.0;
+    }
 }
 
 void ModalPlate::update_kinematics() {
     coupling_readouts(m_readout.data(), mode_count(), m_q.data(), m_qdot.data(), m_start.data(),
                       m_start.data() + velocity_row);
+    if (m_residual) {
+        m_start(impact_z) += m_residual->start(0);
+        m_start(velocity_row + impact_z) += m_residual->start(1);
+    }
     set_kinematics(m_start.data(), m_start.data() + velocity_row);
 }
 
@@ -573,7 +670,8 @@ void ModalPlate::set_kinematics(const Real* displacement, const Real* velocity) 
 PlateEnergy ModalPlate::energy() const {
     PlateEnergy energy;
     energy.dissipated_rayleigh = m_dissipated_per_mode.sum();
-    energy.input_work = m_work_per_mode.sum();
+    energy.truncated_band = m_residual ? m_residual->work : 0.0;
+    energy.input_work = m_work_per_mode.sum() + energy.truncated_band;
     energy.kinetic = 0.5 * m_qdot.squaredNorm();
     energy.strain = 0.5 * m_q.dot(m_omega2.cwiseProduct(m_q));
     return energy;
@@ -592,6 +690,10 @@ std::string ModalPlate::energy_holder() const {
 PlateSensors ModalPlate::sensors() const {
     if (m_substep != 0) {
         return interpolated_sensors();
+    }
+    if (m_residual) {
+        return {m_sensor_z.dot(m_q) + m_residual->start(2),
+                m_sensor_z.dot(m_qdot) + m_residual->start(3)};
     }
     return {m_sensor_z.dot(m_q), m_sensor_z.dot(m_qdot)};
 }

@@ -231,6 +231,7 @@ class ImpactRun {
     [[nodiscard]] bool surrogate() const { return m_kind == PlateModelKind::surrogate; }
     void make_surrogate_plate_model();
     void step(Index s, const PlateLoads& held);
+    void long_contact_warnings(std::vector<std::string>& warnings) const;
 
     const CaseConfig& m_config;
     const RunOptions& m_options;
@@ -624,7 +625,29 @@ std::vector<std::string> ImpactRun::validity_warnings() const {
             "Hertz contact on a half-space does not describe it",
             watch.deepest_plate_overlap_m, thickness));
     }
+    long_contact_warnings(warnings);
     return warnings;
+}
+
+/// A contact longer than the modal plate's impact residual's window leaves what the residual
+/// was fitted to (modal/impact_residual.hpp): the run warns of it.
+void ImpactRun::long_contact_warnings(std::vector<std::string>& warnings) const {
+    const ModalBasis& basis = m_basis->basis;
+    if (m_kind != PlateModelKind::modal || basis.impact_residual.empty()) {
+        return;
+    }
+    const Real window_s = basis.impact_residual.window_s;
+    for (const ImpactContact& contact : m_result.impact_contacts) {
+        if (contact.duration_s > window_s) {
+            warnings.push_back(
+                "the contact at t = " + std::to_string(contact.start_s) + " s lasted " +
+                std::to_string(contact.duration_s * 1e6) +
+                " us, longer than the impact residual's window of " +
+                std::to_string(window_s * 1e6) +
+                " us (modes.impact_residual_window): the plate under the ball is approximate "
+                "past it");
+        }
+    }
 }
 
 /// The energy ledger of the whole system since the start of the impact phase.
@@ -642,6 +665,7 @@ RunEnergy ImpactRun::energy_now() const {
     energy.dissipated_friction_j = dem.friction;
     energy.dissipated_rayleigh_j =
         plate_energy.dissipated_rayleigh - m_plate_start.dissipated_rayleigh;
+    energy.truncated_band_j = plate_energy.truncated_band - m_plate_start.truncated_band;
     Real bed_now = 0.0;
     if (const auto* field = dynamic_cast<const SurrogatePlate*>(m_plate.get())) {
         // The effective bed's share, by its definition (plate/surrogate_plate.hpp).
@@ -653,11 +677,13 @@ RunEnergy ImpactRun::energy_now() const {
     }
     const Real start = m_dem_start.mechanical() + m_plate_start.kinetic + m_plate_start.strain;
     const Real now = dem.mechanical() + plate_energy.kinetic + plate_energy.strain +
-                     dem.dissipated() + energy.dissipated_rayleigh_j + bed_now;
+                     dem.dissipated() + energy.dissipated_rayleigh_j + energy.truncated_band_j +
+                     bed_now;
     // Relative to the ball's energy; without a ball, to all the energy that changed hands.
     const Real exchanged = energy.kinetic_j + std::abs(energy.potential_j) +
                            std::abs(energy.strain_j) + energy.dissipated_contact_j +
-                           energy.dissipated_friction_j + energy.dissipated_rayleigh_j;
+                           energy.dissipated_friction_j + energy.dissipated_rayleigh_j +
+                           energy.truncated_band_j;
     const Real scale = energy.input_j > 0.0 ? energy.input_j : exchanged;
     energy.created_relative = scale > 0.0 ? (now - start) / scale : 0.0;
     energy.balance_relative_error = std::abs(energy.created_relative);

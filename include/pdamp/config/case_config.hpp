@@ -55,6 +55,14 @@ struct ModesConfig {
     /// coupling patches (one block K^-1 T^T); or `ritz_blocks` load-dependent Ritz blocks.
     ModeEnrichment enrichment = ModeEnrichment::ritz;
     int ritz_blocks = 7;  ///< Krylov blocks of "ritz" (read whatever the enrichment)
+    /// The truncated band's residual response at the impact patch, fitted to the full model's
+    /// (modal/impact_residual.hpp), over a window of impact_residual_window seconds from a
+    /// force's onset: longer than a contact.
+    bool impact_residual = true;
+    /// Lanczos vectors from the impact patch's normal load whose converged Ritz pairs join the
+    /// eigenmodes (modal/impact_modes.hpp); 0: none.
+    int impact_modes = 40;
+    Real impact_residual_window = 300e-6;
 };
 
 /// The plate's damping law (plate/plate_damping.hpp): Rayleigh's or one modal ratio.

@@ -14,8 +14,6 @@
 
 namespace pdamp {
 
-using Vec2 = Eigen::Matrix<Real, 2, 1>;
-
 /// A rectangle (axis-aligned) or a disc in the x-y plane.
 struct PlanarRegion {
     enum class Shape { rectangle, circle };

@@ -24,8 +24,12 @@
 // (1 x 2: the footprint-mean and centre-point readings beside k1), "container" (6 x n,
 // absent without a container), "container_reference" (3 x 1, with "container"), "impact"
 // (3 x n), "sensor" (3 x n), "full" (free DOFs x n, optional), "enrichment_count" (1 x 1,
-// absent when 0: the last columns that are enrichment vectors, not eigenmodes). Unknown blocks
-// are skipped, so later versions may add blocks.
+// absent when 0: the last columns that are enrichment vectors, not eigenmodes),
+// "impact_mode_count" (1 x 1, absent when 0: the columns before the enrichment's that are the
+// impact's modes), "impact_residual" (r x 3: the band's frequencies, rad/s, and its impact and
+// sensor weights) with "impact_residual_window" (1 x 3: window and step, s, and the fit's error;
+// both absent without one: modal/impact_residual.hpp). Unknown blocks are skipped, so later
+// versions may add blocks.
 
 #include <cstdint>
 #include <filesystem>
@@ -35,6 +39,7 @@
 
 #include "pdamp/core/hash.hpp"
 #include "pdamp/core/types.hpp"
+#include "pdamp/modal/impact_residual.hpp"
 
 namespace pdamp {
 
@@ -71,6 +76,13 @@ struct ModalBasis {
     /// M-orthonormal and K-orthogonal to the rest like the modes, so the online stage treats
     /// every column alike.
     Index enrichment_count = 0;
+
+    /// Of the columns before the enrichment, the last impact_mode_count are the impact's modes
+    /// (modal/impact_modes.hpp): converged Ritz pairs, exact modes like the eigenmodes.
+    Index impact_mode_count = 0;
+
+    /// The truncated band's residual response at the impact patch (empty: none).
+    ImpactResidual impact_residual;
 
     /// Basis vectors: eigenmodes and enrichment vectors.
     [[nodiscard]] Index mode_count() const { return eigenvalues.size(); }

@@ -33,6 +33,8 @@
 #include "pdamp/modal/basis_enrichment.hpp"
 #include "pdamp/modal/eigensolver.hpp"
 #include "pdamp/modal/equivalent_mass.hpp"
+#include "pdamp/modal/impact_modes.hpp"
+#include "pdamp/modal/impact_residual.hpp"
 #include "pdamp/modal/modal_basis.hpp"
 #include "pdamp/modal/plate_interface.hpp"
 
@@ -40,8 +42,9 @@ namespace pdamp {
 
 /// Version of the algorithms a basis depends on (mesh split, elements, patches, solver,
 /// enrichment); part of the content hash, raised when they change so old cache files are
-/// recomputed. 3: the enrichment (modes.enrichment, modes.ritz_blocks) and its drop tolerance.
-inline constexpr int basis_algorithm_version = 3;
+/// recomputed. 3: the enrichment (modes.enrichment, modes.ritz_blocks) and its drop tolerance;
+/// 4: the impact residual (modes.impact_residual).
+inline constexpr int basis_algorithm_version = 4;
 
 /// The mesh's grading comes from the config (mesh.edge_grading, mesh.centre_grading; the
 /// convergence study behind the default mesh is in configs/plate_bare.toml).
@@ -66,11 +69,13 @@ struct OfflineOptions {
 /// Wall-clock seconds of each step.
 struct OfflineTimings {
     Real mesh_s = 0.0;
-    Real assembly_s = 0.0;    ///< K, M, interface operators, container mass
-    Real factorise_s = 0.0;   ///< ordering + numeric factorisation of K - sigma M
-    Real iterate_s = 0.0;     ///< ARPACK iterations, Ritz vectors, checks
-    Real static_s = 0.0;      ///< the static solves: k1 and the enrichment's K^-1 T^T
-    Real enrichment_s = 0.0;  ///< the enrichment's orthogonalisation and Rayleigh-Ritz
+    Real assembly_s = 0.0;         ///< K, M, interface operators, container mass
+    Real factorise_s = 0.0;        ///< ordering + numeric factorisation of K - sigma M
+    Real iterate_s = 0.0;          ///< ARPACK iterations, Ritz vectors, checks
+    Real static_s = 0.0;           ///< the static solves: k1 and the enrichment's K^-1 T^T
+    Real enrichment_s = 0.0;       ///< the enrichment's orthogonalisation and Rayleigh-Ritz
+    Real impact_modes_s = 0.0;     ///< the impact's Lanczos sequence and its Rayleigh-Ritz
+    Real impact_residual_s = 0.0;  ///< the full model's impact response and its fit
     Real total_s = 0.0;
 };
 
@@ -79,8 +84,9 @@ struct OfflineResult {
     DofMap dofs;
     std::optional<RigidTie> tie;  ///< PlateSystem::tie: the modes live on its DOFs
     ElasticMaterial material;
-    EigenResult eigen;      ///< modes on the system's DOFs (PlateSystem)
-    Enrichment enrichment;  ///< the vectors appended to them (basis_enrichment.hpp)
+    EigenResult eigen;         ///< modes on the system's DOFs (PlateSystem)
+    ImpactModes impact_modes;  ///< the impact's converged Ritz pairs (impact_modes.hpp)
+    Enrichment enrichment;     ///< the vectors appended to them (basis_enrichment.hpp)
     ModalBasis basis;
     ParticleLoad particles;
     OfflineTimings timings;

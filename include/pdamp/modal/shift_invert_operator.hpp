@@ -13,6 +13,8 @@
 // below sigma (Sylvester's law of inertia), so no mode can hide between sigma and the lowest
 // one found.
 
+#include <utility>
+
 #include "pdamp/core/types.hpp"
 #include "pdamp/modal/sparse_cholesky.hpp"
 
@@ -47,6 +49,10 @@ class ShiftInvertOperator {
                                             int max_iterations = 50) const;
 
     [[nodiscard]] const CholeskyStats& factor_stats() const { return m_factor.stats(); }
+
+    /// The factorisation, handed over for another matrix of the same pattern (K + c M; its
+    /// ordering is reused); the operator cannot be applied after this.
+    [[nodiscard]] SparseCholesky release_factor() && { return std::move(m_factor); }
 
   private:
     const SpMat& m_mass;

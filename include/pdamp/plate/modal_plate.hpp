@@ -47,8 +47,12 @@
 //     plate.set_static_state(preload);  // equilibrium under a held load: no ringing
 //     plate.advance(loads, dt);
 
+#include <optional>
+#include <vector>
+
 #include "pdamp/modal/modal_basis.hpp"
 #include "pdamp/plate/coupling_points.hpp"
+#include "pdamp/plate/impact_residual_kernel.hpp"
 #include "pdamp/plate/plate_damping.hpp"
 #include "pdamp/plate/plate_model.hpp"
 
@@ -126,6 +130,9 @@ class ModalPlate final : public PlateModel {
     using InterfaceMotion = Eigen::Matrix<Real, detail::interface_motion_rows, 1>;
     using EndMotionGain = Eigen::Matrix<Real, detail::interface_motion_rows, coupling_dofs>;
     static constexpr int velocity_row = detail::padded_readout_rows;
+    /// The impact patch's normal: its row and its load column.
+    static constexpr int impact_z = impact_patch_row + 2;
+    using Vec4 = Eigen::Matrix<Real, 4, 1>;
 
     /// (force, moment about the patch point, impact force): what (T Phi)^T multiplies.
     /// Inline: returned through memory, it stalled the sub-step on store forwarding.
@@ -153,6 +160,12 @@ class ModalPlate final : public PlateModel {
     [[nodiscard]] PlateSensors interpolated_sensors() const;
     void set_kinematics(const Real* displacement, const Real* velocity);
     void update_kinematics();
+    /// The impact residual (impact_residual_kernel.hpp): its kernel for the plate step; at a
+    /// step's start, its free end from the forces before; at the step's end, the step's mean
+    /// normal force added.
+    void prepare_residual(Real plate_dt);
+    void residual_free_end();
+    void advance_residual(Real mean_force);
 
     /// Rows 0-5: the container patch's (t, theta); rows 6-8: the impact patch, per unit q_i.
     /// Row-major, for the loads' product (T Phi)^T L: nine stride-1 updates over the modes,
@@ -164,6 +177,7 @@ class ModalPlate final : public PlateModel {
     VecX m_sensor_z;  ///< n: the vertical displacement at the sensor per unit q
     VecX m_omega2, m_inv_omega2, m_zeta;
     CouplingGeometry m_geometry;
+    PlateDamping m_damping;
 
     // exp(A H) per mode for the current plate step H = substeps x dt, and the affine map
     // of a plate step's end motion on its mean load.
@@ -207,6 +221,22 @@ class ModalPlate final : public PlateModel {
     PlateKinematics m_kinematics;
     Vec3 m_patch_displacement = Vec3::Zero();  ///< t, the container patch's translation
     Vec3 m_patch_rotation = Vec3::Zero();      ///< theta, its rotation vector
+
+    // The impact residual, when the basis has one: what its kernel is built from, and the
+    // convolution's state. (u, u', s, s'): the patch's normal displacement and velocity and
+    // the sensor's, at the current plate step's start and, without that step's force, at its
+    // end; the mean normal force of the last taps() plate steps, newest at `newest`.
+    ModalBasis m_residual_basis;
+    struct ResidualState {
+        ImpactResidualKernel kernel;
+        std::vector<Real> forces;
+        Index newest = 0;
+        Index quiet_steps = 0;  ///< plate steps since the last nonzero force
+        Vec4 start = Vec4::Zero();
+        Vec4 free_end = Vec4::Zero();
+        Real work = 0.0;  ///< J, what the truncated band took
+    };
+    std::optional<ResidualState> m_residual;
 };
 
 }  // namespace pdamp

@@ -83,12 +83,16 @@ struct PlateSolverStats {
 
 /// The plate's share of the energy ledger, J. input_work is the work the loads did on the
 /// plate since the start (integral of load . velocity of its coupling point), so
-/// input_work = kinetic + strain + dissipated_rayleigh (minus their initial values) is the
-/// plate's own balance.
+/// input_work = kinetic + strain + dissipated_rayleigh + truncated_band (minus their initial
+/// values) is the plate's own balance. truncated_band is the work the impact did on the modal
+/// plate's impact residual: the energy it put into the plate's modes above the basis, which
+/// the model follows over the residual's window and then lets go (modal_plate.hpp); zero for
+/// the full and rigid plates.
 struct PlateEnergy {
     Real kinetic = 0.0;
     Real strain = 0.0;
     Real dissipated_rayleigh = 0.0;
+    Real truncated_band = 0.0;
     Real input_work = 0.0;
 };
 

@@ -59,7 +59,10 @@ struct RunEnergy {
     Real strain_j = 0.0;     ///< plate strain and contact elastic energy, change since the start
     Real dissipated_contact_j = 0.0;   ///< normal and tangential dashpots
     Real dissipated_friction_j = 0.0;  ///< Coulomb sliding
-    Real dissipated_rayleigh_j = 0.0;  ///< the plate's Rayleigh damping
+    Real dissipated_rayleigh_j = 0.0;  ///< the plate's damping (Rayleigh's or modal)
+    /// What the ball put into the plate's modes above the reduced basis, through the impact
+    /// residual (plate_model.hpp, PlateEnergy::truncated_band); 0 for the full model.
+    Real truncated_band_j = 0.0;
     /// |energy now + dissipated - energy at the start| / input
     Real balance_relative_error = 0.0;
     /// The same signed: positive where energy was created

@@ -15,8 +15,10 @@ namespace {
 namespace fs = std::filesystem;
 
 CaseConfig small_config() {
-    // A small plate with a box container and steel particles: fast, and every key has a value.
-    return load_case(fs::path(PDAMP_SOURCE_DIR) / "tests" / "data" / "modal_small_plate.toml");
+    // A small plate with a box container and steel particles: fast, and every key has a value;
+    // its eigenmodes alone, without the impact's modes.
+    return load_case(fs::path(PDAMP_SOURCE_DIR) / "tests" / "data" / "modal_small_plate.toml",
+                     {"modes.impact_modes=0"});
 }
 
 TEST(ModesOutput, JsonHasTheInterfaceKeysWithConsistentValues) {

@@ -21,9 +21,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// The small plate with the enrichment alone: without the impact's modes and residual (their
+/// own tests, test_impact_residual.cpp).
 CaseConfig small_plate(const std::vector<std::string>& overrides = {}) {
-    return load_case(fs::path(PDAMP_SOURCE_DIR) / "tests" / "data" / "modal_small_plate.toml",
-                     overrides);
+    std::vector<std::string> all{"modes.impact_modes=0", "modes.impact_residual=false"};
+    all.insert(all.end(), overrides.begin(), overrides.end());
+    return load_case(fs::path(PDAMP_SOURCE_DIR) / "tests" / "data" / "modal_small_plate.toml", all);
 }
 
 /// The small plate's full model: K, M (with the container) and T (container 6 rows, impact 3).

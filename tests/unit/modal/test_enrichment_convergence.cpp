@@ -26,7 +26,9 @@ RunResult bare_run(const std::vector<std::string>& modes) {
         return true;
     }();
     (void)cache_set;
-    std::vector<std::string> overrides{"mesh.nx=12", "mesh.ny=12", "time.duration=0.05"};
+    // The enrichment alone: without the impact's modes and residual (their own tests).
+    std::vector<std::string> overrides{"mesh.nx=12", "mesh.ny=12", "time.duration=0.05",
+                                       "modes.impact_modes=0", "modes.impact_residual=false"};
     overrides.insert(overrides.end(), modes.begin(), modes.end());
     const RunResult run = run_impact(
         load_case(fs::path(PDAMP_SOURCE_DIR) / "configs" / "plate_bare.toml", overrides));

@@ -47,7 +47,8 @@ ThinPlate thin_plate_of(const CaseConfig& config) {
 TEST(PlatePhysics, PlateBareMatchesThinPlateTheory) {
     const CaseConfig config =
         load_case(source_dir / "configs" / "plate_bare.toml",
-                  {"modes.count=6", "damping.zeta_modes=[1, 6]", "modes.enrichment=none"});
+                  {"modes.count=6", "damping.zeta_modes=[1, 6]", "modes.enrichment=none",
+                   "modes.impact_modes=0", "modes.impact_residual=false"});
     const OfflineResult offline = compute_modes(config);
     const ThinPlate thin = thin_plate_of(config);
     const VecX& f = offline.basis.frequencies_hz;

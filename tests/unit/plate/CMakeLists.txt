@@ -7,3 +7,9 @@ pdamp_add_test(test_plate
 pdamp_add_test(test_full_plate
     SOURCES test_full_plate.cpp
     DEPS pdamp::plate)
+
+# The impact residual on the small plate: the modal plate's impact patch against the full
+# model's under a held force, undamped and damped, and the kernel's static residual.
+pdamp_add_test(test_impact_residual
+    SOURCES test_impact_residual.cpp
+    DEPS pdamp::plate)

@@ -485,6 +485,10 @@ void ImpactRun::integrate() {
     }
     ImpactTracker impacts(0.25 / m_result.f1_hz);
     ImpactContacts contacts;
+    if (const auto& ball = world.impactor()) {
+        // The state at t = 0: the ball's speed before a contact that begins in the first step.
+        contacts.observe(0.0, m_dt, impact_force_n(world), ball->velocity.z());
+    }
     PlateTimeSampler plate_time;
     PlateLoads previous_loads{world.container_wrench(), world.plate_force()};
     // The surrogate strides over whole output intervals while the ball is away (no particle

@@ -301,7 +301,8 @@ TEST(FullPlate, AgreesWithTheModalPlateAsModesAreAdded) {
         // A plain basis: the default enrichment (load-dependent Ritz vectors) is already at
         // the step's floor with 5 modes (NRMSE 6.4e-4 at 5 and 7.0e-4 at 20 modes).
         const CaseConfig config =
-            small_plate({"modes.count=" + std::to_string(modes), "modes.enrichment=none"});
+            small_plate({"modes.count=" + std::to_string(modes), "modes.enrichment=none",
+                         "modes.impact_modes=0", "modes.impact_residual=false"});
         const ModalBasis basis = compute_modes(config).basis;
         ModalPlate modal(basis, damping, geometry);
         errors.push_back(nrmse(pulse_response(modal, dt, duration, sample), reference));

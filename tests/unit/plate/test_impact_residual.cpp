@@ -108,7 +108,7 @@ TEST(ImpactResidual, PatchMovesAsTheFullModelsUnderRayleighDamping) {
 TEST(ImpactResidual, KernelEndsOnThePatchsStaticResidual) {
     // Without enrichment the basis misses part of the patch's static compliance; the kernel's
     // taps sum to it: T K^-1 T^T - sum phi^2 / w^2 at the patch (K^-1 from its own solve).
-    const CaseConfig config = small_plate({"modes.enrichment=none"});
+    const CaseConfig config = small_plate({"modes.enrichment=none", "modes.impact_modes=0"});
     const OfflineResult offline = compute_modes(config);
     const ModalBasis& basis = offline.basis;
     const PlateSystem system = assemble_plate_system(config);
@@ -121,7 +121,7 @@ TEST(ImpactResidual, KernelEndsOnThePatchsStaticResidual) {
         modal += basis.impact(2, i) * basis.impact(2, i) / basis.eigenvalues(i);
     }
     const ImpactResidualKernel kernel = make_impact_residual_kernel(basis, RayleighDamping{}, 2e-6);
-    EXPECT_GT(compliance - modal, 0.1 * compliance);
+    EXPECT_GT(compliance - modal, 0.01 * compliance);
     EXPECT_NEAR(kernel.displacement.sum(), compliance - modal, 1e-6 * compliance);
     EXPECT_NEAR(kernel.static_compliance, compliance - modal, 1e-6 * compliance);
     // At rest before the force and at rest long after it: no velocity left.

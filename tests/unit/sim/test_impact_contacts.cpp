@@ -55,13 +55,12 @@ TEST(ImpactContacts, ImpulseIsTheBallsMomentumChangeAndTheContactLastsHertzsTime
                 1e-12 * c.impulse_n_s);
     EXPECT_LT(c.speed_before_m_s, 0.0);
     EXPECT_NEAR(c.speed_after_m_s, -c.speed_before_m_s, 1e-3 * d.speed);  // elastic
-    // Hertz: t_c = 2.9432 (m^2 / (k^2 v))^(1/5), the peak k d_max^1.5 with
-    // d_max = (5 m v^2 / (4 k))^(2/5).
-    const Real contact_time =
-        2.9432 * std::pow(d.mass * d.mass / (d.stiffness * d.stiffness * d.speed), 0.2);
+    // Hertz: the largest overlap d_max = (5 m v^2 / (4 k))^(2/5), the contact time
+    // t_c = 2.9432 d_max / v and the peak k d_max^1.5.
+    const Real overlap = std::pow(5.0 * d.mass * d.speed * d.speed / (4.0 * d.stiffness), 0.4);
+    const Real contact_time = 2.9432 * overlap / d.speed;
     EXPECT_NEAR(c.duration_s, contact_time, 0.01 * contact_time);
-    const Real peak =
-        d.stiffness * std::pow(5.0 * d.mass * d.speed * d.speed / (4.0 * d.stiffness), 0.6);
+    const Real peak = d.stiffness * std::pow(overlap, 1.5);
     EXPECT_NEAR(c.peak_force_n, peak, 0.01 * peak);
 }
 

@@ -35,6 +35,9 @@ CoupledModes coupled_modes(const ModalBasis& basis, Real contact_stiffness_n_per
     const Index n = basis.mode_count();
     band.coupling_rate.resize(n);
     Real compliance = 0.0, left_out_compliance = 0.0;
+    // An enrichment vector left out goes back to the impact residual, which the plate builds
+    // against the vectors it keeps (impact_residual_kernel.hpp): only eigenmodes are lost.
+    const bool residual = !basis.impact_residual.empty();
     for (Index i = 0; i < n; ++i) {
         const Real participation = basis.impact.col(i).squaredNorm();
         band.coupling_rate(i) =
@@ -45,7 +48,7 @@ CoupledModes coupled_modes(const ModalBasis& basis, Real contact_stiffness_n_per
             substeps == 1 || std::sqrt(basis.eigenvalues(i)) * plate_dt <= 1.0;
         if (band.coupling_rate(i) > rate_limit || !(interpolated || std::isinf(rate_limit))) {
             band.left_out.push_back(i);
-            left_out_compliance += share;
+            left_out_compliance += residual && i >= basis.eigenmode_count() ? 0.0 : share;
         } else {
             band.kept.push_back(i);
         }

@@ -20,6 +20,13 @@
 // periods: they would follow it quasi-statically, and what is lost with them is their share
 // of the patch's static compliance, which the run reports (static_compliance_share).
 //
+// With an impact residual (modal/impact_residual.hpp) one rule holds: the plate under the ball
+// is the kept vectors plus the residual, and the residual is what the full mesh does beyond
+// the basis's eigenmodes less the kept enrichment vectors' own response. An enrichment vector
+// left out is then not lost: the residual's kernel, built on the coupled basis, no longer takes
+// it out, and its fitted band (the full model's own response) moves the patch in its place.
+// A left-out eigenmode is lost, and its share is what static_compliance_share reports.
+//
 //     const CoupledModes band = coupled_modes(basis, impact_contact_stiffness(config), dt);
 //     ModalPlate plate(coupled_basis(basis, band), damping, geometry);
 
@@ -43,8 +50,9 @@ struct CoupledModes {
     std::vector<Index> kept;      ///< basis columns the online model keeps, ascending
     std::vector<Index> left_out;  ///< the others, ascending
     VecX coupling_rate;           ///< Omega_i per basis vector, radians per DEM step
-    /// What the left-out vectors held of the impact patch's vertical static compliance,
-    /// sum over them of phi_z^2 / w^2 over the sum over all vectors (0: none left out).
+    /// What the left-out vectors held of the impact patch's vertical static compliance that
+    /// nothing else holds, sum over them of phi_z^2 / w^2 over the sum over all vectors (0: none
+    /// left out); with an impact residual, over the left-out eigenmodes only.
     Real static_compliance_share = 0.0;
 };
 

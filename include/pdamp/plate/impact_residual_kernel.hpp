@@ -12,7 +12,9 @@
 //     g(t) = sum_j w_j x(t; W_j) - sum_l phi_l^2 x(t; w_l),
 //     x(t; w) = (1 - E11(t)) / w^2 (damped_oscillator.hpp),
 //
-// so that basis + residual move the patch as the full model does over the fitted window. Past
+// over the enrichment vectors l the plate keeps (a vector the coupling leaves out,
+// coupled_modes.hpp, is not taken out again: the fitted band holds it), so that basis +
+// residual move the patch as the full model does over the fitted window. Past
 // the window the fit holds no information: g is blended (a raised cosine over a third of the
 // window) into its static value sum w_j / W_j^2 - sum phi_l^2 / w_l^2, what K^-1 gives at the
 // patch beyond the basis, and the residual's memory ends there. A contact must end within the

@@ -1,7 +1,8 @@
 // The impact residual makes the modal plate's impact patch move as the full model's does under
 // a held impact force, undamped and damped, where the basis alone is far off; its kernel
 // holds the static residual K^-1 - sum phi^2 / w^2 of the patch (from an independent solve);
-// and the modal plate's ledger books the work on it as the truncated band's.
+// and the modal plate's ledger books the work on it as the truncated band's. An enrichment
+// vector the coupling leaves out goes back to the residual: the patch moves as before.
 
 #include <cmath>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "pdamp/config/load.hpp"
 #include "pdamp/modal/offline_stage.hpp"
 #include "pdamp/modal/sparse_cholesky.hpp"
+#include "pdamp/plate/coupled_modes.hpp"
 #include "pdamp/plate/full_plate.hpp"
 #include "pdamp/plate/impact_residual_kernel.hpp"
 #include "pdamp/plate/modal_plate.hpp"
@@ -126,6 +128,65 @@ TEST(ImpactResidual, KernelEndsOnThePatchsStaticResidual) {
     EXPECT_NEAR(kernel.static_compliance, compliance - modal, 1e-6 * compliance);
     // At rest before the force and at rest long after it: no velocity left.
     EXPECT_NEAR(kernel.velocity.sum(), 0.0, 1e-9 * kernel.velocity.cwiseAbs().maxCoeff());
+}
+
+/// The vertical static compliance phi_z^2 / w^2 of basis vector i at the impact patch.
+Real patch_compliance(const ModalBasis& basis, Index i) {
+    return basis.impact(2, i) * basis.impact(2, i) / basis.eigenvalues(i);
+}
+
+TEST(ImpactResidual, AnEnrichmentVectorLeftOutGoesBackToTheResidual) {
+    // The plate under the ball is the kept vectors plus the residual (coupled_modes.hpp): with
+    // the enrichment vector that holds most of the patch's compliance left out, the patch moves
+    // as with the whole basis under a held force, damped, to round-off.
+    const CaseConfig config = small_plate({});
+    const OfflineResult offline = compute_modes(config);
+    const ModalBasis& basis = offline.basis;
+    ASSERT_GT(basis.enrichment_count, 0);
+    Index stiffest = basis.eigenmode_count();
+    Real total = 0.0;
+    for (Index i = 0; i < basis.mode_count(); ++i) {
+        total += patch_compliance(basis, i);
+        if (i >= basis.eigenmode_count() &&
+            patch_compliance(basis, i) > patch_compliance(basis, stiffest)) {
+            stiffest = i;
+        }
+    }
+    ASSERT_GT(patch_compliance(basis, stiffest), 1e-3 * total) << "the test could not fail";
+    CoupledModes band;
+    for (Index i = 0; i < basis.mode_count(); ++i) {
+        (i == stiffest ? band.left_out : band.kept).push_back(i);
+    }
+    const ModalBasis coupled = coupled_basis(basis, band);
+    ASSERT_EQ(coupled.enrichment_count, basis.enrichment_count - 1);
+
+    const PlateSystem system = assemble_plate_system(config);
+    const CouplingGeometry geometry = geometry_of(system, config);
+    const PlateDamping damping = plate_damping(config, basis);
+    ModalPlate whole(basis, damping, geometry);
+    ModalPlate kept(coupled, damping, geometry);
+    const Real dt = basis.impact_residual.step_s;
+    const auto steps = static_cast<int>(std::lround(basis.impact_residual.window_s / dt));
+    Real largest = 0.0, difference = 0.0;
+    for (int s = 0; s < steps; ++s) {
+        whole.advance(impact_load(-1.0), dt);
+        kept.advance(impact_load(-1.0), dt);
+        const Real reference = whole.kinematics().impact.displacement.z();
+        largest = std::max(largest, std::abs(reference));
+        difference =
+            std::max(difference, std::abs(kept.kinematics().impact.displacement.z() - reference));
+    }
+    EXPECT_LT(difference, 1e-9 * largest);
+
+    // So the run reports it as not lost; a left-out eigenmode is.
+    const CoupledModes fast =
+        coupled_modes(basis, 0.0, 1.0 / std::sqrt(basis.eigenvalues.minCoeff()));
+    Real lost = 0.0;
+    for (const Index i : fast.left_out) {
+        lost += i < basis.eigenmode_count() ? patch_compliance(basis, i) : 0.0;
+    }
+    ASSERT_GT(fast.left_out.size(), 1u);
+    EXPECT_NEAR(fast.static_compliance_share, lost / total, 1e-12);
 }
 
 }  // namespace

@@ -59,6 +59,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 # What a coarse mesh with few modes over a short window must still show: the full and the
 # reduced model are one system (same mesh, operators and DEM), so they agree closely in the
 # first milliseconds where the plate rings in its lowest modes.
+# The full model's former default FEM step: the ensembles with particles are also run at it,
+# so that study_fem_step_particles shows what 25 us costs them against the 5 us they take.
+COARSE_FEM_DT = 2.5e-5
+
 SHORT = {
     "overrides": ["mesh.nx=10", "mesh.ny=10", "mesh.nz=1", "modes.count=12"],
     # Two whole cycles of envelope in the cases with particles (the comparison's cycle
@@ -222,11 +226,12 @@ class Context:
 
     def ensemble_members(self):
         """Every realisation the seed ensembles take, as (case, model, seed, fem_dt): the
-        reduced model's seeds, the full model's at the ensembles' FEM step and at its own."""
+        reduced model's seeds, the full model's at the ensembles' FEM step and at the former
+        default's (COARSE_FEM_DT)."""
         members = []
         for case in self.mode["ensemble_duration"]:
             members += [(case, "modal", s, None) for s in self.seeds(case, self.modal_seeds)]
-            for fem_dt in (self.mode["ensemble_fem_dt"], None):
+            for fem_dt in (self.mode["ensemble_fem_dt"], COARSE_FEM_DT):
                 members += [(case, "full", s, fem_dt) for s in self.seeds(case, self.full_seeds)]
         return [m for m in members if not self.is_own_run(*m)]
 
@@ -645,14 +650,18 @@ def study_mode_count(ctx):
 
 
 def study_fem_step(ctx):
-    """The full model with its FEM step halved, against the default step."""
+    """The full model with its FEM step halved, against the default step; the DEM step halved
+    with it where the half FEM step would be shorter than two DEM steps (the least a FEM step
+    may be)."""
     case = "fig8a_empty"
     full = ctx.full_runs[case]
     s = summary(full)
     fem_dt = s["full_plate"]["fem_dt_s"]
     duration = min(ctx.mode["halving_duration"], ctx.mode["duration"][case])
-    half = ctx.run(case, "full", "%s-full-half-step" % case, duration,
-                   extra=["time.full_dt=%.17g" % (fem_dt / 2)])
+    extra = ["time.full_dt=%.17g" % (fem_dt / 2), "time.full_impact_dt=%.17g" % (fem_dt / 2)]
+    if fem_dt / 2 < 2 * s["dt_s"] * (1 - 1e-9):
+        extra.append("time.dt=%.17g" % (fem_dt / 4))
+    half = ctx.run(case, "full", "%s-full-half-step" % case, duration, extra=extra)
     c = ctx.compare(half, full, duration)
     sh = summary(half)
     ctx.check("%s: halving the FEM step (NRMSE)" % case, c["nrmse"], ctx.limits["halving_nrmse"])
@@ -672,7 +681,7 @@ def study_fem_step_particles(ctx):
     for e in ctx.ensembles:
         case, window = e["case"], e["window"]
         seeds = ctx.seeds(case, ctx.full_seeds)
-        coarse = [ctx.seed_run(case, "full", seed) for seed in seeds]
+        coarse = [ctx.seed_run(case, "full", seed, COARSE_FEM_DT) for seed in seeds]
         fem_dt = summary(coarse[0])["full_plate"]["fem_dt_s"]
         fine_dt = summary(e["full_runs"][0])["full_plate"]["fem_dt_s"]
         label = {"coarse": "full, %.1f us" % (1e6 * fem_dt), "fine": "full, %.1f us" % (
@@ -687,8 +696,8 @@ def study_fem_step_particles(ctx):
                 pct_size(c["envelope_noise"]), pct(c["zeta_rel_diff"]),
                 pct_size(c["zeta_noise"])))
     text = ("The seed ensembles of the cases with particles (paired by seed, over the "
-            "ensemble window), the full model at its default FEM step (`time.full_dt`) and at "
-            "the step the asserted ensembles use. A particle's contact with the container "
+            "ensemble window), the full model at the former default FEM step of 25 us and at "
+            "the step the asserted ensembles use (`time.full_dt`'s default). A particle's contact with the container "
             "lasts 15-25 us; a FEM step as long responds to it only through the step's "
             "predicted mean load, the reduced model (a plate step of 2 us) within it.\n\n")
     ctx.sections.append(("The FEM step with particles", text + "\n".join(rows) + "\n"))

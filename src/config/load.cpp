@@ -436,7 +436,7 @@ TimeConfig read_time(TableReader& reader) {
     time.settle_time = reader.quantity("settle_time", Dimension::time, non_negative(), 0.3);
     time.max_contact_speed =
         reader.quantity("max_contact_speed", Dimension::velocity, non_negative(), 0.0);
-    time.full_dt = reader.quantity("full_dt", Dimension::time, positive(), 2.5e-5);
+    time.full_dt = reader.quantity("full_dt", Dimension::time, positive(), 5e-6);
     time.full_impact_dt = reader.quantity("full_impact_dt", Dimension::time, non_negative(), 5e-6);
     time.modal_dt = reader.quantity("modal_dt", Dimension::time, non_negative(), 2e-6);
     return time;

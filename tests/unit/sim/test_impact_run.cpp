@@ -245,7 +245,8 @@ TEST(ImpactRun, FullAndModalPlatesRunOneCase) {
     // the full plate's first peak lies under the 24-mode basis's, which is too stiff under the
     // ball (docs/design.md, "How many modes the impact needs"), by about the 10 % the modal
     // convergence study gives there.
-    const CaseConfig config = coarse_case("fig8b", {"time.duration=0.005"});
+    // A usual FEM step longer than the impact's, so that both kinds of step are taken.
+    const CaseConfig config = coarse_case("fig8b", {"time.duration=0.005", "time.full_dt=2.5e-5"});
     RunOptions full_model;
     full_model.model = PlateModelKind::full;
     const RunResult full = run_impact(config, full_model);
@@ -299,12 +300,17 @@ TEST(ImpactRun, RigidAttachmentConservesEnergyUndamped) {
 // milligrams at the patch. The staggered coupling cannot follow them at the DEM step: kept,
 // they created 10 times the ball's energy within the first contact. The modal plate leaves
 // them out (plate/coupled_modes.hpp); kept on purpose, the run's energy check stops the run
-// at the step where it blows up and names the vector.
+// at the step where it blows up and names the vector. On the basis of 15 eigenmodes and Ritz
+// vectors the layer's vectors are Ritz vectors; the study's basis (with the impact's modes
+// and residual) is judged after it.
 TEST(ImpactRun, RigidAttachmentOnTheCaseMeshConservesEnergyWithAnElasticBall) {
     const std::vector<std::string> elastic = {
         "container.attachment=\"rigid\"", "damping.zeta=[0.0, 0.0]",
         "restitution.acrylic-steel=1.0", "time.duration=0.004"};
-    const CaseConfig config = study_case("fig8a_empty", elastic);
+    std::vector<std::string> ritz_basis = elastic;
+    ritz_basis.insert(ritz_basis.end(), {"modes.enrichment=\"ritz\"", "modes.impact_modes=0",
+                                         "modes.impact_residual=false"});
+    const CaseConfig config = study_case("fig8a_empty", ritz_basis);
     const RunResult run = run_impact(config);
     ASSERT_EQ(run.status, RunStatus::completed) << run.error;
     ASSERT_FALSE(run.modes_left_out_hz.empty());
@@ -329,6 +335,17 @@ TEST(ImpactRun, RigidAttachmentOnTheCaseMeshConservesEnergyWithAnElasticBall) {
     EXPECT_NE(unstable.error.find("basis vector 30 of 30 (137814 Hz)"), std::string::npos)
         << unstable.error;
     EXPECT_LT(unstable.steps, 200);  // stopped within the first contact
+
+    // The study's basis: the same rebound. Its ledger closes to 5e-3 of the input at the
+    // automatic step of 4.36 us (1.5e-3 without the impact residual; the full model's own
+    // undamped run of the distributed case, 6e-3): the residual's stiff band under the tied
+    // footprint, coupled explicitly at that step, is not yet as tight as the modes.
+    const RunResult study = run_impact(study_case("fig8a_empty", elastic));
+    ASSERT_EQ(study.status, RunStatus::completed) << study.error;
+    EXPECT_LT(study.left_out_compliance_share, max_left_out_compliance_share);
+    EXPECT_LT(study.energy.balance_relative_error, 6e-3);
+    ASSERT_TRUE(study.rebound_speed_m_s.has_value());
+    EXPECT_NEAR(*study.rebound_speed_m_s, 3.686, 0.03 * 3.686);
 }
 
 TEST(ImpactRun, FullPlateRefusesAFemStepOfOneDemStep) {

@@ -13,3 +13,10 @@ pdamp_add_test(test_full_plate
 pdamp_add_test(test_impact_residual
     SOURCES test_impact_residual.cpp
     DEPS pdamp::plate)
+
+# The reduced model on the study's bare plate against Zener's infinite-plate mobility under a
+# held force (its own offline stage: slow).
+pdamp_add_test(test_impact_limit
+    SOURCES test_impact_limit.cpp
+    DEPS pdamp::plate
+    LABELS slow)

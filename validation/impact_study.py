@@ -37,7 +37,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 ELASTIC = ["restitution.acrylic-steel=1.0", "time.dt=2.5e-6", "time.output_interval=2.5e-6"]
 UNDAMPED = ["damping.zeta=[0.0,0.0]"]
-ALPHA_ONLY = ["damping.alpha=14.57", "damping.beta=0.0"]
+# Mass-proportional damping only: 1.5 % at mode 1, beta = 0. The case gives its damping as
+# zeta and zeta_modes, which alpha and beta cannot override: the run takes a copy of the case
+# with its [damping] replaced (damped_copy).
+ALPHA_ONLY = {"alpha": 14.57, "beta": 0.0}
 # The full model's step where nothing damps the 1-4 kHz the impact leaves ringing: its default
 # 25 us (trapezoidal: a period error of (w h)^2 / 12, 0.8 % at 2 kHz) puts the undamped bare
 # plate's centre 13 % NRMSE off its own 5 us run over 20 ms; at 5 us it is converged there.
@@ -56,9 +59,35 @@ PAIRS = {
     "fig8a_empty-default": ("fig8a_empty", ELASTIC, 0.02, 0.02, {}, []),
     # The long run at the case's own DEM step: 0.2 s at 2.5 us would cost the full model half an
     # hour; the contact is judged above, the ringing here.
-    "fig8a_empty-alpha": ("fig8a_empty", ALPHA_ONLY + ["time.output_interval=2.5e-5"], 0.2, 0.2,
+    "fig8a_empty-alpha": ("fig8a_empty", ["time.output_interval=2.5e-5"], 0.2, 0.2,
                           {"first_peak": 0.01, "w_nrmse": 0.02}, CONVERGED_FULL),
 }
+
+
+# The pairs whose [damping] is replaced rather than overridden.
+DAMPING = {"fig8a_empty-alpha": ALPHA_ONLY}
+
+
+def damped_copy(args, case, damping):
+    """The case's config with its [damping] table replaced by `damping`, its materials file
+    named by an absolute path so that the copy reads from anywhere."""
+    lines, table = [], ""
+    for line in (args.configs / f"{case}.toml").read_text().splitlines():
+        stripped = line.strip()
+        if stripped.startswith("["):
+            table = stripped
+            lines.append(line)
+            if table == "[damping]":
+                lines += [f"{key} = {value!r}" for key, value in damping.items()]
+            continue
+        if table != "[damping]":
+            lines.append(line)
+    first_table = next(i for i, l in enumerate(lines) if l.strip().startswith("["))
+    lines.insert(first_table, f'materials_file = "{(args.configs / "materials.toml").resolve()}"')
+    path = args.out / "runs" / f"{case}-damping-{'-'.join(map(str, damping.values()))}.toml"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text("\n".join(lines) + "\n")
+    return path
 
 
 def run(args, name, model):
@@ -68,7 +97,9 @@ def run(args, name, model):
     out = args.out / "runs" / f"impact-{name}-{model}"
     if args.reuse and (out / "summary.json").exists():
         return out
-    cmd = [str(args.pdamp), "run", str(args.configs / f"{case}.toml"), "--model", model,
+    config = (damped_copy(args, case, DAMPING[name]) if name in DAMPING
+              else args.configs / f"{case}.toml")
+    cmd = [str(args.pdamp), "run", str(config), "--model", model,
            "--out", str(out), "--quiet", "--set", f"time.duration={duration}"]
     for o in overrides:
         cmd += ["--set", o]

@@ -1,7 +1,8 @@
 // The offline stage (`pdamp modes`) with its breakdown: assembly, ordering + factorisation,
-// eigen-iterations (of which the CHOLMOD solves), the k1 solve and the output files, on
-// configs/plate_bare.toml as shipped (its mesh and mode count) and on meshes of about 67k and
-// 270k free DOFs with 20 modes.
+// eigen-iterations (of which the CHOLMOD solves), the k1 solve, the impact's modes and residual
+// and the output files, on configs/plate_bare.toml as shipped (its mesh and basis), on the same
+// without the impact's modes and residual (15 eigenmodes and Ritz vectors: what they cost), and
+// on meshes of about 67k and 270k free DOFs with 20 modes.
 //
 //     build/release/tests/bench/modal/bench_modal
 //     build/release/tests/bench/modal/bench_modal --benchmark_filter=Mesh/34
@@ -46,12 +47,19 @@ void run(benchmark::State& state, const std::vector<std::string>& overrides) {
     state.counters["iterate_s"] = t.iterate_s;
     state.counters["of_which_solves_s"] = offline.eigen.operator_s;
     state.counters["static_s"] = t.static_s;
+    state.counters["impact_modes_s"] = t.impact_modes_s;
+    state.counters["impact_residual_s"] = t.impact_residual_s;
     state.counters["output_s"] = files.write_s;
     state.counters["total_s"] = t.total_s + files.write_s;
 }
 
 void BM_PlateBare(benchmark::State& state) {
     run(state, {});
+}
+
+void BM_PlateBareWithoutImpactBand(benchmark::State& state) {
+    run(state,
+        {"modes.enrichment=\"ritz\"", "modes.impact_modes=0", "modes.impact_residual=false"});
 }
 
 // Args: boxes along x and y (nz = 2), modes. 34: 67.3k free DOFs; 68: 273k.
@@ -62,6 +70,7 @@ void BM_Mesh(benchmark::State& state) {
 }
 
 BENCHMARK(BM_PlateBare)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_PlateBareWithoutImpactBand)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_Mesh)
     ->Args({34, 20})
     ->Args({68, 20})

@@ -17,35 +17,10 @@
 #include "pdamp/modal/offline_stage.hpp"
 #include "pdamp/plate/full_plate.hpp"
 #include "pdamp/plate/modal_plate.hpp"
+#include "small_plate.hpp"
 
 namespace pdamp {
 namespace {
-
-namespace fs = std::filesystem;
-
-const fs::path source_dir = PDAMP_SOURCE_DIR;
-
-CaseConfig small_plate(const std::vector<std::string>& overrides = {}) {
-    return load_case(source_dir / "tests" / "data" / "modal_small_plate.toml", overrides);
-}
-
-/// The coupling points of the small plate (the container hangs under the bottom face).
-CouplingGeometry geometry_of(const PlateSystem& system, const CaseConfig& config) {
-    CouplingGeometry geometry;
-    const Real half = config.plate.thickness / 2.0;
-    geometry.container_patch_point =
-        system.io.container ? system.io.container->reference_point : Vec3(0.0, 0.0, -half);
-    geometry.container_origin = Vec3(
-        0.0, 0.0, -half - config.container->wall_thickness - config.container->inner_height / 2);
-    geometry.impact_rest_point = Vec3(0.0, 0.0, half);
-    return geometry;
-}
-
-PlateLoads impact_load(Real force_z) {
-    PlateLoads loads;
-    loads.impact_force = Vec3(0.0, 0.0, force_z);
-    return loads;
-}
 
 /// A 200 us half-sine push of the ball on the impact patch, and the bed's weight and a
 /// rocking moment on the container: a load history with content well above f1.

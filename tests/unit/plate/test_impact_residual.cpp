@@ -18,32 +18,10 @@
 #include "pdamp/plate/full_plate.hpp"
 #include "pdamp/plate/impact_residual_kernel.hpp"
 #include "pdamp/plate/modal_plate.hpp"
+#include "small_plate.hpp"
 
 namespace pdamp {
 namespace {
-
-namespace fs = std::filesystem;
-
-CaseConfig small_plate(const std::vector<std::string>& overrides) {
-    return load_case(fs::path(PDAMP_SOURCE_DIR) / "tests" / "data" / "modal_small_plate.toml",
-                     overrides);
-}
-
-CouplingGeometry geometry_of(const PlateSystem& system, const CaseConfig& config) {
-    CouplingGeometry geometry;
-    const Real half = config.plate.thickness / 2.0;
-    geometry.container_patch_point = system.io.container->reference_point;
-    geometry.container_origin = Vec3(
-        0.0, 0.0, -half - config.container->wall_thickness - config.container->inner_height / 2);
-    geometry.impact_rest_point = Vec3(0.0, 0.0, half);
-    return geometry;
-}
-
-PlateLoads impact_load(Real force_z) {
-    PlateLoads loads;
-    loads.impact_force = Vec3(0.0, 0.0, force_z);
-    return loads;
-}
 
 struct PatchErrors {
     Real with_residual = 0.0;  ///< max |u - u_full| / max |u_full| over the window

@@ -29,9 +29,8 @@ Real impact_contact_stiffness(const CaseConfig& config) {
 }
 
 CoupledModes coupled_modes(const ModalBasis& basis, Real contact_stiffness_n_per_m, Real dt,
-                           int substeps, Real rate_limit) {
+                           Real rate_limit) {
     CoupledModes band;
-    const Real plate_dt = substeps * dt;
     const Index n = basis.mode_count();
     band.coupling_rate.resize(n);
     Real compliance = 0.0, left_out_compliance = 0.0;
@@ -44,9 +43,7 @@ CoupledModes coupled_modes(const ModalBasis& basis, Real contact_stiffness_n_per
             dt * std::sqrt(basis.eigenvalues(i) + contact_stiffness_n_per_m * participation);
         const Real share = basis.impact(2, i) * basis.impact(2, i) / basis.eigenvalues(i);
         compliance += share;
-        const bool interpolated =
-            substeps == 1 || std::sqrt(basis.eigenvalues(i)) * plate_dt <= 1.0;
-        if (band.coupling_rate(i) > rate_limit || !(interpolated || std::isinf(rate_limit))) {
+        if (band.coupling_rate(i) > rate_limit) {
             band.left_out.push_back(i);
             left_out_compliance += residual && i >= basis.eigenmode_count() ? 0.0 : share;
         } else {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "pdamp/core/constants.hpp"
 #include "pdamp/core/error.hpp"
 #include "pdamp/modal/offline_stage.hpp"
 #include "pdamp/plate/full_plate.hpp"
@@ -21,15 +22,15 @@ int substeps_of(Real plate_dt, Real dt) {
 std::unique_ptr<ModalPlate> make_modal_plate(const CaseConfig& config, const ModalBasis& basis,
                                              const PlateDamping& damping,
                                              const CouplingGeometry& geometry, Real dt,
-                                             Real coupling_rate_limit) {
+                                             Real coupling_rate_limit, Real longest_plate_dt_s) {
     // The vectors the coupling cannot follow at this step are left out (coupled_modes.hpp).
     const ModalBasis coupled =
         coupled_basis(basis, case_coupled_modes(config, basis, dt, coupling_rate_limit));
-    const int substeps =
-        modal_plate_substeps(config, dt, std::sqrt(coupled.eigenvalues.maxCoeff()), "basis's");
-    // The DEM sees the container on one pose ramp per plate step, and on the interpolant every
-    // DEM step while the ball is on the plate or about to strike it (modal_plate.hpp, "Pose
-    // ramps").
+    // Those past w H = 1 for the plate step H step with the DEM (modal_plate.hpp, "Vectors too
+    // fast for the plate step"). The DEM sees the container on one pose ramp per plate step, and on
+    // the interpolant every DEM step while the ball is on the plate or about to strike it
+    // (modal_plate.hpp, "Pose ramps").
+    const int substeps = modal_plate_substeps(config, dt, longest_plate_dt_s);
     return std::make_unique<ModalPlate>(coupled, damping, geometry, substeps, substeps);
 }
 
@@ -45,25 +46,20 @@ std::unique_ptr<FullPlate> make_full_plate(const CaseConfig& config, const Rayle
 
 CoupledModes case_coupled_modes(const CaseConfig& config, const ModalBasis& basis, Real dt,
                                 Real rate_limit) {
-    // Against the ball's contact at the DEM step only: a plate step too long for the kept
-    // vectors is refused (modal_plate_substeps), not thinned until it fits.
-    return coupled_modes(basis, impact_contact_stiffness(config), dt, 1, rate_limit);
+    // Against the ball's contact at the DEM step only: the vectors a plate step is too long for
+    // step with the DEM (modal_plate.hpp), none is left out for it.
+    return coupled_modes(basis, impact_contact_stiffness(config), dt, rate_limit);
 }
 
-int modal_plate_substeps(const CaseConfig& config, Real dt, Real omega_max_rad_s,
-                         std::string_view whose) {
-    const int substeps = substeps_of(config.time.modal_dt, dt);
-    // The Hermite interpolant within a plate step follows a vector to (w H)^4 / 384 of its
-    // share; past w H = 1 (a sixth of its period) it no longer does.
-    const Real plate_dt = substeps * dt;
-    if (substeps > 1 && omega_max_rad_s * plate_dt > 1.0) {
-        throw InputError(config.location_of("time.modal_dt"), "time.modal_dt",
-                         "a plate step of " + std::to_string(plate_dt * 1e6) + " us is over a " +
-                             "sixth of the " + std::string(whose) +
-                             " shortest period; expected at most " +
-                             std::to_string(1e6 / omega_max_rad_s) + " us (or 0)");
-    }
-    return substeps;
+Real longest_modal_plate_dt(Real shortest_contact_time_s) {
+    return shortest_contact_time_s > 0.0 ? shortest_contact_time_s / pi
+                                         : std::numeric_limits<Real>::infinity();
+}
+
+int modal_plate_substeps(const CaseConfig& config, Real dt, Real longest_plate_dt_s) {
+    const int asked = substeps_of(config.time.modal_dt, dt);
+    const Real allowed = std::floor(longest_plate_dt_s / dt);
+    return allowed < asked ? std::max(1, static_cast<int>(allowed)) : asked;
 }
 
 FullPlateSubsteps full_plate_substeps(const CaseConfig& config, Real dt) {
@@ -112,11 +108,13 @@ CouplingGeometry coupling_geometry(const CaseConfig& config, const ModalBasis& b
 std::unique_ptr<PlateModel> make_plate(PlateModelKind kind, const CaseConfig& config,
                                        const ModalBasis& basis, const PlateDamping& damping,
                                        const CouplingGeometry& geometry, Real dt,
-                                       const Wrench& preload, Real coupling_rate_limit) {
+                                       const Wrench& preload, Real coupling_rate_limit,
+                                       Real longest_modal_dt_s) {
     std::unique_ptr<PlateModel> plate;
     switch (kind) {
         case PlateModelKind::modal:
-            plate = make_modal_plate(config, basis, damping, geometry, dt, coupling_rate_limit);
+            plate = make_modal_plate(config, basis, damping, geometry, dt, coupling_rate_limit,
+                                     longest_modal_dt_s);
             break;
         case PlateModelKind::full:
             plate = make_full_plate(config, full_plate_damping(config, basis), geometry, dt);

@@ -122,7 +122,8 @@ class HermiteWeights {
 
 /// A sub-step, from the DEM's loads to the placed coupling points, in one cloned function: the
 /// coupling load added to the step's sum, the predicted mean load, the end motion under it,
-/// and the coupling points on the Hermite interpolant from the step's start to that end. Plain
+/// and the coupling points on the Hermite interpolant from the step's start to that end, plus
+/// `dem_step_motion` (the vectors stepped with the DEM, 24 rows as the end's; null: none). Plain
 /// loops each clone vectorises at its own width, and no value goes through memory between the
 /// stages: a sub-step is a chain of short dependent stages, and a store read back at another
 /// width stalls it.
@@ -130,6 +131,7 @@ PDAMP_PLATE_CLONES void interpolate_substep(const SubstepInterpolant& step, cons
                                             Real* __restrict load_sum, Real* __restrict mean_load,
                                             Real* __restrict patch_translation,
                                             Real* __restrict patch_rotation,
+                                            const Real* __restrict dem_step_motion,
                                             PlateKinematics& kinematics) {
     alignas(32) Real end[interface_motion_rows];
     predicted_end_motion(step, loads, load_sum, mean_load, end);
@@ -141,6 +143,12 @@ PDAMP_PLATE_CLONES void interpolate_substep(const SubstepInterpolant& step, cons
         const Real a1 = end[r], b1 = end[padded_readout_rows + r];
         displacement[r] = w.value(a0, b0, a1, b1);
         velocity[r] = w.slope(a0, b0, a1, b1);
+    }
+    if (dem_step_motion != nullptr) {
+        for (int r = 0; r < padded_readout_rows; ++r) {
+            displacement[r] += dem_step_motion[r];
+            velocity[r] += dem_step_motion[padded_readout_rows + r];
+        }
     }
     place_coupling_points(*step.geometry, displacement, velocity, kinematics);
     for (int r = 0; r < 3; ++r) {
@@ -188,11 +196,11 @@ PDAMP_PLATE_CLONES void generalised_forces_into(Index n, const Real* __restrict 
     }
 }
 
-/// The exact step of every mode under its generalised force f = C^T load held over the step
-/// (C the 9 x n coupling block, row-major; the sum in generalised_forces_into's order, so the
-/// same bits), about the static deflection f / w^2, and the energy it exchanged; one pass
-/// vectorised across the modes.
-PDAMP_PLATE_CLONES void propagate_modes(Index n, const ModalPropagator& p,
+/// The exact step of n modes under their generalised force f = C^T load held over the step
+/// (C the 9 x n coupling columns of a row-major block whose rows are `stride` apart; the sum
+/// in generalised_forces_into's order, so the same bits), about the static deflection f / w^2,
+/// and the energy it exchanged; one pass vectorised across the modes.
+PDAMP_PLATE_CLONES void propagate_modes(Index n, Index stride, const ModalPropagator& p,
                                         const Real* __restrict coupling,
                                         const Real* __restrict load, Real* __restrict q,
                                         Real* __restrict qdot, Real* __restrict dissipated,
@@ -207,8 +215,9 @@ PDAMP_PLATE_CLONES void propagate_modes(Index n, const ModalPropagator& p,
     const Real l5 = load[5], l6 = load[6], l7 = load[7], l8 = load[8];
     for (Index i = 0; i < n; ++i) {
         const Real* __restrict c = coupling + i;
-        const Real f = c[0] * l0 + c[n] * l1 + c[2 * n] * l2 + c[3 * n] * l3 + c[4 * n] * l4 +
-                       c[5 * n] * l5 + c[6 * n] * l6 + c[7 * n] * l7 + c[8 * n] * l8;
+        const Real f = c[0] * l0 + c[stride] * l1 + c[2 * stride] * l2 + c[3 * stride] * l3 +
+                       c[4 * stride] * l4 + c[5 * stride] * l5 + c[6 * stride] * l6 +
+                       c[7 * stride] * l7 + c[8 * stride] * l8;
         const Real q_static = f * inv_omega2[i];
         const Real x = q[i] - q_static, v = qdot[i];
         const Real x_next = e11[i] * x + e12[i] * v;
@@ -347,21 +356,36 @@ ModalPlate::ModalPlate(const ModalBasis& basis, const PlateDamping& damping,
         m_residual_basis.impact_residual = basis.impact_residual;
         m_residual.emplace();
     }
+    m_fast_begin = n;  // split by prepare_propagator, once the DEM step is known
     update_kinematics();
 }
 
-void ModalPlate::prepare_propagator(Real plate_dt) {
-    const Real dt = plate_dt;  // the propagator below is over one plate step
+void ModalPlate::prepare_propagator(Real dt) {
+    const Real plate_dt = m_substeps * dt;
     m_plate_dt = plate_dt;
     m_inverse_plate_dt = 1.0 / plate_dt;
     m_inverse_substeps = 1.0 / static_cast<Real>(m_substeps);
     const Index n = mode_count();
+    // From the first vector past w H = 1 on, the vectors step with the DEM ("Vectors too fast
+    // for the plate step"); a plate that steps with the DEM carries them all.
+    Index fast_begin = n;
+    if (m_substeps > 1) {
+        for (Index i = 0; i < n && fast_begin == n; ++i) {
+            fast_begin = std::sqrt(m_omega2(i)) * plate_dt > 1.0 ? i : n;
+        }
+    }
+    if (fast_begin != m_fast_begin) {
+        // At a plate step's end every vector is at the same time: split the interface motion.
+        m_fast_begin = fast_begin;
+        update_kinematics();
+    }
     m_e11.resize(n);
     m_e12.resize(n);
     m_e21.resize(n);
     m_e22.resize(n);
     for (Index i = 0; i < n; ++i) {
-        const OscillatorPropagator e = damped_oscillator_propagator(m_omega2(i), m_zeta(i), dt);
+        const OscillatorPropagator e =
+            damped_oscillator_propagator(m_omega2(i), m_zeta(i), i < m_fast_begin ? plate_dt : dt);
         m_e11(i) = e.e11;
         m_e12(i) = e.e12;
         m_e21(i) = e.e21;
@@ -371,8 +395,11 @@ void ModalPlate::prepare_propagator(Real plate_dt) {
         prepare_residual(plate_dt);
     }
     if (m_substeps > 1) {
+        // The end-motion gains of the vectors the plate step carries (zero for the others).
         m_gain_q = (1.0 - m_e11.array()) * m_inv_omega2.array();
         m_gain_v = -m_e21.array() * m_inv_omega2.array();
+        m_gain_q.tail(n - m_fast_begin).setZero();
+        m_gain_v.tail(n - m_fast_begin).setZero();
         m_end_gain.setZero();
         m_end_gain.topRows<coupling_dofs>().noalias() =
             m_coupling * m_gain_q.asDiagonal() * m_coupling.transpose();
@@ -405,7 +432,7 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
             throw RunError("modal plate: the DEM step changed from " + std::to_string(m_dt) +
                            " s to " + std::to_string(dt) + " s within a plate step");
         }
-        prepare_propagator(m_substeps * dt);
+        prepare_propagator(dt);
         m_dt = dt;
     }
     m_time += dt;
@@ -423,8 +450,11 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
         m_load_sum.setZero();
     }
     ++m_substep;
+    if (has_dem_step_vectors()) {
+        step_dem_step_vectors(coupling_load(loads));
+    }
     if (m_substep < m_substeps) {
-        if (m_pose_interval > 1 && !m_impact_imminent) {
+        if (m_pose_interval > 1 && !m_impact_imminent && !has_dem_step_vectors()) {
             ramp_interface(loads);
         } else {
             interpolate_interface(loads);
@@ -445,7 +475,7 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
         const Vec3 position_before = m_kinematics.container.position;
         const Vec3 rotation_before = m_patch_rotation;
         const Vec3 impact_before = m_kinematics.impact.displacement;
-        set_kinematics(m_start.data(), m_start.data() + velocity_row);
+        place_interface();
         const Real per_second = 1.0 / m_dt;
         m_kinematics.container.velocity =
             (m_kinematics.container.position - position_before) * per_second;
@@ -455,7 +485,7 @@ void ModalPlate::advance(const PlateLoads& loads, Real dt) {
         m_ramped = false;
         return;
     }
-    set_kinematics(m_start.data(), m_start.data() + velocity_row);
+    place_interface();
 }
 
 Vec3 ModalPlate::predicted_patch_velocity(const PlateLoads& loads, Real dt) {
@@ -480,8 +510,9 @@ Vec3 ModalPlate::predicted_patch_velocity(const PlateLoads& loads, Real dt) {
 }
 
 void ModalPlate::propagate(const CouplingVector& load) {
-    propagate_modes(mode_count(), propagator(), m_coupling.data(), load.data(), m_q.data(),
-                    m_qdot.data(), m_dissipated_per_mode.data(), m_work_per_mode.data());
+    propagate_modes(m_fast_begin, mode_count(), propagator(), m_coupling.data(), load.data(),
+                    m_q.data(), m_qdot.data(), m_dissipated_per_mode.data(),
+                    m_work_per_mode.data());
     if (m_residual) {
         advance_residual(load(impact_z));
     }
@@ -530,9 +561,28 @@ void ModalPlate::advance_residual(Real mean_force) {
     r.quiet_steps = mean_force != 0.0 ? 0 : r.quiet_steps + 1;
 }
 
+void ModalPlate::step_dem_step_vectors(const CouplingVector& load) {
+    const Index n = mode_count(), first = m_fast_begin, count = n - first;
+    propagate_modes(count, n, propagator(first), m_coupling.data() + first, load.data(),
+                    m_q.data() + first, m_qdot.data() + first, m_dissipated_per_mode.data() + first,
+                    m_work_per_mode.data() + first);
+    coupling_readouts(m_readout.data() + padded_readout_rows * first, count, m_q.data() + first,
+                      m_qdot.data() + first, m_fast_motion.data(),
+                      m_fast_motion.data() + velocity_row);
+}
+
+void ModalPlate::place_interface() {
+    if (!has_dem_step_vectors()) {
+        set_kinematics(m_start.data(), m_start.data() + velocity_row);
+        return;
+    }
+    const InterfaceMotion motion = m_start + m_fast_motion;
+    set_kinematics(motion.data(), motion.data() + velocity_row);
+}
+
 void ModalPlate::start_plate_step() {
     // The start's interface motion is the last update_kinematics()'s.
-    free_end_motion(mode_count(), propagator(), m_q.data(), m_qdot.data(), m_x.data(),
+    free_end_motion(m_fast_begin, propagator(), m_q.data(), m_qdot.data(), m_x.data(),
                     m_x_next.data(), m_readout.data(), m_free_end.data(),
                     m_free_end.data() + velocity_row);
     if (m_residual) {
@@ -543,9 +593,9 @@ void ModalPlate::start_plate_step() {
     m_ramp_steps_left = 0;
 }
 
-detail::ModalPropagator ModalPlate::propagator() const {
-    return {m_inv_omega2.data(), m_omega2.data(), m_e11.data(),
-            m_e12.data(),        m_e21.data(),    m_e22.data()};
+detail::ModalPropagator ModalPlate::propagator(Index first) const {
+    return {m_inv_omega2.data() + first, m_omega2.data() + first, m_e11.data() + first,
+            m_e12.data() + first,        m_e21.data() + first,    m_e22.data() + first};
 }
 
 detail::SubstepInterpolant ModalPlate::interpolant_at(int substep) const {
@@ -565,7 +615,8 @@ detail::SubstepInterpolant ModalPlate::interpolant_at(int substep) const {
 
 void ModalPlate::interpolate_interface(const PlateLoads& loads) {
     interpolate_substep(interpolant_at(m_substep), loads, m_load_sum.data(), m_mean_load.data(),
-                        m_patch_displacement.data(), m_patch_rotation.data(), m_kinematics);
+                        m_patch_displacement.data(), m_patch_rotation.data(),
+                        has_dem_step_vectors() ? m_fast_motion.data() : nullptr, m_kinematics);
     m_ramp_steps_left = 0;
     m_ramped = false;
 }
@@ -614,9 +665,11 @@ PlateSensors ModalPlate::interpolated_sensors() const {
     const Real force_response_velocity = m_sensor_z.dot(force.cwiseProduct(m_gain_v));
     const HermiteWeights weights(m_plate_dt, m_inverse_plate_dt,
                                  static_cast<Real>(m_substep) * m_inverse_substeps);
-    Real start = m_sensor_z.dot(m_q), start_velocity = m_sensor_z.dot(m_qdot);
-    Real end = m_sensor_z.dot(m_x) + force_response;
-    Real end_velocity = m_sensor_z.dot(m_x_next) + force_response_velocity;
+    const Index carried = m_fast_begin, fast = mode_count() - m_fast_begin;
+    const auto sensor = m_sensor_z.head(carried);
+    Real start = sensor.dot(m_q.head(carried)), start_velocity = sensor.dot(m_qdot.head(carried));
+    Real end = sensor.dot(m_x.head(carried)) + force_response;
+    Real end_velocity = sensor.dot(m_x_next.head(carried)) + force_response_velocity;
     if (m_residual) {
         const ResidualState& r = *m_residual;
         const Real impact_force = m_mean_load(impact_z);
@@ -624,6 +677,13 @@ PlateSensors ModalPlate::interpolated_sensors() const {
         start_velocity += r.start(3);
         end += r.free_end(2) + impact_force * r.kernel.sensor(0);
         end_velocity += r.free_end(3) + impact_force * r.kernel.sensor_velocity(0);
+    }
+    if (fast > 0) {
+        // The plate step's vectors on its interpolant, the others where they are now.
+        return {weights.value(start, start_velocity, end, end_velocity) +
+                    m_sensor_z.tail(fast).dot(m_q.tail(fast)),
+                weights.slope(start, start_velocity, end, end_velocity) +
+                    m_sensor_z.tail(fast).dot(m_qdot.tail(fast))};
     }
     return {weights.value(start, start_velocity, end, end_velocity),
             weights.slope(start, start_velocity, end, end_velocity)};
@@ -652,13 +712,19 @@ void ModalPlate::set_static_state(const PlateLoads& loads) {
 }
 
 void ModalPlate::update_kinematics() {
-    coupling_readouts(m_readout.data(), mode_count(), m_q.data(), m_qdot.data(), m_start.data(),
+    coupling_readouts(m_readout.data(), m_fast_begin, m_q.data(), m_qdot.data(), m_start.data(),
                       m_start.data() + velocity_row);
     if (m_residual) {
         m_start(impact_z) += m_residual->start(0);
         m_start(velocity_row + impact_z) += m_residual->start(1);
     }
-    set_kinematics(m_start.data(), m_start.data() + velocity_row);
+    if (has_dem_step_vectors()) {
+        const Index first = m_fast_begin;
+        coupling_readouts(m_readout.data() + padded_readout_rows * first, mode_count() - first,
+                          m_q.data() + first, m_qdot.data() + first, m_fast_motion.data(),
+                          m_fast_motion.data() + velocity_row);
+    }
+    place_interface();
 }
 
 void ModalPlate::set_kinematics(const Real* displacement, const Real* velocity) {

@@ -56,29 +56,6 @@ ThinPlateEstimate plate_estimate(const CaseConfig& config) {
     return *thin_plate_estimate(square, config.materials.material(config.plate.material));
 }
 
-/// The lowest frequency the basis's fastest vector can have, rad/s: the count-th natural
-/// frequency of the simply supported thin plate (clamping only raises frequencies), six
-/// places lower with a container (a rigid body's mass lowers each eigenvalue at most to the
-/// one six below it), and 0.8 of that for what Kirchhoff's plate leaves out (shear, rotary
-/// inertia).
-Real lowest_fastest_omega(const CaseConfig& config) {
-    const Material& material = config.materials.material(config.plate.material);
-    const Real h = config.plate.thickness;
-    const Real d = material.youngs_modulus * h * h * h /
-                   (12.0 * (1.0 - material.poisson_ratio * material.poisson_ratio));
-    const Real c = pi * pi * std::sqrt(d / (material.density * h));
-    const int rank = std::max(1, config.modes.count - (config.container ? 6 : 0));
-    std::vector<Real> omegas;
-    for (int m = 1; m <= rank; ++m) {
-        for (int n = 1; n <= rank; ++n) {
-            omegas.push_back(
-                c * (std::pow(m / config.plate.length, 2) + std::pow(n / config.plate.width, 2)));
-        }
-    }
-    std::nth_element(omegas.begin(), omegas.begin() + (rank - 1), omegas.end());
-    return 0.8 * omegas[static_cast<std::size_t>(rank - 1)];
-}
-
 /// The case's basis when `pdamp modes` or a run has cached it.
 std::optional<ModalBasis> cached_basis(const CaseConfig& config) {
     const std::uint64_t hash = fnv1a64(basis_hash_key(config, OfflineOptions{}));
@@ -220,19 +197,10 @@ CaseEstimate estimate_case(const CaseConfig& config, PlateModelKind model) {
     }
 
     e.dt_s = choose_time_step(config).dt_s;
+    // The modal plate takes any time.modal_dt (plate/make_plate.hpp, modal_plate_substeps); the
+    // full one refuses a FEM step of one DEM step.
     if (model == PlateModelKind::full) {
         (void)full_plate_substeps(config, e.dt_s);
-    } else if (model == PlateModelKind::modal) {
-        if (basis) {
-            // The vectors the run keeps (plate/coupled_modes.hpp): the faster ones it leaves out.
-            const ModalBasis coupled =
-                coupled_basis(*basis, case_coupled_modes(config, *basis, e.dt_s));
-            (void)modal_plate_substeps(config, e.dt_s, std::sqrt(coupled.eigenvalues.maxCoeff()),
-                                       "basis's");
-        } else {
-            (void)modal_plate_substeps(config, e.dt_s, lowest_fastest_omega(config),
-                                       "plate's (estimated from below)");
-        }
     }
 
     e.dofs = plate_dofs(config);

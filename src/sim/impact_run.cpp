@@ -244,6 +244,7 @@ class ImpactRun {
     ParticleLoad m_load;
     PlateDamping m_damping;
     Real m_dt = 0.0;
+    Real m_longest_modal_dt = 0.0;  ///< the longest modal plate step the contacts allow
     CouplingGeometry m_geometry;
     RigidMotion m_rest;  ///< the container's pose on the undeformed plate
 
@@ -298,7 +299,9 @@ void ImpactRun::set_up() {
     m_result.modal_damping_ratio = m_damping.zeta_all;
     // The surrogate keeps run's step, so that the ball's contact is resolved as in the coupled
     // run it stands for; it strides while the ball is away (integrate).
-    m_dt = choose_time_step(m_config).dt_s;
+    const TimeStepChoice step = choose_time_step(m_config);
+    m_dt = step.dt_s;
+    m_longest_modal_dt = longest_modal_plate_dt(step.shortest_contact_time_s);
     m_result.dt_s = m_dt;
     m_geometry = coupling_geometry(m_config, basis);
     m_rest.position = m_geometry.container_origin;
@@ -373,7 +376,7 @@ void ImpactRun::make_plate_model() {
         report("plate setup", 0.0);
     }
     m_plate = make_plate(m_kind, m_config, m_basis->basis, m_damping, m_geometry, m_dt, m_preload,
-                         m_options.coupling_rate_limit);
+                         m_options.coupling_rate_limit, m_longest_modal_dt);
     if (m_kind == PlateModelKind::modal) {
         const ModalBasis& basis = m_basis->basis;
         const CoupledModes band =

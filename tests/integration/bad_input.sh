@@ -64,8 +64,6 @@ expect 2 "--restitution 1.5: expected a value > 0 and <= 1" -- \
     "$pdamp" contact --materials "$configs/materials.toml" --material steel --diameter 4mm --speed 1 --restitution 1.5
 
 # The plate steps and the shift the models can take: by check and before the basis.
-expect 2 "key 'time.modal_dt': a plate step of" -- "$pdamp" check "$default" --set time.modal_dt=1e-3
-expect 2 "key 'time.modal_dt'" -- "$pdamp" run "$default" --set time.modal_dt=1e-3 --out "$work/m"
 expect 2 "key 'time.full_dt': a FEM step of one DEM step" -- \
     "$pdamp" check "$default" --set plate.model=full --set time.full_dt=3e-7
 expect 2 "key 'time.full_dt'" -- \

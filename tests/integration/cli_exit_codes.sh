@@ -69,9 +69,6 @@ expect 0 "wrote $work/full" -- "$pdamp" run "$configs/default.toml" "${coarse[@]
 grep -q '"model": "full"' "$work/full/summary.json" ||
     fail "the full run's summary.json does not say model full"
 expect 2 "time.full_dt" -- "$pdamp" check "$configs/default.toml" --set time.full_dt=-1e-5
-# A modal plate step too long for the basis's fastest vector is refused with the limit.
-expect 2 "time.modal_dt" -- "$pdamp" run "$configs/default.toml" "${coarse[@]}" \
-    --set time.modal_dt=1e-3 --out "$work/long_plate_step"
 expect 2 "" -- "$pdamp" run "$configs/default.toml" --model wobbly
 # Contacts outside the model's validity: refused before any work (a Hertz overlap beyond the
 # radius), stopped naming step, time and culprit (the ball through the plate), or warned about

@@ -80,7 +80,7 @@ wait "$runner"
 
 # A run refused at its start leaves the folder as it was.
 before=$(key "$work/first/summary.json" started_at)
-"$pdamp" run "$configs/default.toml" "${coarse[@]}" --set time.modal_dt=1e-3 --out "$work/first" \
+"$pdamp" run "$configs/default.toml" "${coarse[@]}" --set modes.shift=-1e12 --out "$work/first" \
     >/dev/null 2>&1 && fail "the refused run exited 0"
 [ "$(key "$work/first/summary.json" started_at)" = "$before" ] || fail "a refused run touched the folder"
 

@@ -62,12 +62,10 @@ struct CoupledModes {
 
 /// The basis's vectors split by `rate_limit` (max_coupling_rate; infinity keeps them all, for
 /// studies of the coupling itself) at the DEM step `dt` against a contact of stiffness
-/// `contact_stiffness_n_per_m` on the impact patch. A sub-cycled plate (`substeps` DEM steps
-/// per plate step H) also leaves out the vectors past w H = 1, which its Hermite interpolant
-/// within the step no longer follows (modal_plate.hpp, "Sub-cycling").
+/// `contact_stiffness_n_per_m` on the impact patch. A sub-cycled plate leaves out nothing more:
+/// the vectors its plate step is too long for step with the DEM (modal_plate.hpp).
 [[nodiscard]] CoupledModes coupled_modes(const ModalBasis& basis, Real contact_stiffness_n_per_m,
-                                         Real dt, int substeps = 1,
-                                         Real rate_limit = max_coupling_rate);
+                                         Real dt, Real rate_limit = max_coupling_rate);
 
 /// The basis of the kept vectors only (its coupling blocks, eigenvalues and frequencies);
 /// `basis` itself when nothing is left out.

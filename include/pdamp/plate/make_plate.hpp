@@ -7,8 +7,8 @@
 //     std::unique_ptr<PlateModel> plate =
 //         make_plate(PlateModelKind::modal, config, basis, damping, geometry, dt, preload);
 
+#include <limits>
 #include <memory>
-#include <string_view>
 
 #include "pdamp/config/case_config.hpp"
 #include "pdamp/modal/modal_basis.hpp"
@@ -26,15 +26,19 @@ namespace pdamp {
 /// patch's weighted centroid (the face centre on a symmetric mesh).
 [[nodiscard]] CouplingGeometry coupling_geometry(const CaseConfig& config, const ModalBasis& basis);
 
-/// DEM steps per modal plate step: time.modal_dt rounded to whole DEM steps of `dt`.
-/// InputError naming time.modal_dt when the plate step is over a sixth of the period at
-/// `omega_max_rad_s`, the fastest vector of the basis (`whose`: "basis's"), or a frequency no
-/// basis of the case lies below (sim/case_checks.hpp, before there is a basis).
-[[nodiscard]] int modal_plate_substeps(const CaseConfig& config, Real dt, Real omega_max_rad_s,
-                                       std::string_view whose);
+/// The longest modal plate step the case's contacts allow: each sub-step predicts its load held
+/// for the rest of the plate step H, so the loads obey the interpolant's rule for the vectors
+/// (w H <= 1, modal_plate.hpp) with the shortest contact T_c as half a period of its contact
+/// oscillator, w_c = pi / T_c: H <= T_c / pi (infinity without a contact).
+[[nodiscard]] Real longest_modal_plate_dt(Real shortest_contact_time_s);
+
+/// DEM steps per modal plate step: time.modal_dt rounded to whole DEM steps of `dt`, at most
+/// `longest_plate_dt_s` (longest_modal_plate_dt) and at least one. The vectors past w H = 1
+/// step with the DEM (modal_plate.hpp, "Vectors too fast for the plate step").
+[[nodiscard]] int modal_plate_substeps(const CaseConfig& config, Real dt, Real longest_plate_dt_s);
 
 /// The basis vectors the case's modal plate keeps at the DEM step `dt` (coupled_modes.hpp),
-/// against the ball's Hertz contact; time.modal_dt is then checked on them.
+/// against the ball's Hertz contact.
 [[nodiscard]] CoupledModes case_coupled_modes(const CaseConfig& config, const ModalBasis& basis,
                                               Real dt, Real rate_limit = max_coupling_rate);
 
@@ -52,15 +56,14 @@ struct FullPlateSubsteps {
 /// `preload` on the container. The full model is assembled from the case's mesh; the rigid one
 /// holds the container at `geometry.container_origin`; the full one takes of `damping` what it
 /// can exactly (full_plate_damping). The modal model keeps the basis vectors the coupling
-/// follows at `dt` (coupled_modes.hpp, under `coupling_rate_limit`). InputError for a plate
-/// step the model cannot take (naming the time key) or a damping law it cannot take (naming
-/// the damping key).
-[[nodiscard]] std::unique_ptr<PlateModel> make_plate(PlateModelKind kind, const CaseConfig& config,
-                                                     const ModalBasis& basis,
-                                                     const PlateDamping& damping,
-                                                     const CouplingGeometry& geometry, Real dt,
-                                                     const Wrench& preload,
-                                                     Real coupling_rate_limit = max_coupling_rate);
+/// follows at `dt` (coupled_modes.hpp, under `coupling_rate_limit`) and steps at most
+/// `longest_modal_dt_s` (longest_modal_plate_dt). InputError for a plate step the model cannot
+/// take (naming the time key) or a damping law it cannot take (naming the damping key).
+[[nodiscard]] std::unique_ptr<PlateModel> make_plate(
+    PlateModelKind kind, const CaseConfig& config, const ModalBasis& basis,
+    const PlateDamping& damping, const CouplingGeometry& geometry, Real dt, const Wrench& preload,
+    Real coupling_rate_limit = max_coupling_rate,
+    Real longest_modal_dt_s = std::numeric_limits<Real>::infinity());
 
 /// The surrogate plate (plate/surrogate_plate.hpp): the modal plate stepping with the DEM and
 /// the damper's effective field `table`, in static equilibrium under the bed's weight. The

@@ -27,6 +27,17 @@
 // exact propagation over H, so the modal state, its energy and the input work are those of
 // whole plate steps; modal_coordinates() and energy() describe the end of the last one.
 //
+// Vectors too fast for the plate step (w_i H > 1, from the first such vector of the basis on)
+// step with the DEM instead, each DEM step under its own load, by the same exact propagator
+// over dt: a two-rate partition of the uncoupled modal equations, so nothing couples the two
+// groups but the coupling points, whose motion is the sum of both. The interpolant is then
+// judged only on the vectors it carries (w_i H <= 1, (w H)^4 / 384 of their share), and the
+// fast ones are exact at every DEM step, as with substeps = 1: what limits them is the coupling
+// with the ball (coupled_modes.hpp), not the plate step. A rigid attachment's basis holds such
+// vectors (the plate's thickness on the tied footprint, 97 and 138 kHz); with them the DEM
+// sees the interpolant every DEM step (no pose ramps), and modal_coordinates() and energy()
+// mix the fast vectors' present with the others' last plate step's end.
+//
 // Pose ramps (`pose_interval` p > 1, while the ball is away: set_impact_imminent(false)). The
 // interpolant is then evaluated only at nodes, every p DEM steps (at the last DEM step of a
 // node's span, under the mean predicted at its first), and the DEM sees the coupling points
@@ -112,6 +123,9 @@ class ModalPlate final : public PlateModel {
     [[nodiscard]] const VecX& modal_velocities() const { return m_qdot; }
     [[nodiscard]] const VecX& damping_ratios() const { return m_zeta; }
     [[nodiscard]] Index mode_count() const { return m_q.size(); }
+    /// The basis vectors stepped with the DEM (w_i H > 1; "Vectors too fast for the plate
+    /// step"): from this index on; mode_count() when none, or before the first advance().
+    [[nodiscard]] Index first_dem_step_vector() const { return m_fast_begin; }
 
     /// The generalised forces f of a load (what advance() holds over a step).
     [[nodiscard]] VecX generalised_forces(const PlateLoads& loads) const;
@@ -142,13 +156,22 @@ class ModalPlate final : public PlateModel {
     }
     /// (T Phi)^T load, the generalised forces of a coupling load (as the step computes them).
     [[nodiscard]] VecX generalised_forces_of(const CouplingVector& load) const;
-    [[nodiscard]] detail::ModalPropagator propagator() const;
+    /// The per-mode propagator data from basis vector `first` on.
+    [[nodiscard]] detail::ModalPropagator propagator(Index first = 0) const;
+    [[nodiscard]] bool has_dem_step_vectors() const { return m_fast_begin < mode_count(); }
     /// The current plate step's interpolant, evaluated at the end of DEM step `substep`.
     [[nodiscard]] detail::SubstepInterpolant interpolant_at(int substep) const;
-    /// exp(A H) and the end-motion gains for the plate step H.
-    void prepare_propagator(Real plate_dt);
-    /// The exact step over H with f = (T Phi)^T load held.
+    /// For the DEM step `dt`: which vectors step with the DEM, exp(A H) for the others
+    /// (H = substeps x dt) and exp(A dt) for those, and the end-motion gains of the others.
+    void prepare_propagator(Real dt);
+    /// The exact step over H of the vectors the plate step carries, f = (T Phi)^T load held.
     void propagate(const CouplingVector& load);
+    /// The exact DEM step of the vectors stepped with the DEM under this step's load, and
+    /// their coupling points' motion after it.
+    void step_dem_step_vectors(const CouplingVector& load);
+    /// The coupling points where the whole basis puts them: the plate step's motion m_start
+    /// and the DEM-stepped vectors'.
+    void place_interface();
     /// At the start of a plate step: the coupling points' motion there and, without load,
     /// at its end.
     void start_plate_step();
@@ -210,6 +233,10 @@ class ModalPlate final : public PlateModel {
     // without load at the current step's end.
     InterfaceMotion m_start = InterfaceMotion::Zero();
     InterfaceMotion m_free_end = InterfaceMotion::Zero();
+    // The vectors stepped with the DEM ("Vectors too fast for the plate step"): from
+    // m_fast_begin on, their (T Phi) q and q' now (m_start holds the others' only).
+    Index m_fast_begin = 0;
+    InterfaceMotion m_fast_motion = InterfaceMotion::Zero();
 
     VecX m_q, m_qdot;
     // Per mode, so the step's update has no reduction across modes and vectorises; summed

@@ -7,10 +7,8 @@
 //     fill_capacity), the count from lambda m1 / m_p with m1 from the cached basis or, before
 //     there is one, from the thin-plate estimate (refused only when even 80 % of that count
 //     does not fit; the run checks the exact count again once the basis gives m1);
-//   - the plate steps the model takes: a FEM step of at least two DEM steps (full model), a
-//     modal step the basis can follow (exactly with a cached basis; before, against the
-//     simply supported thin plate's count-th frequency, which no clamped basis of count modes
-//     lies below);
+//   - the plate steps the model takes: a FEM step of at least two DEM steps (full model; the
+//     modal plate takes any step, plate/make_plate.hpp);
 //   - an eigensolver shift below the first eigenvalue and within ten times it below zero;
 //   - memory and work: the plate's DOFs (exact for the structured mesh, read from a Gmsh
 //     mesh), the DEM steps of settling and impact and the particle-steps, against the

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -394,9 +395,11 @@ ModalBasis basis_with_a_stiff_layer() {
 // sim/impact_run.cpp does; the ball moves by velocity Verlet against the patch at the step's
 // end), from the spring pressed 10 um with all at rest: the relative change of ball + spring +
 // plate energy after `steps`.
+// `substeps` DEM steps per plate step (a multiple of them in `steps`); the ball's height at
+// the end into `ball_height` when given.
 Real staggered_contact_energy_drift(const ModalBasis& basis, Real contact_stiffness, Real dt,
-                                    int steps) {
-    ModalPlate plate(basis, {}, CouplingGeometry{});
+                                    int steps, int substeps = 1, Real* ball_height = nullptr) {
+    ModalPlate plate(basis, {}, CouplingGeometry{}, substeps, substeps);
     const Real ball_mass = 0.0084;
     Real ball_z = -1e-5, ball_v = 0.0;
     const auto spring_force = [&] {  // on the ball, up
@@ -417,6 +420,9 @@ Real staggered_contact_energy_drift(const ModalBasis& basis, Real contact_stiffn
         ball_z += dt * ball_v;
         force = spring_force();
         ball_v += 0.5 * dt * force / ball_mass;
+    }
+    if (ball_height != nullptr) {
+        *ball_height = ball_z;
     }
     return std::abs(energy() - start) / start;
 }
@@ -447,13 +453,13 @@ TEST(CoupledModes, LeaveOutTheVectorTooFastForTheCoupling) {
     EXPECT_EQ(coupled.container.cols(), 2);
     // Nothing too fast: the same basis.
     EXPECT_EQ(coupled_basis(basis, coupled_modes(basis, k_c, 1e-8)).mode_count(), 3);
-    // At a tenth of a microsecond the ball's contact is followed (Omega 0.095), but a plate
-    // step of 20 DEM steps is past w H = 1.7 for the layer's vector: the sub-cycled plate's
-    // interpolant would not follow it.
-    const CoupledModes sub_cycled = coupled_modes(basis, k_c, 1e-7, 20);
-    EXPECT_LT(sub_cycled.coupling_rate(2), 0.1);
-    EXPECT_EQ(sub_cycled.left_out, (std::vector<Index>{2}));
-    EXPECT_TRUE(coupled_modes(basis, k_c, 1e-7, 1).left_out.empty());
+    // At a tenth of a microsecond the ball's contact is followed (Omega 0.095).
+    const CoupledModes fine = coupled_modes(basis, k_c, 1e-7);
+    EXPECT_LT(fine.coupling_rate(2), 0.1);
+    EXPECT_TRUE(fine.left_out.empty());
+    // Without a limit nothing is left out, for studies of the coupling itself.
+    EXPECT_TRUE(
+        coupled_modes(basis, k_c, dt, std::numeric_limits<Real>::infinity()).left_out.empty());
 }
 
 // What leaving it out is for: the ball's contact rings on the plate for 2 ms (460 steps)
@@ -467,6 +473,95 @@ TEST(CoupledModes, StaggeredContactConservesEnergyOnlyWithoutTheTooFastVector) {
         coupled_basis(basis, coupled_modes(basis, k_c, dt)), k_c, dt, 460);
     EXPECT_GT(with_layer, 1e3) << "the layer's vector did not blow up";
     EXPECT_LT(without, 1e-2);
+}
+
+// The layer's vector in a plate step of 2 us (w H = 1.73) is past what the step's cubic Hermite
+// follows ((w H)^4 / 384 = 2.3 % of its share within the step): it steps with the DEM, exactly,
+// while the bending modes are sub-cycled. In free vibration from a static deflection every DEM
+// step then reads the coupling points at the analytic sum of cosines, to the bending modes'
+// interpolation error ((w H)^4 / 384 = 3e-10 at 1.5 kHz), where a plate step carrying the
+// layer would be off by its 2.3 % of the layer's 0.8 % of the deflection.
+TEST(ModalPlate, VectorsTooFastForThePlateStepStepWithTheDem) {
+    ModalBasis basis = basis_with_a_stiff_layer();
+    basis.container.row(2).setOnes();  // the container moves with every vector too
+    const Real dt = 2e-7;
+    const int substeps = 10;
+    ModalPlate plate(basis, {}, {}, substeps, substeps);
+    PlateLoads preload = impact_load(-50.0);
+    preload.container.force = Vec3(0.0, 0.0, -1.0);
+    plate.set_static_state(preload);
+    const VecX q0 = plate.modal_coordinates();
+    const VecX omega = basis.eigenvalues.cwiseSqrt();
+    ASSERT_LT(omega(1) * substeps * dt, 0.02);
+    ASSERT_GT(omega(2) * substeps * dt, 1.7);
+    const Real z0 = plate.kinematics().impact.displacement.z();
+    const Real energy0 = plate.energy().strain;
+    Real largest_error = 0.0, largest_container_error = 0.0;
+    for (int step = 1; step <= 40 * substeps; ++step) {
+        plate.advance(PlateLoads{}, dt);
+        const Real t = step * dt;
+        const VecX q = q0.cwiseProduct((omega * t).array().cos().matrix());
+        const Real impact = basis.impact.row(2).dot(q);
+        const Real container = basis.container.row(2).dot(q);
+        largest_error =
+            std::max(largest_error, std::abs(plate.kinematics().impact.displacement.z() - impact));
+        largest_container_error =
+            std::max(largest_container_error,
+                     std::abs(plate.kinematics().container.position.z() - container));
+        ASSERT_NEAR(plate.sensors().center_displacement, basis.sensor.row(2).dot(q),
+                    1e-8 * std::abs(z0))
+            << "step " << step;
+        if (step % substeps == 0) {  // every vector at the step's end: energy is conserved
+            const PlateEnergy e = plate.energy();
+            ASSERT_NEAR(e.kinetic + e.strain, energy0, 1e-12 * energy0) << "step " << step;
+        }
+    }
+    EXPECT_EQ(plate.first_dem_step_vector(), 2);
+    EXPECT_LT(largest_error, 1e-8 * std::abs(z0));
+    EXPECT_LT(largest_container_error, 1e-8 * std::abs(basis.container.row(2).dot(q0)));
+    // The layer's share, which a plate step carrying it would misplace by 2.3 % of itself.
+    EXPECT_GT(std::abs(basis.impact(2, 2) * q0(2)), 1e-3 * std::abs(z0));
+    // A plate that steps with the DEM carries every vector.
+    ModalPlate every_step(basis, {}, {});
+    every_step.advance(PlateLoads{}, dt);
+    EXPECT_EQ(every_step.first_dem_step_vector(), 3);
+}
+
+// The ball held on the layer by the Hertz contact's tangent, undamped, in the plate step of
+// 2 us: the contact exchanges energy with the layer's vector (w H = 1.73) over a contact's
+// length as it does with a plate stepping with the DEM, and the ball ends where it does there.
+TEST(ModalPlate, SubCycledPlateFollowsTheBallOnTheLayerAsTheDemStepDoes) {
+    const ModalBasis basis = basis_with_a_stiff_layer();
+    const Real k_c = 8e6, dt = 2e-7;
+    const int steps = 1000;
+    Real ball_sub_cycled = 0.0, ball_every_step = 0.0;
+    const Real sub_cycled =
+        staggered_contact_energy_drift(basis, k_c, dt, steps, 10, &ball_sub_cycled);
+    const Real every_step =
+        staggered_contact_energy_drift(basis, k_c, dt, steps, 1, &ball_every_step);
+    // The staggered coupling's own drift (1 % over a contact's 200 us at Omega = 0.19), the
+    // same with the bending modes sub-cycled; the ball's height to 1e-4 of its 8 um.
+    EXPECT_NEAR(sub_cycled, every_step, 0.01 * every_step);
+    EXPECT_NEAR(ball_sub_cycled, ball_every_step, 1e-4 * std::abs(ball_every_step));
+}
+
+// What limits the plate step is the loads: the ball on a contact spring of stiffness k_c
+// oscillates against the patch at w_c = sqrt(k_c / m_ball) (the patch's modal mass of 1 kg
+// barely moves), a contact of T_c = pi / w_c = 103 us. Each sub-step predicts its load held
+// for the rest of the plate step, which creates energy growing steeply with w_c H: over three
+// periods of a contact that never opens (a real one lasts half a period), little at a third
+// of make_plate.hpp's limit H = T_c / pi (w_c H = 1), some per cent at it, most of the
+// energy at three times it.
+TEST(ModalPlate, PlateStepLongerThanTheContactsAllowCreatesEnergy) {
+    const ModalBasis basis = toy_basis({90.0, 1500.0});
+    const Real k_c = 8e6, dt = 1e-6;
+    const int steps = 600;
+    const Real w_c = std::sqrt(k_c / 0.0084);
+    ASSERT_NEAR(w_c * 30 * dt, 0.93, 0.01);
+    EXPECT_LT(staggered_contact_energy_drift(basis, k_c, dt, steps), 1e-4);
+    EXPECT_LT(staggered_contact_energy_drift(basis, k_c, dt, steps, 10), 2e-3);  // w_c H 0.31
+    EXPECT_LT(staggered_contact_energy_drift(basis, k_c, dt, steps, 30), 0.05);  // 0.93
+    EXPECT_GT(staggered_contact_energy_drift(basis, k_c, dt, steps, 100), 0.3);  // 3.1
 }
 
 }  // namespace

@@ -110,8 +110,8 @@ TEST_F(CaseChecks, TinySpheresAreRefusedWithTheCountTheyNeed) {
 }
 
 TEST_F(CaseChecks, PlateStepsTheModelCannotTakeAreRefusedBeforeTheBasis) {
-    EXPECT_THAT(refusal({"time.modal_dt=1e-3"}),
-                HasSubstr("key 'time.modal_dt': a plate step of 999.9"));
+    // The modal plate shortens a plate step its contacts are too short for.
+    EXPECT_EQ(refusal({"time.modal_dt=1e-3"}), "(accepted)");
     EXPECT_EQ(refusal({"time.modal_dt=1e-3"}, PlateModelKind::full), "(accepted)");
     EXPECT_THAT(refusal({"time.full_dt=3e-7"}, PlateModelKind::full),
                 HasSubstr("key 'time.full_dt': a FEM step of one DEM step is unstable"));
